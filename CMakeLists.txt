@@ -1,0 +1,146 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(plankton VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only C++20 toolkit for hierarchical task and motion planning")
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(PLANKTON_TOP_LEVEL ON)
+else()
+  set(PLANKTON_TOP_LEVEL OFF)
+endif()
+
+option(PLANKTON_BUILD_TESTS "Build the Catch2 test suite" ${PLANKTON_TOP_LEVEL})
+option(PLANKTON_BUILD_EXAMPLES "Build the examples" ${PLANKTON_TOP_LEVEL})
+option(PLANKTON_BUILD_APPS "Build the plankton command-line program" ${PLANKTON_TOP_LEVEL})
+option(PLANKTON_BUILD_BENCH "Build the benchmarks (bench/)" OFF)
+option(PLANKTON_INSTALL "Generate install rules" ${PLANKTON_TOP_LEVEL})
+option(PLANKTON_SANITIZE "Build our code with -fsanitize=address,undefined" OFF)
+option(PLANKTON_SINGLE_HEADER "Point plankton::plankton at single_include/ instead of include/" OFF)
+option(PLANKTON_WITH_FCL "Build the collision module (needs FCL and libccd)" ON)
+option(PLANKTON_WITH_KEVA "Build the Keva module (needs pugixml, nlohmann-json, GLPK)" ON)
+option(PLANKTON_WITH_URDF "Build the runtime URDF loader (needs pugixml)" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(PlanktonHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# ---------------------------------------------------------------------------
+# plankton::plankton — core, symbolic, pddl, kinematics, motion (Eigen only)
+# ---------------------------------------------------------------------------
+add_library(plankton INTERFACE)
+add_library(plankton::plankton ALIAS plankton)
+target_compile_features(plankton INTERFACE cxx_std_20)
+if(PLANKTON_SINGLE_HEADER)
+  set(_plankton_inc "${PROJECT_SOURCE_DIR}/single_include")
+else()
+  set(_plankton_inc "${PROJECT_SOURCE_DIR}/include")
+endif()
+target_include_directories(plankton INTERFACE
+  $<BUILD_INTERFACE:${_plankton_inc}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(plankton INTERFACE Eigen3::Eigen)
+
+# ---------------------------------------------------------------------------
+# plankton::collision — FCL-backed collision checking (defines PLANKTON_WITH_FCL)
+# ---------------------------------------------------------------------------
+set(PLANKTON_HAS_FCL OFF)
+if(PLANKTON_WITH_FCL)
+  find_package(fcl QUIET)
+  if(fcl_FOUND)
+    add_library(plankton_collision INTERFACE)
+    add_library(plankton::collision ALIAS plankton_collision)
+    set_target_properties(plankton_collision PROPERTIES EXPORT_NAME collision)
+    target_link_libraries(plankton_collision INTERFACE plankton fcl)
+    target_compile_definitions(plankton_collision INTERFACE PLANKTON_WITH_FCL=1)
+    set(PLANKTON_HAS_FCL ON)
+    message(STATUS "plankton: collision module ON (FCL ${fcl_VERSION})")
+  else()
+    message(WARNING "plankton: FCL not found; the collision module, motion CLI and TAMP are disabled. "
+                    "Install it with: apt-get install libfcl-dev libccd-dev (or run scripts/setup.sh)")
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------
+# plankton::urdf — runtime URDF loader for robots plankton does not know (pugixml)
+# ---------------------------------------------------------------------------
+set(PLANKTON_HAS_URDF OFF)
+if(PLANKTON_WITH_URDF)
+  find_package(pugixml QUIET)
+  if(pugixml_FOUND)
+    add_library(plankton_urdf INTERFACE)
+    add_library(plankton::urdf ALIAS plankton_urdf)
+    set_target_properties(plankton_urdf PROPERTIES EXPORT_NAME urdf)
+    target_link_libraries(plankton_urdf INTERFACE plankton pugixml::pugixml)
+    target_compile_definitions(plankton_urdf INTERFACE PLANKTON_WITH_URDF=1)
+    set(PLANKTON_HAS_URDF ON)
+  else()
+    message(WARNING "plankton: pugixml not found; the URDF loader is disabled. Install: apt-get install libpugixml-dev")
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------
+# plankton::keva — structures (pugixml for Collada, nlohmann-json, GLPK for stability)
+# ---------------------------------------------------------------------------
+set(PLANKTON_HAS_KEVA OFF)
+if(PLANKTON_WITH_KEVA)
+  find_package(pugixml QUIET)
+  find_package(nlohmann_json 3.9 QUIET)
+  find_package(GLPK QUIET)
+  if(pugixml_FOUND AND nlohmann_json_FOUND AND GLPK_FOUND)
+    add_library(plankton_keva INTERFACE)
+    add_library(plankton::keva ALIAS plankton_keva)
+    set_target_properties(plankton_keva PROPERTIES EXPORT_NAME keva)
+    target_link_libraries(plankton_keva INTERFACE plankton pugixml::pugixml nlohmann_json::nlohmann_json GLPK::GLPK)
+    target_compile_definitions(plankton_keva INTERFACE PLANKTON_WITH_KEVA=1)
+    set(PLANKTON_HAS_KEVA ON)
+    message(STATUS "plankton: keva module ON")
+  else()
+    message(WARNING "plankton: keva module disabled (pugixml: ${pugixml_FOUND}, nlohmann_json: ${nlohmann_json_FOUND}, "
+                    "GLPK: ${GLPK_FOUND}). Install: apt-get install libpugixml-dev nlohmann-json3-dev libglpk-dev")
+  endif()
+endif()
+
+if(PLANKTON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PLANKTON_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(PLANKTON_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(PLANKTON_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# ---------------------------------------------------------------------------
+# install + package config
+# ---------------------------------------------------------------------------
+if(PLANKTON_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(PLANKTON_CMAKE_DIR "${CMAKE_INSTALL_DATADIR}/cmake/plankton")
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES cmake/FindGLPK.cmake DESTINATION ${PLANKTON_CMAKE_DIR})
+  set(_targets plankton)
+  if(PLANKTON_HAS_FCL)
+    list(APPEND _targets plankton_collision)
+  endif()
+  if(PLANKTON_HAS_KEVA)
+    list(APPEND _targets plankton_keva)
+  endif()
+  if(PLANKTON_HAS_URDF)
+    list(APPEND _targets plankton_urdf)
+  endif()
+  install(TARGETS ${_targets} EXPORT planktonTargets)
+  install(EXPORT planktonTargets NAMESPACE plankton:: DESTINATION ${PLANKTON_CMAKE_DIR})
+  configure_package_config_file(cmake/planktonConfig.cmake.in
+    "${PROJECT_BINARY_DIR}/planktonConfig.cmake" INSTALL_DESTINATION ${PLANKTON_CMAKE_DIR})
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/planktonConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES "${PROJECT_BINARY_DIR}/planktonConfig.cmake" "${PROJECT_BINARY_DIR}/planktonConfigVersion.cmake"
+          DESTINATION ${PLANKTON_CMAKE_DIR})
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/plankton)
+endif()

@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+# Benchmarks (off by default: -DPLANKTON_BUILD_BENCH=ON). Each subfolder with a CMakeLists.txt is one benchmark.
+file(GLOB _bench_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(dir IN LISTS _bench_dirs)
+  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory("${dir}")
+  endif()
+endforeach()

@@ -1,0 +1,18 @@
+# SPDX-License-Identifier: MIT
+# Every examples/NN_name.cpp is a program (run by ctest as "example: NN_name").
+file(GLOB _examples CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9]_*.cpp")
+foreach(src IN LISTS _examples)
+  get_filename_component(name "${src}" NAME_WE)
+  file(STRINGS "${src}" _needs REGEX "^// needs: ")
+  if(_needs MATCHES "collision" AND NOT PLANKTON_HAS_FCL)
+    continue()
+  endif()
+  if(_needs MATCHES "keva" AND NOT PLANKTON_HAS_KEVA)
+    continue()
+  endif()
+  plankton_add_executable(NAME example_${name} FLAVOUR app SOURCES "${src}")
+  set_target_properties(example_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/examples")
+  if(PLANKTON_BUILD_TESTS)
+    add_test(NAME "example: ${name}" COMMAND example_${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  endif()
+endforeach()

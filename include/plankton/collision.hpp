@@ -1,0 +1,6 @@
+// SPDX-License-Identifier: MIT
+/// @file collision.hpp
+/// Umbrella header of the collision module.
+#pragma once
+
+#include <plankton/core.hpp>

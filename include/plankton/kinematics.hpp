@@ -1,0 +1,6 @@
+// SPDX-License-Identifier: MIT
+/// @file kinematics.hpp
+/// Umbrella header of the kinematics module.
+#pragma once
+
+#include <plankton/core.hpp>

@@ -1,0 +1,6 @@
+// SPDX-License-Identifier: MIT
+/// @file motion.hpp
+/// Umbrella header of the motion module.
+#pragma once
+
+#include <plankton/core.hpp>

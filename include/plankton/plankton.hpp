@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+/// @file plankton.hpp
+/// Umbrella header: every plankton module available in this build.
+///
+/// Modules with third-party dependencies are included only when their CMake target defines the macro:
+/// collision (PLANKTON_WITH_FCL, target plankton::collision), keva (PLANKTON_WITH_KEVA, target plankton::keva),
+/// the URDF loader (PLANKTON_WITH_URDF, target plankton::urdf).
+#pragma once
+
+#include <plankton/core.hpp>
+#include <plankton/symbolic.hpp>
+#include <plankton/pddl.hpp>
+#include <plankton/kinematics.hpp>
+#include <plankton/motion.hpp>
+
+#if defined(PLANKTON_WITH_FCL)
+#include <plankton/collision.hpp>
+#endif
+
+#if defined(PLANKTON_WITH_KEVA)
+#include <plankton/keva.hpp>
+#endif

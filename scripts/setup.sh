@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Install the Debian packages plankton needs (idempotent: apt-get runs only when something is missing).
+#   scripts/setup.sh            base: compiler, CMake, Eigen, FCL, libccd, Catch2, pugixml, nlohmann-json, GLPK
+#   scripts/setup.sh --bench    also the optional baselines used by bench/ (OMPL, KDL)
+set -euo pipefail
+packages=(g++ cmake make python3 libeigen3-dev libfcl-dev libccd-dev catch2 libpugixml-dev nlohmann-json3-dev
+          libglpk-dev)
+for arg in "$@"; do
+  case "$arg" in
+    --bench) packages+=(libompl-dev liborocos-kdl-dev libkdl-parser-dev) ;;
+    *) echo "setup.sh: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: MIT
+// Downstream consumer: includes only the generated single header.
+#include <plankton/plankton.hpp>
+
+#include <cstdio>
+
+int main() {
+  plankton::Rng rng(42);
+  const double x = rng.uniform();
+  std::printf("plankton %s, rng %.3f\n", plankton::version_string, x);
+  return (x >= 0.0 && x < 1.0) ? 0 : 1;
+}
