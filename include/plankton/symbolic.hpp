@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 /// @file symbolic.hpp
-/// Umbrella header of the symbolic module.
+/// Umbrella header of the symbolic module: grounded task model, successor generation, heuristics,
+/// searches, plan validation and the PDDL writer.
 #pragma once
 
 #include <plankton/core.hpp>
+#include <plankton/symbolic/state.hpp>
+#include <plankton/symbolic/successor_generator.hpp>
+#include <plankton/symbolic/task.hpp>
