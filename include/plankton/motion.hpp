@@ -4,3 +4,5 @@
 #pragma once
 
 #include <plankton/core.hpp>
+#include <plankton/motion/checker.hpp>
+#include <plankton/motion/space.hpp>
