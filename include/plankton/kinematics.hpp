@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 /// @file kinematics.hpp
-/// Umbrella header of the kinematics module.
+/// Umbrella header of the kinematics module: the Robot concept, SerialChain, the YuMi and Fetch models and IK.
 #pragma once
 
 #include <plankton/core.hpp>
+#include <plankton/kinematics/robot.hpp>
+#include <plankton/kinematics/serial_chain.hpp>
+#include <plankton/kinematics/shape.hpp>
