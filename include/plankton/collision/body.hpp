@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+/// @file collision/body.hpp
+/// A posed collision primitive (`Body`): the geometry, its shared FCL geometry, one FCL collision object and
+/// cached world-frame data (tight AABB, capsule segment), plus the narrowphase tests between two bodies.
+///
+/// Narrowphase: sphere/capsule pairs ("swept spheres") use the exact segment-segment distance
+/// (detail/analytic.hpp), everything else goes to FCL (`fcl::collide` / `fcl::distance`, libccd GJK).
+/// `Narrowphase::fcl` sends every pair to FCL (the reference; tests compare both).
+#pragma once
+
+#include <fcl/fcl.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <utility>
+
+#include <plankton/collision/detail/analytic.hpp>
+#include <plankton/collision/geometry.hpp>
+#include <plankton/core/pose.hpp>
+
+namespace plankton::collision {
+
+/// Which narrowphase answers a pair test.
+enum class Narrowphase : std::uint8_t {
+  analytic,  ///< closed-form swept-sphere test for sphere/capsule pairs, FCL for the rest (default)
+  fcl,       ///< FCL for every pair (reference)
+};
+
+/// A collision primitive placed in the world. Owns one `fcl::CollisionObjectd` (mutable: not thread-safe to
+/// `set_pose` concurrently); the FCL geometry is shared and immutable.
+class Body {
+ public:
+  /// Body of geometry `g` at `pose` (builds the FCL geometry).
+  explicit Body(Geometry g, const Pose& pose = Pose::Identity()) : Body(std::move(g), nullptr, pose) {}
+  /// Body that reuses an existing FCL geometry of `g` (copies of worlds/robots share geometry this way).
+  Body(Geometry g, std::shared_ptr<fcl::CollisionGeometryd> shared, const Pose& pose)
+      : geometry_(std::move(g)),
+        fcl_geometry_(shared ? std::move(shared) : make_fcl_geometry(geometry_)),
+        object_(std::make_unique<fcl::CollisionObjectd>(fcl_geometry_, Pose::Identity())),
+        half_(local_half_extents(geometry_)),
+        swept_(geometry_.kind == ShapeKind::sphere || geometry_.kind == ShapeKind::capsule) {
+    set_pose(pose);
+  }
+  /// Copy: shares the FCL geometry, new FCL object (user data copied).
+  Body(const Body& o) : Body(o.geometry_, o.fcl_geometry_, o.pose_) { object_->setUserData(o.object_->getUserData()); }
+  /// Copy-assign (shares geometry).
+  Body& operator=(const Body& o) {
+    if (this != &o) *this = Body(o);
+    return *this;
+  }
+  /// Move (the FCL object keeps its address).
+  Body(Body&&) noexcept = default;
+  /// Move-assign.
+  Body& operator=(Body&&) noexcept = default;
+  ~Body() = default;
+
+  /// Place the body (updates the FCL transform and AABB, the tight AABB and the capsule segment).
+  void set_pose(const Pose& T) noexcept {
+    pose_ = T;
+    object_->setTransform(T);
+    object_->computeAABB();
+    aabb_ = world_aabb(half_, T);
+    if (swept_) {
+      const Vec3 axis = T.linear().col(2) * (geometry_.kind == ShapeKind::capsule ? geometry_.length / 2 : 0.0);
+      p0_ = T.translation() - axis;
+      p1_ = T.translation() + axis;
+    }
+  }
+
+  /// The geometry description.
+  [[nodiscard]] const Geometry& geometry() const noexcept { return geometry_; }
+  /// Current pose (world/base frame).
+  [[nodiscard]] const Pose& pose() const noexcept { return pose_; }
+  /// Tight world-frame AABB.
+  [[nodiscard]] const Aabb& aabb() const noexcept { return aabb_; }
+  /// The FCL object (pose kept in sync by set_pose).
+  [[nodiscard]] const fcl::CollisionObjectd& fcl_object() const noexcept { return *object_; }
+  /// Mutable FCL object (for FCL broadphase queries).
+  [[nodiscard]] fcl::CollisionObjectd& fcl_object() noexcept { return *object_; }
+  /// The shared FCL geometry.
+  [[nodiscard]] const std::shared_ptr<fcl::CollisionGeometryd>& fcl_geometry() const noexcept { return fcl_geometry_; }
+  /// True for spheres and capsules (segment + radius).
+  [[nodiscard]] bool swept_sphere() const noexcept { return swept_; }
+  /// Capsule segment start (sphere: centre).
+  [[nodiscard]] const Vec3& segment_start() const noexcept { return p0_; }
+  /// Capsule segment end (sphere: centre).
+  [[nodiscard]] const Vec3& segment_end() const noexcept { return p1_; }
+  /// Swept-sphere radius.
+  [[nodiscard]] double radius() const noexcept { return geometry_.radius; }
+
+ private:
+  Geometry geometry_;
+  std::shared_ptr<fcl::CollisionGeometryd> fcl_geometry_;
+  std::unique_ptr<fcl::CollisionObjectd> object_;
+  Vec3 half_;
+  bool swept_;
+  Pose pose_ = Pose::Identity();
+  Aabb aabb_{};
+  Vec3 p0_{0, 0, 0}, p1_{0, 0, 0};
+};
+
+/// True if the two bodies intersect (touching counts). Tight-AABB rejection first, then the narrowphase.
+[[nodiscard]] inline bool intersect(const Body& a, const Body& b, Narrowphase mode = Narrowphase::analytic) noexcept {
+  if (!a.aabb().overlaps(b.aabb())) return false;
+  if (mode == Narrowphase::analytic && a.swept_sphere() && b.swept_sphere()) {
+    const double r = a.radius() + b.radius();
+    return detail::segment_segment_dist2(a.segment_start(), a.segment_end(), b.segment_start(), b.segment_end()) <=
+           r * r;
+  }
+  fcl::CollisionRequestd req;  // one contact, no contact points: a yes/no answer
+  fcl::CollisionResultd res;
+  return fcl::collide(&a.fcl_object(), &b.fcl_object(), req, res) > 0;
+}
+
+/// Result of a distance query between two bodies.
+struct PairDistance {
+  double distance = std::numeric_limits<double>::infinity();  ///< >= 0 separation; <= 0 in contact (see below)
+  Vec3 point_a{0, 0, 0};                                       ///< closest point on a (world frame)
+  Vec3 point_b{0, 0, 0};                                       ///< closest point on b (world frame)
+};
+
+/// Separation distance between two bodies. Swept spheres (analytic mode): exact, negative = penetration depth.
+/// Other pairs: FCL's distance; FCL reports a non-positive value for intersecting pairs, which we clamp to 0.
+[[nodiscard]] inline PairDistance distance(const Body& a, const Body& b, Narrowphase mode = Narrowphase::analytic) noexcept {
+  PairDistance out;
+  if (mode == Narrowphase::analytic && a.swept_sphere() && b.swept_sphere()) {
+    Vec3 ca, cb;
+    const double d = std::sqrt(
+        detail::segment_segment_dist2(a.segment_start(), a.segment_end(), b.segment_start(), b.segment_end(), &ca, &cb));
+    out.distance = d - a.radius() - b.radius();
+    const Vec3 n = d > 1e-12 ? Vec3((cb - ca) / d) : Vec3(Vec3::UnitZ());
+    out.point_a = ca + n * a.radius();
+    out.point_b = cb - n * b.radius();
+    return out;
+  }
+  fcl::DistanceRequestd req(true);
+  fcl::DistanceResultd res;
+  fcl::distance(&a.fcl_object(), &b.fcl_object(), req, res);
+  out.distance = std::max(0.0, res.min_distance);
+  if (res.min_distance <= 0) {
+    out.distance = 0;
+  }
+  out.point_a = res.nearest_points[0];
+  out.point_b = res.nearest_points[1];
+  return out;
+}
+
+}  // namespace plankton::collision
