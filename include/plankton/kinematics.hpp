@@ -4,6 +4,8 @@
 #pragma once
 
 #include <plankton/core.hpp>
+#include <plankton/kinematics/fetch.hpp>
 #include <plankton/kinematics/robot.hpp>
 #include <plankton/kinematics/serial_chain.hpp>
 #include <plankton/kinematics/shape.hpp>
+#include <plankton/kinematics/yumi.hpp>
