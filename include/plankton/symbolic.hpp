@@ -8,3 +8,8 @@
 #include <plankton/symbolic/state.hpp>
 #include <plankton/symbolic/successor_generator.hpp>
 #include <plankton/symbolic/task.hpp>
+#include <plankton/symbolic/state_registry.hpp>
+#include <plankton/symbolic/heuristic.hpp>
+#include <plankton/symbolic/search.hpp>
+#include <plankton/symbolic/validate.hpp>
+#include <plankton/symbolic/pddl_writer.hpp>

@@ -1,0 +1,447 @@
+// SPDX-License-Identifier: MIT
+/// @file symbolic/search.hpp
+/// Forward state-space searches over a finalized `Task`: FF's strategy (enforced hill-climbing with helpful
+/// actions, then complete best-first search), greedy best-first search with preferred operators (dual queue,
+/// deferred evaluation, as in Fast Downward / LAMA), weighted A* and A*.
+///
+/// Every search takes a `plankton::Budget` (time, expansions, cancellation) and returns a `SearchResult`
+/// with the plan and statistics. Results are deterministic: ties are broken first-in-first-out and
+/// successors are generated in the successor generator's fixed order.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <queue>
+#include <string_view>
+#include <unordered_set>
+#include <vector>
+
+#include <plankton/core/budget.hpp>
+#include <plankton/core/status.hpp>
+#include <plankton/core/stopwatch.hpp>
+#include <plankton/symbolic/heuristic.hpp>
+#include <plankton/symbolic/state_registry.hpp>
+#include <plankton/symbolic/task.hpp>
+
+namespace plankton::symbolic {
+
+/// Search algorithms.
+enum class SearchKind : std::uint8_t {
+  ff,      ///< FF's strategy: EHC with helpful actions, then GBFS with preferred operators if EHC fails
+  ehc,     ///< enforced hill-climbing with helpful actions only (incomplete)
+  gbfs,    ///< greedy best-first (dual queue + deferred evaluation when the heuristic has preferred operators)
+  wastar,  ///< weighted A*: f = g + w h, with reopening
+  astar,   ///< A*: f = g + h, with reopening (optimal with an admissible heuristic)
+};
+
+/// Stable lowercase name ("ff", "ehc", ...).
+[[nodiscard]] constexpr std::string_view to_string(SearchKind k) noexcept {
+  switch (k) {
+    case SearchKind::ff: return "ff";
+    case SearchKind::ehc: return "ehc";
+    case SearchKind::gbfs: return "gbfs";
+    case SearchKind::wastar: return "wastar";
+    case SearchKind::astar: return "astar";
+  }
+  return "unknown";
+}
+
+/// Settings of `plan()`; defaults are the planner's default configuration.
+struct SearchOptions {
+  SearchKind search = SearchKind::ff;            ///< algorithm
+  HeuristicKind heuristic = HeuristicKind::ff;   ///< heuristic
+  double weight = 5.0;                           ///< w of weighted A*
+  bool preferred_operators = true;               ///< use helpful actions when the heuristic provides them
+  int boost = 1000;                              ///< dual queue: preferred-queue boost on progress (Richter & Helmert 2009)
+  /// FF strategy: expansions allowed to EHC before switching to best-first search (FF itself has no limit).
+  std::uint64_t ehc_max_expansions = 2000;
+  Budget budget{};                               ///< time / expansion / cancellation budget
+};
+
+/// Counters and timings of a search.
+struct SearchStatistics {
+  std::uint64_t expanded = 0;       ///< states expanded
+  std::uint64_t generated = 0;      ///< successor states (or deferred entries) generated
+  std::uint64_t evaluated = 0;      ///< heuristic evaluations
+  std::uint64_t reopened = 0;       ///< states reopened with a cheaper path (A*, WA*)
+  std::uint64_t dead_ends = 0;      ///< states with infinite heuristic value
+  std::uint64_t registered = 0;     ///< distinct states stored
+  double initial_h = 0;             ///< heuristic value of the initial state
+  double search_s = 0;              ///< wall time of the whole search
+  double heuristic_s = 0;           ///< part of search_s spent evaluating the heuristic
+  double ehc_s = 0;                 ///< part of search_s spent in enforced hill-climbing (ff, ehc)
+  bool ehc_failed = false;          ///< FF strategy: EHC failed and best-first search took over
+};
+
+/// Outcome of `plan()`.
+struct SearchResult {
+  Status status = Status::failed;   ///< solved / unsolvable / budget_exhausted / cancelled / failed (EHC dead end)
+  Plan plan;                        ///< the plan when solved
+  double cost = 0;                  ///< its cost (sum of action costs)
+  SearchStatistics stats;           ///< counters and timings
+};
+
+namespace detail {
+
+/// Per-search node data parallel to the registry ids.
+struct SearchSpace {
+  std::vector<StateId> parent;
+  std::vector<ActionId> action;
+  std::vector<double> g, h;
+  std::vector<std::uint8_t> closed;
+  static constexpr StateId none = 0xffffffffU;
+  void add(StateId p, ActionId a, double gv, double hv) {
+    parent.push_back(p);
+    action.push_back(a);
+    g.push_back(gv);
+    h.push_back(hv);
+    closed.push_back(0);
+  }
+  [[nodiscard]] Plan trace(StateId s) const {
+    Plan p;
+    while (parent[s] != none) {
+      p.push_back(action[s]);
+      s = parent[s];
+    }
+    std::reverse(p.begin(), p.end());
+    return p;
+  }
+};
+
+inline Status budget_status(const BudgetClock& clock) noexcept {
+  return clock.cancelled() ? Status::cancelled : Status::budget_exhausted;
+}
+
+/// Timed heuristic evaluation.
+inline double timed_eval(Heuristic& h, const State& s, std::vector<ActionId>* pref, SearchStatistics& st) noexcept {
+  Stopwatch w;
+  const double v = h.evaluate(s, pref);
+  st.heuristic_s += w.seconds();
+  ++st.evaluated;
+  if (v == infinite_h) ++st.dead_ends;
+  return v;
+}
+
+/// Eager best-first search: f = wg*g + wh*h (A*: 1,1; WA*: 1,w; GBFS: 0,1), ties on smaller h then FIFO.
+inline SearchResult eager_best_first(const Task& task, Heuristic& heur, double wg, double wh, bool reopen,
+                                     BudgetClock& clock) {
+  SearchResult r;
+  auto& st = r.stats;
+  StateRegistry reg(task.num_atoms());
+  SearchSpace sp;
+  struct Entry {
+    double f, h;
+    std::uint64_t seq;
+    StateId id;
+    double g;
+    bool operator>(const Entry& o) const noexcept {
+      if (f != o.f) return f > o.f;
+      if (h != o.h) return h > o.h;
+      return seq > o.seq;
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::uint64_t seq = 0;
+  const double h0 = timed_eval(heur, task.init, nullptr, st);
+  st.initial_h = h0;
+  if (h0 == infinite_h) {
+    r.status = Status::unsolvable;
+    return r;
+  }
+  reg.insert(task.init);
+  sp.add(SearchSpace::none, 0, 0.0, h0);
+  open.push({wh * h0, h0, seq++, 0, 0.0});
+  State s(task.num_atoms()), t(task.num_atoms());
+  std::vector<ActionId> app;
+  while (!open.empty()) {
+    if (clock.exhausted(st.expanded)) {
+      r.status = budget_status(clock);
+      st.registered = reg.size();
+      return r;
+    }
+    const Entry e = open.top();
+    open.pop();
+    if (sp.closed[e.id] || e.g > sp.g[e.id]) continue;
+    sp.closed[e.id] = 1;
+    reg.get(e.id, s);
+    if (task.is_goal(s)) {
+      r.status = Status::solved;
+      r.plan = sp.trace(e.id);
+      r.cost = task.plan_cost(r.plan);
+      st.registered = reg.size();
+      return r;
+    }
+    ++st.expanded;
+    task.applicable(s, app);
+    for (ActionId a : app) {
+      task.apply_into(a, s, t);
+      ++st.generated;
+      const double g2 = sp.g[e.id] + task.actions[a].cost;
+      const auto [id, fresh] = reg.insert(t);
+      if (fresh) {
+        const double h = timed_eval(heur, t, nullptr, st);
+        sp.add(e.id, a, g2, h);
+        if (h == infinite_h) {
+          sp.closed[id] = 1;
+          continue;
+        }
+        open.push({wg * g2 + wh * h, h, seq++, id, g2});
+      } else if (reopen && g2 < sp.g[id] && sp.h[id] != infinite_h) {
+        if (sp.closed[id]) ++st.reopened;
+        sp.g[id] = g2;
+        sp.parent[id] = e.id;
+        sp.action[id] = a;
+        sp.closed[id] = 0;
+        open.push({wg * g2 + wh * sp.h[id], sp.h[id], seq++, id, g2});
+      }
+    }
+  }
+  r.status = Status::unsolvable;  // complete search exhausted the reachable (non-dead-end) space
+  st.registered = reg.size();
+  return r;
+}
+
+/// Greedy best-first search with deferred evaluation and a dual queue for preferred operators
+/// (Richter & Helmert 2009, "Preferred Operators and Deferred Evaluation in Satisficing Planning", ICAPS).
+/// Entries (parent, action) are keyed by h(parent); a state is evaluated when its entry is popped.
+inline SearchResult lazy_gbfs(const Task& task, Heuristic& heur, bool use_preferred, int boost, BudgetClock& clock) {
+  SearchResult r;
+  auto& st = r.stats;
+  StateRegistry reg(task.num_atoms());
+  SearchSpace sp;
+  struct Entry {
+    double key;
+    std::uint64_t seq;
+    StateId parent;
+    ActionId action;
+    bool operator>(const Entry& o) const noexcept { return key != o.key ? key > o.key : seq > o.seq; }
+  };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+  Queue regular, preferred;
+  std::uint64_t seq = 0;
+  std::vector<ActionId> pref, app;
+  State s(task.num_atoms()), t(task.num_atoms());
+  const bool want_pref = use_preferred && heur.provides_preferred();
+  double best_h = infinite_h;
+  int pref_priority = 0, reg_priority = 0;  // Fast Downward's alternation: pop from the queue with lower priority
+
+  auto expand = [&](StateId id, const State& state) {
+    const double h = timed_eval(heur, state, want_pref ? &pref : nullptr, st);
+    sp.h[id] = h;
+    if (id == 0) st.initial_h = h;
+    if (h == infinite_h) return;
+    if (h < best_h) {
+      best_h = h;
+      if (want_pref) pref_priority -= boost;
+    }
+    ++st.expanded;
+    task.applicable(state, app);
+    if (want_pref && !pref.empty()) {
+      // pref is sorted; the applicable list is in the generator's order: membership by binary search
+      for (ActionId a : app)
+        if (std::binary_search(pref.begin(), pref.end(), a)) preferred.push({h, seq++, id, a});
+    }
+    for (ActionId a : app) regular.push({h, seq++, id, a});
+    st.generated += app.size();
+  };
+
+  reg.insert(task.init);
+  sp.add(SearchSpace::none, 0, 0.0, 0.0);
+  if (task.is_goal(task.init)) {
+    r.status = Status::solved;
+    st.registered = 1;
+    return r;
+  }
+  expand(0, task.init);
+  if (sp.h[0] == infinite_h) {
+    r.status = Status::unsolvable;
+    st.registered = 1;
+    return r;
+  }
+  while (!regular.empty() || !preferred.empty()) {
+    if (clock.exhausted(st.expanded)) {
+      r.status = budget_status(clock);
+      st.registered = reg.size();
+      return r;
+    }
+    Queue* q;
+    if (preferred.empty()) {
+      q = &regular;
+    } else if (regular.empty()) {
+      q = &preferred;
+    } else {
+      q = pref_priority <= reg_priority ? &preferred : &regular;
+    }
+    (q == &preferred ? pref_priority : reg_priority) += 1;
+    const Entry e = q->top();
+    q->pop();
+    reg.get(e.parent, s);
+    task.apply_into(e.action, s, t);
+    const auto [id, fresh] = reg.insert(t);
+    if (!fresh) continue;
+    sp.add(e.parent, e.action, sp.g[e.parent] + task.actions[e.action].cost, 0.0);
+    if (task.is_goal(t)) {
+      r.status = Status::solved;
+      r.plan = sp.trace(id);
+      r.cost = task.plan_cost(r.plan);
+      st.registered = reg.size();
+      return r;
+    }
+    expand(id, t);
+  }
+  r.status = Status::unsolvable;
+  st.registered = reg.size();
+  return r;
+}
+
+/// Enforced hill-climbing (Hoffmann & Nebel 2001, sec. 5): from the current state, breadth-first search over
+/// helpful actions until a strictly better state is found, then commit to it. Fails (Status::failed) when
+/// a breadth-first phase exhausts its space (or after `max_expansions`, Status::failed as well).
+inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bool helpful_only,
+                                           std::uint64_t max_expansions, BudgetClock& clock) {
+  SearchResult r;
+  auto& st = r.stats;
+  StateRegistry reg(task.num_atoms());
+  SearchSpace sp;
+  State s(task.num_atoms()), t(task.num_atoms());
+  std::vector<ActionId> pref, app;
+  const bool use_pref = helpful_only && heur.provides_preferred();
+  reg.insert(task.init);
+  sp.add(SearchSpace::none, 0, 0.0, 0.0);
+  double h_cur = timed_eval(heur, task.init, use_pref ? &pref : nullptr, st);
+  st.initial_h = h_cur;
+  if (h_cur == infinite_h) {
+    r.status = Status::unsolvable;
+    st.registered = 1;
+    return r;
+  }
+  StateId cur = 0;
+  std::vector<ActionId> cur_pref = pref;
+  Plan plan;
+  struct Item {
+    StateId id;
+    std::vector<ActionId> pref;  // helpful actions of this state
+  };
+  while (true) {
+    reg.get(cur, s);
+    if (task.is_goal(s)) break;
+    // breadth-first phase from `cur`
+    std::deque<Item> queue;
+    std::unordered_set<StateId> seen{cur};
+    queue.push_back({cur, cur_pref});
+    sp.parent[cur] = SearchSpace::none;
+    bool improved = false;
+    while (!queue.empty() && !improved) {
+      if (clock.exhausted(st.expanded)) {
+        r.status = budget_status(clock);
+        st.registered = reg.size();
+        return r;
+      }
+      if (st.expanded >= max_expansions) {
+        r.status = Status::failed;
+        st.registered = reg.size();
+        return r;
+      }
+      Item it = std::move(queue.front());
+      queue.pop_front();
+      reg.get(it.id, s);
+      ++st.expanded;
+      task.applicable(s, app);
+      for (ActionId a : app) {
+        if (use_pref && !std::binary_search(it.pref.begin(), it.pref.end(), a)) continue;
+        task.apply_into(a, s, t);
+        ++st.generated;
+        const auto [id, fresh] = reg.insert(t);
+        if (fresh) sp.add(it.id, a, 0.0, 0.0);
+        if (!seen.insert(id).second) continue;
+        sp.parent[id] = it.id;
+        sp.action[id] = a;
+        const double h = timed_eval(heur, t, use_pref ? &pref : nullptr, st);
+        if (h == infinite_h) continue;
+        if (h < h_cur || task.is_goal(t)) {
+          // commit: path cur -> id (parents were all set in this phase)
+          Plan seg;
+          for (StateId x = id; x != cur; x = sp.parent[x]) seg.push_back(sp.action[x]);
+          plan.insert(plan.end(), seg.rbegin(), seg.rend());
+          cur = id;
+          h_cur = h;
+          cur_pref = pref;
+          improved = true;
+          break;
+        }
+        queue.push_back({id, use_pref ? pref : std::vector<ActionId>{}});
+      }
+    }
+    if (!improved) {
+      r.status = Status::failed;  // EHC is incomplete: no proof of unsolvability
+      st.registered = reg.size();
+      return r;
+    }
+  }
+  r.status = Status::solved;
+  r.plan = std::move(plan);
+  r.cost = task.plan_cost(r.plan);
+  st.registered = reg.size();
+  return r;
+}
+
+inline void accumulate(SearchStatistics& a, const SearchStatistics& b) noexcept {
+  a.expanded += b.expanded;
+  a.generated += b.generated;
+  a.evaluated += b.evaluated;
+  a.reopened += b.reopened;
+  a.dead_ends += b.dead_ends;
+  a.registered += b.registered;
+  a.heuristic_s += b.heuristic_s;
+}
+
+}  // namespace detail
+
+/// Solve `task` (finalized) with the configured search. Deterministic; never throws on a valid task.
+///
+/// Status: `solved` (plan and cost set), `unsolvable` (the relaxed goal is unreachable from the initial
+/// state, or a complete search exhausted every reachable non-dead-end state), `budget_exhausted` /
+/// `cancelled`, or `failed` (only the incomplete `ehc` search: it got stuck).
+[[nodiscard]] inline SearchResult plan(const Task& task, const SearchOptions& opt = {}) {
+  PLANKTON_ASSERT(task.finalized(), "symbolic::plan: task must be finalize()d");
+  Stopwatch total;
+  BudgetClock clock = opt.budget.start();
+  Heuristic heur(task, opt.heuristic);
+  SearchResult r;
+  switch (opt.search) {
+    case SearchKind::astar: r = detail::eager_best_first(task, heur, 1.0, 1.0, true, clock); break;
+    case SearchKind::wastar: r = detail::eager_best_first(task, heur, 1.0, opt.weight, true, clock); break;
+    case SearchKind::gbfs:
+      if (opt.preferred_operators && heur.provides_preferred())
+        r = detail::lazy_gbfs(task, heur, true, opt.boost, clock);
+      else
+        r = detail::eager_best_first(task, heur, 0.0, 1.0, false, clock);
+      break;
+    case SearchKind::ehc: {
+      r = detail::enforced_hill_climbing(task, heur, opt.preferred_operators, std::numeric_limits<std::uint64_t>::max(),
+                                         clock);
+      r.stats.ehc_s = total.seconds();
+      break;
+    }
+    case SearchKind::ff: {
+      r = detail::enforced_hill_climbing(task, heur, opt.preferred_operators, opt.ehc_max_expansions, clock);
+      r.stats.ehc_s = total.seconds();
+      if (r.status == Status::failed) {
+        SearchResult b = opt.preferred_operators && heur.provides_preferred()
+                             ? detail::lazy_gbfs(task, heur, true, opt.boost, clock)
+                             : detail::eager_best_first(task, heur, 0.0, 1.0, false, clock);
+        SearchStatistics st = r.stats;
+        detail::accumulate(st, b.stats);
+        st.ehc_failed = true;
+        b.stats = st;
+        r = std::move(b);
+      }
+      break;
+    }
+  }
+  r.stats.search_s = total.seconds();
+  return r;
+}
+
+}  // namespace plankton::symbolic
