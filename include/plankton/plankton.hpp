@@ -20,3 +20,7 @@
 #if defined(PLANKTON_WITH_KEVA)
 #include <plankton/keva.hpp>
 #endif
+
+#if defined(PLANKTON_WITH_FCL) && defined(PLANKTON_WITH_KEVA)
+#include <plankton/tamp.hpp>
+#endif
