@@ -1,0 +1,559 @@
+// SPDX-License-Identifier: MIT
+/// @file pddl/ground.hpp
+/// Reachability-based grounding of a `NormalTask` into a `symbolic::Task`.
+///
+/// 1. Relaxed reachability (delete relaxation, negative literals ignored) as a semi-naive Datalog fixpoint
+///    over the lifted schemas, in the spirit of Fast Downward's translator (Helmert 2009, AIJ 173, section 5)
+///    and FF's grounding (Hoffmann & Nebel 2001, section 4): every atom is popped from a queue once; for
+///    each body literal it unifies with, the remaining literals are joined against the atoms popped so far,
+///    choosing at every step the literal with the most bound arguments (static predicates first, then the
+///    smallest relation) and looking candidates up in a per-argument index. Parameters that no positive
+///    literal constrains are enumerated over their type last. Equalities and static negative literals are
+///    checked as soon as their arguments are bound.
+/// 2. Only action instances found by the fixpoint are instantiated; static predicates (in no effect) are
+///    evaluated and removed, negative literals over unreachable atoms dropped (always true), conditional
+///    effects whose condition is unreachable dropped, and actions needing the absence of an atom that holds
+///    initially and is never deleted are removed. Unreachable atoms are never created (the goal may name an
+///    unreachable atom: it is kept so that the planner can prove unsolvability).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include <plankton/core/stopwatch.hpp>
+#include <plankton/pddl/diagnostics.hpp>
+#include <plankton/pddl/normalize.hpp>
+#include <plankton/symbolic/task.hpp>
+
+namespace plankton::pddl {
+
+/// Grounding counters.
+struct GroundingStats {
+  std::size_t atoms = 0;    ///< atoms of the grounded task (fluent, relaxed-reachable)
+  std::size_t actions = 0;  ///< ground actions
+  double parse_s = 0;       ///< seconds spent parsing and checking
+  double ground_s = 0;      ///< seconds spent normalising and grounding
+};
+
+namespace detail {
+
+/// FNV-style hash of a vector of ids.
+struct IdsHash {
+  std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept {
+    std::uint64_t h = 1469598103934665603ull ^ v.size();
+    for (auto x : v) h = (h ^ x) * 1099511628211ull, h ^= h >> 29;
+    return std::size_t(h);
+  }
+};
+
+/// Ground atoms popped so far, per predicate, with a per-(argument, object) index.
+struct Relation {
+  std::uint32_t arity = 0;
+  std::vector<std::uint32_t> flat;                       ///< tuples, `arity` ids each
+  std::vector<std::vector<std::vector<std::uint32_t>>> index;  ///< [pos][object] -> tuple numbers
+  [[nodiscard]] std::size_t size() const noexcept { return arity ? flat.size() / arity : flat.size(); }
+};
+
+/// A reachability rule: if `body` holds (under the constraints) for a binding of `vars`, `head` is reachable.
+struct Rule {
+  std::uint32_t action = 0;               ///< schema
+  int effect = -1;                        ///< -1: the action's own rule (records an instance)
+  std::vector<const LAtom*> body;         ///< positive literals
+  std::vector<const LLiteral*> checks;    ///< equalities and static negative literals
+  std::vector<std::uint32_t> vars;        ///< variables to bind
+  std::vector<const LAtom*> head;         ///< atoms made reachable
+};
+
+/// The grounding engine.
+class Grounder {
+ public:
+  explicit Grounder(const NormalTask& nt) : nt_(nt) {
+    rel_.resize(nt.predicates.size());
+    for (std::size_t p = 0; p < rel_.size(); ++p) {
+      rel_[p].arity = nt.arity[p];
+      rel_[p].index.assign(nt.arity[p], std::vector<std::vector<std::uint32_t>>(nt.objects.names.size()));
+    }
+    for (const auto& a : nt.actions) {
+      std::vector<std::vector<char>> m;
+      for (const auto& d : a.domains) {
+        std::vector<char> bits(nt.objects.names.size(), 0);
+        for (auto o : d) bits[o] = 1;
+        m.push_back(std::move(bits));
+      }
+      member_.push_back(std::move(m));
+    }
+  }
+
+  /// Run the fixpoint and build the task.
+  symbolic::Task run() {
+    build_rules();
+    for (const auto& [p, args] : nt_.init) enqueue(p, args);
+    std::vector<std::int64_t> bind;
+    for (std::size_t r = 0; r < rules_.size(); ++r)
+      if (rules_[r].body.empty()) {
+        bind.assign(nt_.actions[rules_[r].action].domains.size(), -1);
+        std::vector<char> used;
+        join(rules_[r], bind, used, 0, [&] { fire(rules_[r], bind); });
+      }
+    while (head_ < atoms_.size()) {
+      const std::uint32_t id = std::uint32_t(head_++);
+      pop(id);
+      const std::uint32_t p = atoms_[id].first;
+      const std::vector<std::uint32_t> args = atoms_[id].second;  // copy: fire() may grow atoms_
+      for (const auto& [r, lit] : triggers_[p]) {
+        const Rule& rule = rules_[r];
+        bind.assign(nt_.actions[rule.action].domains.size(), -1);
+        if (!unify(rule.action, *rule.body[lit], args, bind)) continue;
+        if (!checks_ok(rule, bind)) continue;
+        std::vector<char> used(rule.body.size(), 0);
+        used[lit] = 1;
+        join(rule, bind, used, rule.body.size() - 1, [&] { fire(rule, bind); });
+      }
+    }
+    return instantiate();
+  }
+
+ private:
+  using Key = std::vector<std::uint32_t>;  // pred, args...
+
+  const NormalTask& nt_;
+  std::vector<Relation> rel_;
+  std::vector<std::vector<std::vector<char>>> member_;  // [action][var][object]
+  std::vector<Rule> rules_;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> triggers_;  // pred -> (rule, body literal)
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> atoms_;  // all seen atoms (queue order)
+  std::unordered_map<Key, std::uint32_t, IdsHash> seen_;
+  std::size_t head_ = 0;
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> instances_;  // (action, params)
+  std::unordered_set<Key, IdsHash> instance_set_;
+
+  [[nodiscard]] bool is_static(std::uint32_t pred) const noexcept {
+    return pred != equality_predicate && !nt_.fluent[pred];
+  }
+
+  void build_rules() {
+    triggers_.assign(nt_.predicates.size(), {});
+    for (std::uint32_t a = 0; a < nt_.actions.size(); ++a) {
+      const LAction& act = nt_.actions[a];
+      Rule base;
+      base.action = a;
+      for (std::uint32_t v = 0; v < act.num_params; ++v) base.vars.push_back(v);
+      for (const auto& l : act.pre) {
+        if (!l.negated && l.atom.pred != equality_predicate) base.body.push_back(&l.atom);
+        else if (l.atom.pred == equality_predicate || is_static(l.atom.pred)) base.checks.push_back(&l);
+      }
+      Rule own = base;
+      own.effect = -1;
+      for (const auto& e : act.effects)
+        if (e.vars.empty() && e.condition.empty())
+          for (const auto& x : e.add) own.head.push_back(&x);
+      rules_.push_back(std::move(own));
+      for (std::size_t k = 0; k < act.effects.size(); ++k) {
+        const LEffect& e = act.effects[k];
+        if ((e.vars.empty() && e.condition.empty()) || e.add.empty()) continue;
+        Rule r = base;
+        r.effect = int(k);
+        for (auto v : e.vars) r.vars.push_back(v);
+        for (const auto& l : e.condition) {
+          if (!l.negated && l.atom.pred != equality_predicate) r.body.push_back(&l.atom);
+          else if (l.atom.pred == equality_predicate || is_static(l.atom.pred)) r.checks.push_back(&l);
+        }
+        for (const auto& x : e.add) r.head.push_back(&x);
+        rules_.push_back(std::move(r));
+      }
+    }
+    for (std::uint32_t r = 0; r < rules_.size(); ++r)
+      for (std::uint32_t i = 0; i < rules_[r].body.size(); ++i) triggers_[rules_[r].body[i]->pred].emplace_back(r, i);
+  }
+
+  std::uint32_t enqueue(std::uint32_t pred, const std::vector<std::uint32_t>& args) {
+    Key k;
+    k.reserve(args.size() + 1);
+    k.push_back(pred);
+    k.insert(k.end(), args.begin(), args.end());
+    auto [it, fresh] = seen_.emplace(std::move(k), std::uint32_t(atoms_.size()));
+    if (fresh) atoms_.emplace_back(pred, args);
+    return it->second;
+  }
+
+  [[nodiscard]] const std::uint32_t* find(std::uint32_t pred, const std::vector<std::uint32_t>& args) const {
+    Key k;
+    k.reserve(args.size() + 1);
+    k.push_back(pred);
+    k.insert(k.end(), args.begin(), args.end());
+    auto it = seen_.find(k);
+    return it == seen_.end() ? nullptr : &it->second;
+  }
+
+  void pop(std::uint32_t id) {
+    const auto& [p, args] = atoms_[id];
+    Relation& r = rel_[p];
+    const auto t = std::uint32_t(r.size());
+    if (r.arity == 0) {
+      r.flat.push_back(0);
+      return;
+    }
+    for (std::uint32_t i = 0; i < r.arity; ++i) {
+      r.flat.push_back(args[i]);
+      r.index[i][args[i]].push_back(t);
+    }
+  }
+
+  /// Bind `lit`'s variables to `args`; false on a clash or a type violation.
+  bool unify(std::uint32_t action, const LAtom& lit, const std::uint32_t* args, std::vector<std::int64_t>& bind) const {
+    for (std::size_t i = 0; i < lit.args.size(); ++i) {
+      const LTerm& t = lit.args[i];
+      if (!t.is_var) {
+        if (t.id != args[i]) return false;
+      } else if (bind[t.id] < 0) {
+        if (!member_[action][t.id][args[i]]) return false;
+        bind[t.id] = args[i];
+      } else if (bind[t.id] != std::int64_t(args[i])) {
+        return false;
+      }
+    }
+    return true;
+  }
+  bool unify(std::uint32_t action, const LAtom& lit, const std::vector<std::uint32_t>& args,
+             std::vector<std::int64_t>& bind) const {
+    return unify(action, lit, args.data(), bind);
+  }
+
+  static bool bound(const LAtom& a, const std::vector<std::int64_t>& bind) noexcept {
+    for (const auto& t : a.args)
+      if (t.is_var && bind[t.id] < 0) return false;
+    return true;
+  }
+  static std::uint32_t value(const LTerm& t, const std::vector<std::int64_t>& bind) noexcept {
+    return t.is_var ? std::uint32_t(bind[t.id]) : t.id;
+  }
+  std::vector<std::uint32_t> ground_args(const LAtom& a, const std::vector<std::int64_t>& bind) const {
+    std::vector<std::uint32_t> out;
+    out.reserve(a.args.size());
+    for (const auto& t : a.args) out.push_back(value(t, bind));
+    return out;
+  }
+
+  /// Evaluate a fully bound equality / static literal.
+  bool check(const LLiteral& l, const std::vector<std::int64_t>& bind) const {
+    if (l.atom.pred == equality_predicate)
+      return (value(l.atom.args[0], bind) == value(l.atom.args[1], bind)) != l.negated;
+    return (find(l.atom.pred, ground_args(l.atom, bind)) != nullptr) != l.negated;
+  }
+  bool checks_ok(const Rule& r, const std::vector<std::int64_t>& bind) const {
+    for (const LLiteral* l : r.checks)
+      if (bound(l->atom, bind) && !check(*l, bind)) return false;
+    return true;
+  }
+
+  /// Join the unused body literals against the popped atoms; then enumerate unbound vars; then `f()`.
+  template <class F>
+  void join(const Rule& r, std::vector<std::int64_t>& bind, std::vector<char>& used, std::size_t remaining, F&& f) {
+    if (remaining == 0) {
+      enumerate(r, bind, 0, f);
+      return;
+    }
+    // Pick the most constrained literal: most bound arguments, static first, smallest candidate list.
+    std::size_t best = r.body.size(), best_cand = SIZE_MAX;
+    int best_pos = -1;
+    for (std::size_t i = 0; i < r.body.size(); ++i) {
+      if (used[i]) continue;
+      const LAtom& a = *r.body[i];
+      const Relation& R = rel_[a.pred];
+      std::size_t cand = R.size();
+      int pos = -1;
+      for (std::size_t k = 0; k < a.args.size(); ++k) {
+        const LTerm& t = a.args[k];
+        if (t.is_var && bind[t.id] < 0) continue;
+        const std::size_t n = R.index[k][value(t, bind)].size();
+        if (n < cand) cand = n, pos = int(k);
+      }
+      if (cand == 0) return;  // no candidate: the join is empty
+      if (cand < best_cand || (cand == best_cand && is_static(a.pred) && !is_static(r.body[best]->pred)))
+        best = i, best_cand = cand, best_pos = pos;
+    }
+    const LAtom& a = *r.body[best];
+    const Relation& R = rel_[a.pred];
+    used[best] = 1;
+    std::vector<std::int64_t> saved;
+    auto visit = [&](std::uint32_t t) {
+      saved = bind;
+      const std::uint32_t* args = R.arity ? &R.flat[std::size_t(t) * R.arity] : nullptr;
+      if (unify(r.action, a, args, bind) && checks_ok(r, bind)) {
+        std::vector<std::int64_t> mine = bind;
+        join(r, bind, used, remaining - 1, f);
+        bind = std::move(mine);
+      }
+      bind = saved;
+    };
+    if (best_pos >= 0) {
+      const auto& list = R.index[std::size_t(best_pos)][value(a.args[std::size_t(best_pos)], bind)];
+      const std::size_t n = list.size();  // atoms popped later are not part of this join
+      for (std::size_t i = 0; i < n; ++i) visit(list[i]);
+    } else {
+      const std::size_t n = R.size();
+      for (std::size_t t = 0; t < n; ++t) visit(std::uint32_t(t));
+    }
+    used[best] = 0;
+  }
+
+  /// Enumerate still-unbound rule variables over their types (checking constraints), then `f()`.
+  template <class F>
+  void enumerate(const Rule& r, std::vector<std::int64_t>& bind, std::size_t i, F&& f) {
+    while (i < r.vars.size() && bind[r.vars[i]] >= 0) ++i;
+    if (i == r.vars.size()) {
+      f();
+      return;
+    }
+    const auto v = r.vars[i];
+    for (auto o : nt_.actions[r.action].domains[v]) {
+      bind[v] = o;
+      if (checks_ok(r, bind)) enumerate(r, bind, i + 1, f);
+    }
+    bind[v] = -1;
+  }
+
+  void fire(const Rule& r, const std::vector<std::int64_t>& bind) {
+    if (r.effect < 0) {
+      Key k;
+      k.push_back(r.action);
+      for (std::uint32_t v = 0; v < nt_.actions[r.action].num_params; ++v) k.push_back(std::uint32_t(bind[v]));
+      if (instance_set_.insert(k).second)
+        instances_.emplace_back(r.action, std::vector<std::uint32_t>(k.begin() + 1, k.end()));
+    }
+    for (const LAtom* h : r.head) enqueue(h->pred, ground_args(*h, bind));
+  }
+
+  // --- instantiation --------------------------------------------------------------------------------
+
+  std::vector<std::int64_t> task_id_;  // seen atom -> task atom id (-1: static or not yet)
+  symbolic::Task task_;
+
+  std::int64_t atom_id(std::uint32_t pred, const std::vector<std::uint32_t>& args, bool create) {
+    const std::uint32_t* s = find(pred, args);
+    std::uint32_t seen_id;
+    if (s == nullptr) {
+      if (!create) return -1;
+      seen_id = enqueue(pred, args);
+    } else {
+      seen_id = *s;
+    }
+    if (task_id_.size() <= seen_id) task_id_.resize(atoms_.size(), -1);
+    if (task_id_[seen_id] < 0) {
+      task_id_[seen_id] = std::int64_t(task_.atoms.size());
+      symbolic::Atom at;
+      at.predicate = nt_.predicates[pred];
+      for (auto o : args) at.args.push_back(nt_.objects.names[o]);
+      task_.atoms.push_back(std::move(at));
+    }
+    return task_id_[seen_id];
+  }
+
+  /// Ground a conjunction of literals under `bind`: false if it can never hold.
+  bool ground_condition(const std::vector<LLiteral>& lits, const std::vector<std::int64_t>& bind,
+                        symbolic::Condition& out) {
+    for (const auto& l : lits) {
+      if (l.atom.pred == equality_predicate || is_static(l.atom.pred)) {
+        if (!check(l, bind)) return false;
+        continue;
+      }
+      const auto args = ground_args(l.atom, bind);
+      const std::uint32_t* s = find(l.atom.pred, args);
+      if (s == nullptr) {
+        if (!l.negated) return false;  // unreachable atom: never true
+        continue;                      // its negation always holds
+      }
+      (l.negated ? out.neg : out.pos).push_back(symbolic::AtomId(atom_id(l.atom.pred, args, false)));
+    }
+    return true;
+  }
+
+  void add_effect(const LEffect& e, const std::vector<std::int64_t>& bind, symbolic::Action& act) {
+    symbolic::ConditionalEffect ce;
+    if (!ground_condition(e.condition, bind, ce.condition)) return;
+    for (const auto& x : e.add) ce.add.push_back(symbolic::AtomId(atom_id(x.pred, ground_args(x, bind), true)));
+    for (const auto& x : e.del) {
+      const auto id = atom_id(x.pred, ground_args(x, bind), false);
+      if (id >= 0) ce.del.push_back(symbolic::AtomId(id));
+    }
+    if (ce.add.empty() && ce.del.empty()) return;
+    if (ce.condition.empty()) {
+      act.add.insert(act.add.end(), ce.add.begin(), ce.add.end());
+      act.del.insert(act.del.end(), ce.del.begin(), ce.del.end());
+    } else {
+      act.cond.push_back(std::move(ce));
+    }
+  }
+
+  static void sort_unique(std::vector<symbolic::AtomId>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  static bool intersects(const std::vector<symbolic::AtomId>& a, const std::vector<symbolic::AtomId>& b) {
+    for (auto x : a)
+      if (std::binary_search(b.begin(), b.end(), x)) return true;
+    return false;
+  }
+
+  symbolic::Task instantiate() {
+    task_.domain_name = nt_.domain_name;
+    task_.problem_name = nt_.problem_name;
+    task_.has_costs = nt_.has_costs;
+    task_id_.assign(atoms_.size(), -1);
+    // Initial state: fluent init atoms.
+    std::vector<symbolic::AtomId> init;
+    for (const auto& [p, args] : nt_.init)
+      if (!is_static(p)) init.push_back(symbolic::AtomId(atom_id(p, args, false)));
+    std::vector<symbolic::Action> actions;
+    actions.reserve(instances_.size());
+    for (const auto& [a, params] : instances_) {
+      const LAction& la = nt_.actions[a];
+      std::vector<std::int64_t> bind(la.domains.size(), -1);
+      for (std::size_t i = 0; i < params.size(); ++i) bind[i] = params[i];
+      symbolic::Action act;
+      act.name = la.name;
+      for (auto o : params) act.args.push_back(nt_.objects.names[o]);
+      if (!ground_condition(la.pre, bind, act.pre)) continue;
+      sort_unique(act.pre.pos);
+      sort_unique(act.pre.neg);
+      if (intersects(act.pre.pos, act.pre.neg)) continue;
+      for (const auto& e : la.effects) {
+        if (e.vars.empty()) {
+          add_effect(e, bind, act);
+          continue;
+        }
+        // Enumerate the effect's variables: join its positive condition against the reachable atoms.
+        Rule r;
+        r.action = a;
+        r.vars = e.vars;
+        std::vector<char> used;
+        for (const auto& l : e.condition) {
+          if (!l.negated && l.atom.pred != equality_predicate) r.body.push_back(&l.atom);
+          else if (l.atom.pred == equality_predicate || is_static(l.atom.pred)) r.checks.push_back(&l);
+        }
+        used.assign(r.body.size(), 0);
+        join(r, bind, used, r.body.size(), [&] { add_effect(e, bind, act); });
+      }
+      if (nt_.has_costs) {
+        double c = la.cost_constant;
+        for (const auto& [f, terms] : la.cost_terms) {
+          std::vector<std::uint32_t> args;
+          for (const auto& t : terms) args.push_back(value(t, bind));
+          auto it = nt_.function_values.find({f, args});
+          if (it == nt_.function_values.end()) {
+            std::string n = "(" + nt_.functions[f];
+            for (auto o : args) n += " " + nt_.objects.names[o];
+            fail("missing_function_value", la.loc, "no value for " + n + ") in :init (needed by the cost of '" + la.name + "')");
+          }
+          c += it->second;
+        }
+        act.cost = c;
+      }
+      // Simplify conditional effects against the precondition.
+      std::vector<symbolic::ConditionalEffect> kept;
+      for (auto& ce : act.cond) {
+        sort_unique(ce.condition.pos);
+        sort_unique(ce.condition.neg);
+        if (intersects(ce.condition.pos, act.pre.neg) || intersects(ce.condition.neg, act.pre.pos) ||
+            intersects(ce.condition.pos, ce.condition.neg))
+          continue;  // can never fire
+        std::erase_if(ce.condition.pos, [&](auto x) { return std::binary_search(act.pre.pos.begin(), act.pre.pos.end(), x); });
+        std::erase_if(ce.condition.neg, [&](auto x) { return std::binary_search(act.pre.neg.begin(), act.pre.neg.end(), x); });
+        if (ce.condition.empty()) {
+          act.add.insert(act.add.end(), ce.add.begin(), ce.add.end());
+          act.del.insert(act.del.end(), ce.del.begin(), ce.del.end());
+        } else {
+          kept.push_back(std::move(ce));
+        }
+      }
+      act.cond = std::move(kept);
+      sort_unique(act.add);
+      sort_unique(act.del);
+      actions.push_back(std::move(act));
+    }
+    // Atoms that hold initially and are never deleted hold forever: negative literals on them are false.
+    const std::size_t n = task_.atoms.size();
+    std::vector<char> deleted(n, 0), initial(n, 0);
+    for (auto x : init) initial[x] = 1;
+    for (const auto& a : actions) {
+      for (auto x : a.del) deleted[x] = 1;
+      for (const auto& ce : a.cond)
+        for (auto x : ce.del) deleted[x] = 1;
+    }
+    auto forever = [&](symbolic::AtomId x) { return x < n && initial[x] && !deleted[x]; };
+    std::unordered_set<std::string> dedupe;
+    for (auto& a : actions) {
+      if (std::any_of(a.pre.neg.begin(), a.pre.neg.end(), forever)) continue;
+      std::erase_if(a.cond, [&](const symbolic::ConditionalEffect& ce) {
+        return std::any_of(ce.condition.neg.begin(), ce.condition.neg.end(), forever);
+      });
+      std::string key = a.name;
+      auto put = [&](const std::vector<symbolic::AtomId>& v) {
+        key += '|';
+        for (auto x : v) key += std::to_string(x) + ',';
+      };
+      for (const auto& s : a.args) key += ' ' + s;
+      put(a.pre.pos), put(a.pre.neg), put(a.add), put(a.del);
+      for (const auto& ce : a.cond) key += '#', put(ce.condition.pos), put(ce.condition.neg), put(ce.add), put(ce.del);
+      if (!dedupe.insert(std::move(key)).second) continue;
+      task_.actions.push_back(std::move(a));
+    }
+    // Goal (DNF with several disjuncts: an artificial goal atom reached by one zero-cost action per disjunct).
+    std::vector<symbolic::Condition> disjuncts;
+    for (const auto& conj : nt_.goal) {
+      symbolic::Condition c;
+      bool possible = true;
+      for (const auto& l : conj) {
+        if (l.atom.pred == equality_predicate) continue;  // folded by normalize (ground)
+        const auto args = ground_args(l.atom, {});
+        const bool holds_static = is_static(l.atom.pred) && find(l.atom.pred, args) != nullptr;
+        if (is_static(l.atom.pred)) {
+          if (holds_static != l.negated) continue;  // statically satisfied
+          possible = false;
+          if (!l.negated) c.pos.push_back(symbolic::AtomId(atom_id(l.atom.pred, args, true)));
+          continue;
+        }
+        const auto id = atom_id(l.atom.pred, args, !l.negated);
+        if (id < 0) continue;  // negation of an unreachable atom
+        (l.negated ? c.neg : c.pos).push_back(symbolic::AtomId(id));
+      }
+      if (!possible && c.pos.empty()) continue;
+      disjuncts.push_back(std::move(c));
+    }
+    if (disjuncts.size() == 1) {
+      task_.goal = std::move(disjuncts[0]);
+    } else {
+      // Zero disjuncts: the goal is false; an atom nothing adds makes that explicit.
+      const auto g = symbolic::AtomId(task_.atoms.size());
+      task_.atoms.push_back(symbolic::Atom{"__goal-reached", {}});
+      for (auto& c : disjuncts) {
+        symbolic::Action a;
+        a.name = "__reach-goal";
+        a.pre = std::move(c);
+        a.add.push_back(g);
+        a.cost = 0.0;
+        task_.actions.push_back(std::move(a));
+      }
+      task_.goal.pos.push_back(g);
+    }
+    task_.init = symbolic::State(task_.atoms.size());
+    for (auto x : init) task_.init.set(x);
+    task_.finalize();
+    return std::move(task_);
+  }
+};
+
+}  // namespace detail
+
+/// Ground a normalised task (reachability-based; see the file comment). The result is finalized.
+[[nodiscard]] inline symbolic::Task ground(const NormalTask& nt) {
+  detail::Grounder g(nt);
+  return g.run();
+}
+
+}  // namespace plankton::pddl
