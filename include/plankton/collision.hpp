@@ -6,6 +6,7 @@
 #include <plankton/core.hpp>
 
 #include <plankton/collision/body.hpp>
+#include <plankton/collision/checker.hpp>
 #include <plankton/collision/geometry.hpp>
 #include <plankton/collision/scene.hpp>
 #include <plankton/collision/world.hpp>

@@ -89,6 +89,7 @@ class World {
     if (!i) return false;
     manager_.unregisterObject(&objects_[*i]->body.fcl_object());
     objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(*i));
+    ++version_;
     return true;
   }
   /// Remove and return an object (e.g. a plank being picked up); nullopt if unknown.
@@ -99,6 +100,7 @@ class World {
     WorldObject out = std::move(*objects_[*i]);
     objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(*i));
     out.body.fcl_object().setUserData(nullptr);
+    ++version_;
     return out;
   }
   /// Move an object; throws `InputError` `plankton.collision.unknown_id`.
@@ -107,12 +109,16 @@ class World {
     if (!i) throw InputError("plankton.collision.unknown_id", {"", 0, 0, std::string(id)}, "no object '" + std::string(id) + "'");
     objects_[*i]->body.set_pose(pose);
     manager_.update(&objects_[*i]->body.fcl_object());
+    ++version_;
   }
   /// Remove every object.
   void clear() {
     manager_.clear();
     objects_.clear();
+    ++version_;
   }
+  /// Incremented by every mutation (add/remove/take/set_pose/clear): lets users cache per-world results.
+  [[nodiscard]] std::uint64_t version() const noexcept { return version_; }
 
   /// Number of objects.
   [[nodiscard]] std::size_t size() const noexcept { return objects_.size(); }
@@ -134,12 +140,13 @@ class World {
     return out;
   }
 
-  /// The first world object intersecting `query`, or nullptr. `narrow_tests` (optional) counts narrowphase calls.
-  /// `skip` (optional) is an object id to ignore. Broadphase: FCL dynamic AABB tree, then tight AABBs.
+  /// The first world object intersecting `query`, or nullptr. `narrow_tests` (optional) counts narrowphase calls;
+  /// objects whose id is in `skip` (optional) are ignored. Broadphase: FCL dynamic AABB tree, then tight AABBs.
   [[nodiscard]] const WorldObject* first_hit(const Body& query, Narrowphase mode = Narrowphase::analytic,
-                                             std::uint64_t* narrow_tests = nullptr) const noexcept {
+                                             std::uint64_t* narrow_tests = nullptr,
+                                             const std::vector<std::string>* skip = nullptr) const noexcept {
     if (objects_.empty()) return nullptr;
-    HitData d{&query, mode, nullptr, narrow_tests};
+    HitData d{&query, mode, nullptr, narrow_tests, skip && !skip->empty() ? skip : nullptr};
     manager_.collide(const_cast<fcl::CollisionObjectd*>(&query.fcl_object()), &d, &hit_callback);
     return d.hit;
   }
@@ -148,10 +155,12 @@ class World {
     return first_hit(query, mode) != nullptr;
   }
   /// Every object intersecting `query` (ids, insertion order); for reports, not for hot loops.
-  [[nodiscard]] std::vector<std::string> all_hits(const Body& query, Narrowphase mode = Narrowphase::analytic) const {
+  [[nodiscard]] std::vector<std::string> all_hits(const Body& query, Narrowphase mode = Narrowphase::analytic,
+                                                  const std::vector<std::string>* skip = nullptr) const {
     std::vector<std::string> out;
     for (const auto& o : objects_)
-      if (intersect(query, o->body, mode)) out.push_back(o->id);
+      if ((!skip || std::find(skip->begin(), skip->end(), o->id) == skip->end()) && intersect(query, o->body, mode))
+        out.push_back(o->id);
     return out;
   }
   /// Closest world object to `query` (named `query_id` in the report). Exhaustive over objects (exact).
@@ -177,6 +186,7 @@ class World {
     Narrowphase mode;
     const WorldObject* hit;
     std::uint64_t* narrow_tests;
+    const std::vector<std::string>* skip;
   };
   static bool hit_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
     auto* d = static_cast<HitData*>(data);
@@ -184,6 +194,7 @@ class World {
     const auto* obj = static_cast<const WorldObject*>(mine->getUserData());
     if (!obj) return false;
     if (!obj->body.aabb().overlaps(d->query->aabb())) return false;
+    if (d->skip && std::find(d->skip->begin(), d->skip->end(), obj->id) != d->skip->end()) return false;
     if (d->narrow_tests) ++*d->narrow_tests;
     if (intersect(*d->query, obj->body, d->mode)) {
       d->hit = obj;
@@ -226,6 +237,7 @@ class World {
     manager_.registerObject(&o->body.fcl_object());
     manager_.setup();
     objects_.push_back(std::move(o));
+    ++version_;
   }
   void copy_from(const World& o) {
     for (const auto& obj : o.objects_) {
@@ -245,6 +257,7 @@ class World {
   }
 
   std::vector<std::unique_ptr<WorldObject>> objects_;
+  std::uint64_t version_ = 0;
   fcl::DynamicAABBTreeCollisionManagerd manager_;
 };
 
