@@ -96,7 +96,7 @@ class DiscreteMotionValidator {
   DiscreteMotionValidator(const Space& space, Checker& checker, double resolution)
       : space_(&space), checker_(&checker), resolution_(resolution), tmp_(space.lower()) {
     if (!(resolution > 0.0) || !std::isfinite(resolution))
-      detail::throw_input_error("plankton.motion.checker.resolution", {"<DiscreteMotionValidator>", 0, 0, "resolution"},
+      plankton::detail::throw_input_error("plankton.motion.checker.resolution", {"<DiscreteMotionValidator>", 0, 0, "resolution"},
                                 "resolution must be finite and > 0, got " + std::to_string(resolution));
   }
 

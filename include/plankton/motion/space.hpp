@@ -37,21 +37,21 @@ class JointSpace {
   JointSpace(const State& lower, const State& upper, const State& weights)
       : lower_(lower), upper_(upper), weights_(weights), sqrt_weights_(weights.cwiseSqrt()) {
     if (lower.size() != upper.size() || lower.size() == 0)
-      detail::throw_input_error("plankton.motion.space.bounds", {"<JointSpace>", 0, 0, "upper"},
+      plankton::detail::throw_input_error("plankton.motion.space.bounds", {"<JointSpace>", 0, 0, "upper"},
                                 "expected lower and upper bounds of the same non-zero size, got " +
                                     std::to_string(lower.size()) + " and " + std::to_string(upper.size()));
     if (weights.size() != lower.size())
-      detail::throw_input_error("plankton.motion.space.weights", {"<JointSpace>", 0, 0, "weights"},
+      plankton::detail::throw_input_error("plankton.motion.space.weights", {"<JointSpace>", 0, 0, "weights"},
                                 "expected " + std::to_string(lower.size()) + " weights, got " +
                                     std::to_string(weights.size()));
     for (Eigen::Index i = 0; i < lower.size(); ++i) {
       if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i])
-        detail::throw_input_error("plankton.motion.space.bounds",
+        plankton::detail::throw_input_error("plankton.motion.space.bounds",
                                   {"<JointSpace>", 0, 0, "lower[" + std::to_string(i) + "]"},
                                   "joint " + std::to_string(i) + " bounds must be finite with lower <= upper, got [" +
                                       std::to_string(lower[i]) + ", " + std::to_string(upper[i]) + "]");
       if (!(weights[i] > 0.0) || !std::isfinite(weights[i]))
-        detail::throw_input_error("plankton.motion.space.weights",
+        plankton::detail::throw_input_error("plankton.motion.space.weights",
                                   {"<JointSpace>", 0, 0, "weights[" + std::to_string(i) + "]"},
                                   "joint weights must be finite and > 0, got " + std::to_string(weights[i]));
     }
