@@ -5,6 +5,7 @@
 /// Fast Downward read it; atoms keep their names, so plans over it name the same atoms.
 #pragma once
 
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -26,6 +27,13 @@ struct PddlText {
 };
 
 namespace detail {
+/// A PDDL name: letters, digits, '-' and '_', starting with a letter (other characters become '_').
+inline std::string pddl_name(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  if (o.empty() || !std::isalpha(static_cast<unsigned char>(o[0]))) o = "a" + o;
+  return o;
+}
 inline std::string pddl_atom(const Task& t, AtomId a) { return t.atom_name(a); }
 inline std::string pddl_number(double v) {
   std::ostringstream os;
@@ -50,7 +58,8 @@ inline void pddl_effects(std::ostream& os, const Task& t, const std::vector<Atom
 }
 }  // namespace detail
 
-/// Write `task` (finalized) as a propositional PDDL domain + problem.
+/// Write `task` (finalized) as a propositional PDDL domain + problem. Atoms keep their predicate and object
+/// names (assumed to be valid PDDL names, as the front end produces them); action schema names are sanitised.
 /// Requirements are derived from the task: `:strips`, plus `:negative-preconditions`, `:conditional-effects`
 /// and `:action-costs` (costs are `(increase (total-cost) c)` with metric `minimize (total-cost)`) when used.
 [[nodiscard]] inline PddlText write_pddl(const Task& task) {
@@ -74,6 +83,7 @@ inline void pddl_effects(std::ostream& os, const Task& t, const std::vector<Atom
   for (const auto& a : task.actions) {
     std::string n = a.name;
     for (const auto& x : a.args) n += "_" + x;
+    n = detail::pddl_name(n);
     std::string u = n;
     for (int k = 2; !used.insert(u).second; ++k) u = n + "_" + std::to_string(k);
     out.action_names.push_back(u);

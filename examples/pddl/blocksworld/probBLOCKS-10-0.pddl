@@ -1,0 +1,11 @@
+; 10 blocks, all on the table, goal: a single tower.
+(define (problem blocks-10-0)
+  (:domain blocks)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10)
+  (:init (handempty)
+         (ontable b1) (ontable b2) (ontable b3) (ontable b4) (ontable b5)
+         (ontable b6) (ontable b7) (ontable b8) (ontable b9) (ontable b10)
+         (clear b1) (clear b2) (clear b3) (clear b4) (clear b5)
+         (clear b6) (clear b7) (clear b8) (clear b9) (clear b10))
+  (:goal (and (on b10 b9) (on b9 b8) (on b8 b7) (on b7 b6) (on b6 b5)
+              (on b5 b4) (on b4 b3) (on b3 b2) (on b2 b1))))

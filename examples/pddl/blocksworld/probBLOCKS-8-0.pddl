@@ -1,0 +1,10 @@
+; 8 blocks: three towers rearranged into two (the README quick-start problem).
+(define (problem blocks-8-0)
+  (:domain blocks)
+  (:objects a b c d e f g h)
+  (:init (handempty)
+         (ontable c) (on f c) (on a f) (clear a)
+         (ontable h) (on b h) (on g b) (clear g)
+         (ontable e) (on d e) (clear d))
+  (:goal (and (on g a) (on a d) (on d h)
+              (on b e) (on e c) (on c f))))

@@ -1,0 +1,11 @@
+; Four rooms in a row; only the hall is lit; the torch lies in the hall, the cellar has a switch.
+(define (problem lights-4)
+  (:domain lights)
+  (:objects hall kitchen cellar attic - room torch - torch)
+  (:init (at hall) (lit hall) (lying torch hall)
+         (door hall kitchen) (door kitchen cellar) (door cellar attic)
+         (switch cellar)
+         (dirty kitchen) (dirty attic) (dirty cellar))
+  (:goal (and (at hall)
+              (forall (?r - room) (imply (not (= ?r hall)) (not (dirty ?r))))
+              (or (lit cellar) (lit attic)))))
