@@ -5,7 +5,10 @@
 
 #include <plankton/core.hpp>
 #include <plankton/kinematics/fetch.hpp>
+#include <plankton/kinematics/fetch_ik.hpp>
+#include <plankton/kinematics/ik.hpp>
 #include <plankton/kinematics/robot.hpp>
 #include <plankton/kinematics/serial_chain.hpp>
 #include <plankton/kinematics/shape.hpp>
 #include <plankton/kinematics/yumi.hpp>
+#include <plankton/kinematics/yumi_ik.hpp>
