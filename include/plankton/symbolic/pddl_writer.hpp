@@ -5,6 +5,7 @@
 /// Fast Downward read it; atoms keep their names, so plans over it name the same atoms.
 #pragma once
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -24,6 +25,9 @@ struct PddlText {
   std::string problem;  ///< `(define (problem ...) ...)`
   /// Name of the written schema of each action (ActionId indexes this), e.g. "pick-up_a".
   std::vector<std::string> action_names;
+  /// Written form of each atom (AtomId indexes this), e.g. "(on a b)"; differs from `Task::atom_name`
+  /// only where a predicate name had to be sanitised (e.g. the front end's "__goal-reached").
+  std::vector<std::string> atom_names;
 };
 
 namespace detail {
@@ -34,7 +38,17 @@ inline std::string pddl_name(const std::string& s) {
   if (o.empty() || !std::isalpha(static_cast<unsigned char>(o[0]))) o = "a" + o;
   return o;
 }
-inline std::string pddl_atom(const Task& t, AtomId a) { return t.atom_name(a); }
+inline std::string pddl_atom_text(const Atom& a) {
+  std::string s(1, '(');
+  s.append(pddl_name(a.predicate));
+  for (const auto& x : a.args) {
+    s.push_back(' ');
+    s.append(x);
+  }
+  s.push_back(')');
+  return s;
+}
+inline std::string pddl_atom(const Task& t, AtomId a) { return pddl_atom_text(t.atoms[a]); }
 inline std::string pddl_number(double v) {
   std::ostringstream os;
   os.precision(17);
@@ -59,18 +73,24 @@ inline void pddl_effects(std::ostream& os, const Task& t, const std::vector<Atom
 }  // namespace detail
 
 /// Write `task` (finalized) as a propositional PDDL domain + problem. Atoms keep their predicate and object
-/// names (assumed to be valid PDDL names, as the front end produces them); action schema names are sanitised.
+/// names where they are valid PDDL names (letter first; others are sanitised, see `PddlText::atom_names`);
+/// action schema names are the ground names joined by '_' (sanitised, made unique).
 /// Requirements are derived from the task: `:strips`, plus `:negative-preconditions`, `:conditional-effects`
-/// and `:action-costs` (costs are `(increase (total-cost) c)` with metric `minimize (total-cost)`) when used.
+/// and `:action-costs` (costs are `(increase (total-cost) c)` with metric `minimize (total-cost)`) when used
+/// (costs are written when `has_costs` is set or any action cost differs from 1).
 [[nodiscard]] inline PddlText write_pddl(const Task& task) {
   PddlText out;
   const std::string dname = task.domain_name.empty() ? "plankton-task" : task.domain_name;
   const std::string pname = task.problem_name.empty() ? "plankton-problem" : task.problem_name;
   bool neg = !task.goal.neg.empty(), cond = false;
+  // costs are written when the task uses them or when some cost is not 1 (e.g. a zero-cost compiled action)
+  const bool costs = task.has_costs || std::any_of(task.actions.begin(), task.actions.end(),
+                                                   [](const Action& a) { return a.cost != 1.0; });
   std::map<std::string, std::size_t> arity;
   std::set<std::string> objects;
   for (const auto& a : task.atoms) {
-    arity.emplace(a.predicate, a.args.size());
+    arity.emplace(detail::pddl_name(a.predicate), a.args.size());
+    out.atom_names.push_back(detail::pddl_atom_text(a));
     objects.insert(a.args.begin(), a.args.end());
   }
   for (const auto& a : task.actions) {
@@ -93,7 +113,7 @@ inline void pddl_effects(std::ostream& os, const Task& t, const std::vector<Atom
   d << "(define (domain " << dname << "-grounded)\n  (:requirements :strips";
   if (neg) d << " :negative-preconditions";
   if (cond) d << " :conditional-effects";
-  if (task.has_costs) d << " :action-costs";
+  if (costs) d << " :action-costs";
   d << ")\n";
   if (!objects.empty()) {
     d << "  (:constants";
@@ -107,7 +127,7 @@ inline void pddl_effects(std::ostream& os, const Task& t, const std::vector<Atom
     d << ")";
   }
   d << ")\n";
-  if (task.has_costs) d << "  (:functions (total-cost) - number)\n";
+  if (costs) d << "  (:functions (total-cost) - number)\n";
   for (ActionId i = 0; i < task.num_actions(); ++i) {
     const Action& a = task.actions[i];
     d << "  (:action " << out.action_names[i] << "\n    :parameters ()\n    :precondition ";
@@ -121,19 +141,19 @@ inline void pddl_effects(std::ostream& os, const Task& t, const std::vector<Atom
       detail::pddl_effects(d, task, e.add, e.del);
       d << "))";
     }
-    if (task.has_costs) d << " (increase (total-cost) " << detail::pddl_number(a.cost) << ")";
+    if (costs) d << " (increase (total-cost) " << detail::pddl_number(a.cost) << ")";
     d << "))\n";
   }
   d << ")\n";
   std::ostringstream p;
   p << "(define (problem " << pname << ")\n  (:domain " << dname << "-grounded)\n  (:init";
   for (std::size_t i = 0; i < task.num_atoms(); ++i)
-    if (task.init.test(i)) p << "\n    " << task.atom_name(static_cast<AtomId>(i));
-  if (task.has_costs) p << "\n    (= (total-cost) 0)";
+    if (task.init.test(i)) p << "\n    " << out.atom_names[i];
+  if (costs) p << "\n    (= (total-cost) 0)";
   p << ")\n  (:goal ";
   detail::pddl_condition(p, task, task.goal);
   p << ")";
-  if (task.has_costs) p << "\n  (:metric minimize (total-cost))";
+  if (costs) p << "\n  (:metric minimize (total-cost))";
   p << ")\n";
   out.domain = d.str();
   out.problem = p.str();

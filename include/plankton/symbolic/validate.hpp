@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cstddef>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,16 @@ struct ValidationResult {
   State final_state;               ///< state after the applicable prefix
   std::string message;             ///< one-line human-readable verdict
 };
+
+namespace detail {
+/// Shortest round-trip-ish text of a cost (12 significant digits, no trailing zeros).
+inline std::string cost_text(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+}  // namespace detail
 
 /// Re-apply `plan` from `task.init` and check preconditions and the goal.
 [[nodiscard]] inline ValidationResult validate(const Task& task, const Plan& plan) {
@@ -85,7 +96,7 @@ struct ValidationResult {
     if (cur[i]) r.final_state.set(i);
   if (r.failed_step == ValidationResult::npos) {
     if (r.goal_reached) {
-      r.message = "plan valid: " + std::to_string(plan.size()) + " steps, cost " + std::to_string(r.cost);
+      r.message = "plan valid: " + std::to_string(plan.size()) + " steps, cost " + detail::cost_text(r.cost);
     } else {
       r.message = "all " + std::to_string(plan.size()) + " steps applicable but the goal does not hold:";
       for (AtomId g : r.unmet_goals) r.message += " " + task.atom_name(g);
