@@ -23,7 +23,8 @@ function(plankton_test_dir dir name)
     SOURCES ${srcs} $<TARGET_OBJECTS:plankton_catch_main> LIBS Catch2::Catch2)
   target_include_directories(plankton-tests-${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   set_target_properties(plankton-tests-${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
-  catch_discover_tests(plankton-tests-${name} TEST_PREFIX "${name}: "
+  # --warn NoTests: a test name that ctest mangles (e.g. one containing ';') fails instead of passing empty
+  catch_discover_tests(plankton-tests-${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
     PROPERTIES ENVIRONMENT "PLANKTON_BIN=${PROJECT_BINARY_DIR}/bin")
 endfunction()
 

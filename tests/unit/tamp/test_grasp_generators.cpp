@@ -81,7 +81,7 @@ TEST_CASE("pre/post poses back off along the approach and lift along world z", "
   REQUIRE(up.translation().z() == Approx(0.13));
 }
 
-TEST_CASE("generators: shuffled order is a seeded permutation; filter and chain compose lazily", "[tamp][generator]") {
+TEST_CASE("generators: shuffled order is a seeded permutation, filter and chain compose lazily", "[tamp][generator]") {
   std::vector<int> items(20);
   std::iota(items.begin(), items.end(), 0);
   ShuffledGenerator<int> a(items, 7), b(items, 7), c(items, 8);
