@@ -54,27 +54,28 @@ template <class C>
 
 /// Number of discretisation intervals of segment a -> b at joint resolution `resolution`:
 /// ceil(max_i |b_i - a_i| / resolution), at least 1 (L-infinity: no joint moves more than `resolution`
-/// between two checked states).
+/// between two checked states); capped at 2^30.
 template <class State>
 [[nodiscard]] std::int64_t segment_steps(const State& a, const State& b, double resolution) noexcept {
   const double m = (b - a).cwiseAbs().maxCoeff();
   const double n = std::ceil(m / resolution);
-  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(n, 1e12)));
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(n, 1073741824.0)));
 }
 
-/// Visit the interior indices 1..n-1 of a segment discretised into n intervals in bisection order
-/// (van der Corput order over the next power of two: n/2 first, then n/4 and 3n/4, ...), stopping as
-/// soon as `f(i)` returns false. Returns false if some `f(i)` did. Allocation-free: an index i is visited
-/// at the level of the largest power of two dividing it, so each index appears exactly once.
+/// Visit the interior indices 1..n-1 of a segment discretised into n intervals in bisection order (the
+/// order of OMPL's DiscreteMotionValidator: the midpoint, then the midpoints of both halves, ...), stopping
+/// as soon as `f(i)` returns false. Returns false if some `f(i)` did. Allocation-free: level L visits
+/// i = floor(j n / 2^L) for odd j, skipping values equal to a neighbouring (coarser) boundary; every index
+/// is visited exactly once. `n` is at most 2^30.
 template <class F>
 [[nodiscard]] bool for_each_bisection_index(std::int64_t n, F&& f) noexcept(noexcept(f(std::int64_t{1}))) {
   if (n <= 1) return true;
-  std::int64_t stride = 1;
-  while (stride < n) stride <<= 1;
-  for (stride >>= 1; stride >= 1; stride >>= 1) {
-    // indices j*stride with j odd, below n
-    for (std::int64_t i = stride; i < n; i += 2 * stride)
+  for (std::int64_t denom = 2; denom / 2 < n; denom *= 2) {
+    for (std::int64_t j = 1; j < denom; j += 2) {
+      const std::int64_t i = j * n / denom;
+      if (i == (j - 1) * n / denom || i == (j + 1) * n / denom) continue;  // already visited (or an endpoint)
       if (!f(i)) return false;
+    }
   }
   return true;
 }

@@ -49,28 +49,22 @@ concept NearestNeighbors = requires(T& t, const T& ct, const double* p, std::vec
 };
 
 namespace detail {
-/// Squared Euclidean distance with early exit once `bound` is exceeded; `D` > 0 unrolls at compile time.
+/// Squared Euclidean distance with early exit once `bound` is exceeded (checked every 4 coordinates);
+/// `D` > 0 fixes the dimension at compile time. The summation order is the same for every `D`, so all
+/// structures return bit-identical distances.
 template <int D>
 [[nodiscard]] inline double sq_dist(const double* a, const double* b, int dim, double bound) noexcept {
+  const int n = D > 0 ? D : dim;
   double s = 0.0;
-  if constexpr (D > 0) {
-    (void)dim;
-    (void)bound;
-    for (int i = 0; i < D; ++i) {
-      const double d = a[i] - b[i];
-      s += d * d;
-    }
-  } else {
-    int i = 0;
-    for (; i + 4 <= dim; i += 4) {
-      const double d0 = a[i] - b[i], d1 = a[i + 1] - b[i + 1], d2 = a[i + 2] - b[i + 2], d3 = a[i + 3] - b[i + 3];
-      s += d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;
-      if (s > bound) return s;
-    }
-    for (; i < dim; ++i) {
-      const double d = a[i] - b[i];
-      s += d * d;
-    }
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const double d0 = a[i] - b[i], d1 = a[i + 1] - b[i + 1], d2 = a[i + 2] - b[i + 2], d3 = a[i + 3] - b[i + 3];
+    s += d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;
+    if (s > bound) return s;
+  }
+  for (; i < n; ++i) {
+    const double d = a[i] - b[i];
+    s += d * d;
   }
   return s;
 }
