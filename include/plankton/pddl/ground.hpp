@@ -131,6 +131,8 @@ class Grounder {
   std::size_t head_ = 0;
   std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> instances_;  // (action, params)
   std::unordered_set<Key, IdsHash> instance_set_;
+  mutable Key scratch_;
+  std::vector<std::uint32_t> schema_of_;  // normalised action -> index of its PDDL action name
 
   [[nodiscard]] bool is_static(std::uint32_t pred) const noexcept {
     return pred != equality_predicate && !nt_.fluent[pred];
@@ -138,6 +140,8 @@ class Grounder {
 
   void build_rules() {
     triggers_.assign(nt_.predicates.size(), {});
+    std::unordered_map<std::string, std::uint32_t> names;
+    for (const auto& a : nt_.actions) schema_of_.push_back(names.emplace(a.name, std::uint32_t(names.size())).first->second);
     for (std::uint32_t a = 0; a < nt_.actions.size(); ++a) {
       const LAction& act = nt_.actions[a];
       Rule base;
@@ -182,11 +186,18 @@ class Grounder {
   }
 
   [[nodiscard]] const std::uint32_t* find(std::uint32_t pred, const std::vector<std::uint32_t>& args) const {
-    Key k;
-    k.reserve(args.size() + 1);
-    k.push_back(pred);
-    k.insert(k.end(), args.begin(), args.end());
-    auto it = seen_.find(k);
+    scratch_.clear();
+    scratch_.push_back(pred);
+    scratch_.insert(scratch_.end(), args.begin(), args.end());
+    auto it = seen_.find(scratch_);
+    return it == seen_.end() ? nullptr : &it->second;
+  }
+  /// `find` for a bound lifted atom, without allocating.
+  [[nodiscard]] const std::uint32_t* find(const LAtom& a, const std::vector<std::int64_t>& bind) const {
+    scratch_.clear();
+    scratch_.push_back(a.pred);
+    for (const auto& t : a.args) scratch_.push_back(value(t, bind));
+    auto it = seen_.find(scratch_);
     return it == seen_.end() ? nullptr : &it->second;
   }
 
@@ -204,8 +215,10 @@ class Grounder {
     }
   }
 
-  /// Bind `lit`'s variables to `args`; false on a clash or a type violation.
-  bool unify(std::uint32_t action, const LAtom& lit, const std::uint32_t* args, std::vector<std::int64_t>& bind) const {
+  /// Bind `lit`'s variables to `args`; false on a clash or a type violation. Newly bound variables are
+  /// appended to `trail` (also on failure) so that the caller can undo them.
+  bool unify(std::uint32_t action, const LAtom& lit, const std::uint32_t* args, std::vector<std::int64_t>& bind,
+             std::vector<std::uint32_t>& trail) const {
     for (std::size_t i = 0; i < lit.args.size(); ++i) {
       const LTerm& t = lit.args[i];
       if (!t.is_var) {
@@ -213,6 +226,7 @@ class Grounder {
       } else if (bind[t.id] < 0) {
         if (!member_[action][t.id][args[i]]) return false;
         bind[t.id] = args[i];
+        trail.push_back(t.id);
       } else if (bind[t.id] != std::int64_t(args[i])) {
         return false;
       }
@@ -221,7 +235,8 @@ class Grounder {
   }
   bool unify(std::uint32_t action, const LAtom& lit, const std::vector<std::uint32_t>& args,
              std::vector<std::int64_t>& bind) const {
-    return unify(action, lit, args.data(), bind);
+    std::vector<std::uint32_t> trail;
+    return unify(action, lit, args.data(), bind, trail);
   }
 
   static bool bound(const LAtom& a, const std::vector<std::int64_t>& bind) noexcept {
@@ -243,7 +258,7 @@ class Grounder {
   bool check(const LLiteral& l, const std::vector<std::int64_t>& bind) const {
     if (l.atom.pred == equality_predicate)
       return (value(l.atom.args[0], bind) == value(l.atom.args[1], bind)) != l.negated;
-    return (find(l.atom.pred, ground_args(l.atom, bind)) != nullptr) != l.negated;
+    return (find(l.atom, bind) != nullptr) != l.negated;
   }
   bool checks_ok(const Rule& r, const std::vector<std::int64_t>& bind) const {
     for (const LLiteral* l : r.checks)
@@ -280,16 +295,13 @@ class Grounder {
     const LAtom& a = *r.body[best];
     const Relation& R = rel_[a.pred];
     used[best] = 1;
-    std::vector<std::int64_t> saved;
+    std::vector<std::uint32_t> trail;
+    trail.reserve(a.args.size());
     auto visit = [&](std::uint32_t t) {
-      saved = bind;
+      trail.clear();
       const std::uint32_t* args = R.arity ? &R.flat[std::size_t(t) * R.arity] : nullptr;
-      if (unify(r.action, a, args, bind) && checks_ok(r, bind)) {
-        std::vector<std::int64_t> mine = bind;
-        join(r, bind, used, remaining - 1, f);
-        bind = std::move(mine);
-      }
-      bind = saved;
+      if (unify(r.action, a, args, bind, trail) && checks_ok(r, bind)) join(r, bind, used, remaining - 1, f);
+      for (auto v : trail) bind[v] = -1;
     };
     if (best_pos >= 0) {
       const auto& list = R.index[std::size_t(best_pos)][value(a.args[std::size_t(best_pos)], bind)];
@@ -321,12 +333,14 @@ class Grounder {
   void fire(const Rule& r, const std::vector<std::int64_t>& bind) {
     if (r.effect < 0) {
       Key k;
+      k.reserve(nt_.actions[r.action].num_params + 1);
       k.push_back(r.action);
       for (std::uint32_t v = 0; v < nt_.actions[r.action].num_params; ++v) k.push_back(std::uint32_t(bind[v]));
       if (instance_set_.insert(k).second)
         instances_.emplace_back(r.action, std::vector<std::uint32_t>(k.begin() + 1, k.end()));
     }
-    for (const LAtom* h : r.head) enqueue(h->pred, ground_args(*h, bind));
+    for (const LAtom* h : r.head)
+      if (find(*h, bind) == nullptr) enqueue(h->pred, ground_args(*h, bind));
   }
 
   // --- instantiation --------------------------------------------------------------------------------
@@ -409,8 +423,10 @@ class Grounder {
     std::vector<symbolic::AtomId> init;
     for (const auto& [p, args] : nt_.init)
       if (!is_static(p)) init.push_back(symbolic::AtomId(atom_id(p, args, false)));
-    std::vector<symbolic::Action> actions;
+    std::vector<symbolic::Action>& actions = task_.actions;
     actions.reserve(instances_.size());
+    std::vector<std::uint32_t> instance_of;  // action -> (name, args) class for duplicate detection
+    std::unordered_map<Key, std::uint32_t, IdsHash> classes;
     for (const auto& [a, params] : instances_) {
       const LAction& la = nt_.actions[a];
       std::vector<std::int64_t> bind(la.domains.size(), -1);
@@ -474,6 +490,9 @@ class Grounder {
       act.cond = std::move(kept);
       sort_unique(act.add);
       sort_unique(act.del);
+      Key cls(params);
+      cls.push_back(schema_of_[a]);
+      instance_of.push_back(classes.emplace(std::move(cls), std::uint32_t(classes.size())).first->second);
       actions.push_back(std::move(act));
     }
     // Atoms that hold initially and are never deleted hold forever: negative literals on them are false.
@@ -486,43 +505,59 @@ class Grounder {
         for (auto x : ce.del) deleted[x] = 1;
     }
     auto forever = [&](symbolic::AtomId x) { return x < n && initial[x] && !deleted[x]; };
-    std::unordered_set<std::string> dedupe;
-    for (auto& a : actions) {
+    // Drop those actions and exact duplicates (e.g. from overlapping disjuncts), keeping the order.
+    std::unordered_set<Key, IdsHash> dedupe;
+    std::size_t out = 0;
+    Key key;
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      symbolic::Action& a = actions[i];
       if (std::any_of(a.pre.neg.begin(), a.pre.neg.end(), forever)) continue;
       std::erase_if(a.cond, [&](const symbolic::ConditionalEffect& ce) {
         return std::any_of(ce.condition.neg.begin(), ce.condition.neg.end(), forever);
       });
-      std::string key = a.name;
+      key.clear();
       auto put = [&](const std::vector<symbolic::AtomId>& v) {
-        key += '|';
-        for (auto x : v) key += std::to_string(x) + ',';
+        key.push_back(0xffffffffu);
+        key.insert(key.end(), v.begin(), v.end());
       };
-      for (const auto& s : a.args) key += ' ' + s;
+      key.push_back(instance_of[i]);
       put(a.pre.pos), put(a.pre.neg), put(a.add), put(a.del);
-      for (const auto& ce : a.cond) key += '#', put(ce.condition.pos), put(ce.condition.neg), put(ce.add), put(ce.del);
-      if (!dedupe.insert(std::move(key)).second) continue;
-      task_.actions.push_back(std::move(a));
+      for (const auto& ce : a.cond) put(ce.condition.pos), put(ce.condition.neg), put(ce.add), put(ce.del);
+      if (!dedupe.insert(key).second) continue;
+      if (out != i) actions[out] = std::move(a);
+      ++out;
     }
+    actions.resize(out);
     // Goal (DNF with several disjuncts: an artificial goal atom reached by one zero-cost action per disjunct).
     std::vector<symbolic::Condition> disjuncts;
+    std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> unreachable;  // of the first disjunct
     for (const auto& conj : nt_.goal) {
       symbolic::Condition c;
       bool possible = true;
       for (const auto& l : conj) {
         if (l.atom.pred == equality_predicate) continue;  // folded by normalize (ground)
         const auto args = ground_args(l.atom, {});
-        const bool holds_static = is_static(l.atom.pred) && find(l.atom.pred, args) != nullptr;
+        const bool seen = find(l.atom.pred, args) != nullptr;
         if (is_static(l.atom.pred)) {
-          if (holds_static != l.negated) continue;  // statically satisfied
+          if (seen == !l.negated) continue;  // statically satisfied
           possible = false;
-          if (!l.negated) c.pos.push_back(symbolic::AtomId(atom_id(l.atom.pred, args, true)));
+          if (!l.negated && disjuncts.empty()) unreachable.emplace_back(l.atom.pred, args);
           continue;
         }
-        const auto id = atom_id(l.atom.pred, args, !l.negated);
-        if (id < 0) continue;  // negation of an unreachable atom
-        (l.negated ? c.neg : c.pos).push_back(symbolic::AtomId(id));
+        if (!seen) {
+          if (l.negated) continue;  // negation of an unreachable atom always holds
+          possible = false;
+          if (disjuncts.empty()) unreachable.emplace_back(l.atom.pred, args);
+          continue;
+        }
+        (l.negated ? c.neg : c.pos).push_back(symbolic::AtomId(atom_id(l.atom.pred, args, false)));
       }
-      if (!possible && c.pos.empty()) continue;
+      if (possible) disjuncts.push_back(std::move(c));
+    }
+    if (disjuncts.empty() && !unreachable.empty()) {
+      // Unsolvable: keep the unreachable atoms of the first disjunct so that the planner can prove it.
+      symbolic::Condition c;
+      for (const auto& [p, args] : unreachable) c.pos.push_back(symbolic::AtomId(atom_id(p, args, true)));
       disjuncts.push_back(std::move(c));
     }
     if (disjuncts.size() == 1) {

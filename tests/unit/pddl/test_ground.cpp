@@ -1,0 +1,461 @@
+// SPDX-License-Identifier: MIT
+// ADL compilation and reachability grounding: pruning, quantifiers, disjunctions, conditional effects,
+// either types, constants, costs, goals; the lab's Keva files; writer round trip; seeded fuzzing.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <set>
+
+#include "fixtures.hpp"
+#include "support.hpp"
+
+using namespace plankton;
+using namespace plankton::test::pddl;
+namespace pd = plankton::pddl;
+namespace sym = plankton::symbolic;
+
+namespace {
+
+bool has_atom(const sym::Task& t, const std::string& n) { return t.find_atom(n).has_value(); }
+
+std::size_t count_actions(const sym::Task& t, const std::string& name_prefix) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < t.actions.size(); ++i)
+    if (t.action_name(sym::ActionId(i)).rfind(name_prefix, 0) == 0) ++n;
+  return n;
+}
+
+std::set<std::string> names(const sym::Task& t, const std::vector<sym::AtomId>& ids) {
+  std::set<std::string> s;
+  for (auto a : ids) s.insert(t.atom_name(a));
+  return s;
+}
+
+/// Solve with the default planner and validate; returns the plan length (or -1 when unsolved).
+int solve(const sym::Task& t) {
+  sym::SearchOptions o;
+  o.budget = Budget::of_seconds(20);
+  const auto r = sym::plan(t, o);
+  if (r.status != Status::solved) return -1;
+  const auto v = sym::validate(t, r.plan);
+  REQUIRE(v.valid);
+  return int(r.plan.size());
+}
+
+const std::string reach_domain = R"((define (domain reach)
+  (:requirements :strips)
+  (:predicates (at ?x) (link ?x ?y) (key ?k) (locked ?x) (visited ?x))
+  (:action move :parameters (?x ?y)
+    :precondition (and (at ?x) (link ?x ?y))
+    :effect (and (not (at ?x)) (at ?y) (visited ?y)))
+  (:action unlock :parameters (?x ?k)
+    :precondition (and (at ?x) (key ?k) (locked ?x))
+    :effect (not (locked ?x))))
+)";
+const std::string reach_problem = R"((define (problem r1) (:domain reach)
+  (:objects a b c d k)
+  (:init (at a) (link a b) (link b c) (link d a) (locked c))
+  (:goal (visited c)))
+)";
+
+const std::string quant_domain = R"((define (domain quant)
+  (:requirements :adl)
+  (:types ball room)
+  (:predicates (in ?b - ball ?r - room) (done) (robot-at ?r - room))
+  (:action finish :parameters (?r - room)
+    :precondition (and (robot-at ?r) (forall (?b - ball) (in ?b ?r)))
+    :effect (done))
+  (:action carry :parameters (?b - ball ?from ?to - room)
+    :precondition (and (robot-at ?from) (in ?b ?from) (not (= ?from ?to)))
+    :effect (and (not (in ?b ?from)) (in ?b ?to)))
+  (:action go :parameters (?from ?to - room)
+    :precondition (and (robot-at ?from) (exists (?b - ball) (in ?b ?from)))
+    :effect (and (not (robot-at ?from)) (robot-at ?to))))
+)";
+const std::string quant_problem = R"((define (problem q1) (:domain quant)
+  (:objects b1 b2 b3 - ball r1 r2 - room)
+  (:init (robot-at r1) (in b1 r1) (in b2 r1) (in b3 r1))
+  (:goal (and (done) (in b1 r2))))
+)";
+
+const std::string mix_domain = R"((define (domain mix)
+  (:requirements :adl)
+  (:types cat dog - animal car)
+  (:constants home - car)
+  (:predicates (fed ?a - animal) (hungry ?a - animal) (happy ?a - animal) (parked ?c - car) (light) (on ?c - car))
+  (:action feed :parameters (?a - (either cat dog))
+    :precondition (or (hungry ?a) (not (fed ?a)))
+    :effect (and (fed ?a) (when (hungry ?a) (and (happy ?a) (not (hungry ?a))))))
+  (:action park :parameters ()
+    :precondition (imply (light) (on home))
+    :effect (parked home))
+  (:action switch :parameters ()
+    :precondition ()
+    :effect (and (light) (forall (?a - animal) (when (fed ?a) (happy ?a))))))
+)";
+const std::string mix_problem = R"((define (problem m1) (:domain mix)
+  (:objects tom - cat rex - dog nemo - animal vw - car)
+  (:init (hungry tom) (fed rex))
+  (:goal (and (happy tom) (happy rex) (parked home))))
+)";
+
+const std::string cost_domain = R"((define (domain costs)
+  (:requirements :strips :action-costs)
+  (:predicates (at ?x) (road ?x ?y))
+  (:functions (total-cost) - number (len ?x ?y) - number)
+  (:action go :parameters (?x ?y)
+    :precondition (and (at ?x) (road ?x ?y))
+    :effect (and (not (at ?x)) (at ?y) (increase (total-cost) (len ?x ?y))))
+  (:action jump :parameters (?x ?y)
+    :precondition (and (at ?x) (road ?y ?x))
+    :effect (and (not (at ?x)) (at ?y) (increase (total-cost) 7))))
+)";
+const std::string cost_problem = R"((define (problem c1) (:domain costs)
+  (:objects a b c)
+  (:init (at a) (road a b) (road b c) (= (total-cost) 0) (= (len a b) 3) (= (len b c) 2.5))
+  (:goal (at c))
+  (:metric minimize (total-cost)))
+)";
+
+/// Keva-style stacking with static support facts: plank i >= 2 rests on planks i-1 and i-2.
+std::pair<std::string, std::string> keva_style(int planks) {
+  const std::string d = R"((define (domain keva-style)
+  (:requirements :strips :typing)
+  (:types plank)
+  (:predicates (in-stock ?p - plank) (placed ?p - plank) (holding ?p - plank) (handempty)
+               (supports ?p ?a ?b - plank) (base ?p - plank))
+  (:action pick :parameters (?p - plank)
+    :precondition (and (in-stock ?p) (handempty))
+    :effect (and (not (in-stock ?p)) (not (handempty)) (holding ?p)))
+  (:action place-base :parameters (?p - plank)
+    :precondition (and (holding ?p) (base ?p))
+    :effect (and (placed ?p) (handempty) (not (holding ?p))))
+  (:action place-on :parameters (?p ?a ?b - plank)
+    :precondition (and (holding ?p) (supports ?p ?a ?b) (placed ?a) (placed ?b))
+    :effect (and (placed ?p) (handempty) (not (holding ?p)))))
+)";
+  std::string p = "(define (problem tower) (:domain keva-style)\n  (:objects";
+  for (int i = 0; i < planks; ++i) p += " p" + std::to_string(i);
+  p += " - plank)\n  (:init (handempty) (base p0) (base p1)";
+  for (int i = 0; i < planks; ++i) p += " (in-stock p" + std::to_string(i) + ")";
+  for (int i = 2; i < planks; ++i)
+    p += " (supports p" + std::to_string(i) + " p" + std::to_string(i - 1) + " p" + std::to_string(i - 2) + ")";
+  p += ")\n  (:goal (placed p" + std::to_string(planks - 1) + ")))\n";
+  return {d, p};
+}
+
+}  // namespace
+
+TEST_CASE("grounding: reachability prunes unreachable atoms and actions; static predicates vanish", "[pddl][ground]") {
+  const auto r = pd::load_strings(reach_domain, reach_problem);
+  const auto& t = r.task;
+  CHECK(r.warnings.empty());
+  CHECK(t.num_actions() == 2);  // move a b, move b c
+  CHECK(t.find_action("(move a b)"));
+  CHECK(t.find_action("(move b c)"));
+  CHECK_FALSE(t.find_action("(move d a)"));  // (at d) is unreachable
+  CHECK(count_actions(t, "(unlock") == 0);   // no key exists
+  CHECK(t.num_atoms() == 6);
+  CHECK_FALSE(has_atom(t, "(at d)"));
+  CHECK_FALSE(has_atom(t, "(link a b)"));   // static: evaluated and removed
+  CHECK(has_atom(t, "(locked c)"));         // fluent (unlock deletes it)
+  CHECK(r.stats.atoms == 6);
+  CHECK(r.stats.actions == 2);
+  CHECK(names(t, t.actions[*t.find_action("(move a b)")].pre.pos) == std::set<std::string>{"(at a)"});
+  CHECK(solve(t) == 2);
+}
+
+TEST_CASE("grounding: quantifiers expand over the typed objects only", "[pddl][ground]") {
+  const auto r = pd::load_strings(quant_domain, quant_problem);
+  const auto& t = r.task;
+  // finish ?r: forall over the 3 balls (not the rooms) -> 4 positive preconditions.
+  const auto f1 = t.find_action("(finish r1)");
+  REQUIRE(f1);
+  CHECK(names(t, t.actions[*f1].pre.pos) ==
+        std::set<std::string>{"(robot-at r1)", "(in b1 r1)", "(in b2 r1)", "(in b3 r1)"});
+  CHECK(count_actions(t, "(finish") == 2);
+  // exists over 3 balls -> 3 actions per (from, to) pair, same name.
+  CHECK(count_actions(t, "(go r1 r2)") == 3);
+  CHECK(count_actions(t, "(go ") == 12);
+  // inequality evaluated at grounding time: 3 balls x 2 ordered room pairs.
+  CHECK(count_actions(t, "(carry") == 6);
+  CHECK_FALSE(t.find_action("(carry b1 r1 r1)"));
+  CHECK(solve(t) > 0);
+}
+
+TEST_CASE("grounding: disjunction split, imply, either types, constants, conditional effects", "[pddl][ground]") {
+  const auto r = pd::load_strings(mix_domain, mix_problem);
+  const auto& t = r.task;
+  CHECK(r.warnings.empty());
+  // feed ?a - (either cat dog): tom and rex only (nemo is a plain animal).
+  std::vector<sym::ActionId> feeds;
+  for (std::size_t i = 0; i < t.actions.size(); ++i)
+    if (t.actions[i].name == "feed") feeds.push_back(sym::ActionId(i));
+  // tom: two disjuncts (hungry tom) / (not (fed tom)); rex: (hungry rex) unreachable, (not (fed rex)) can
+  // never hold ((fed rex) is initial and never deleted).
+  REQUIRE(feeds.size() == 2);
+  for (auto a : feeds) CHECK(t.actions[a].args == std::vector<std::string>{"tom"});
+  int with_pos = 0, with_neg = 0;
+  for (auto a : feeds) {
+    const auto& act = t.actions[a];
+    if (names(t, act.pre.pos) == std::set<std::string>{"(hungry tom)"}) {
+      ++with_pos;
+      CHECK(act.cond.empty());  // the when-condition is implied by the precondition: folded in
+      CHECK(names(t, act.add).count("(happy tom)"));
+      CHECK(names(t, act.del) == std::set<std::string>{"(hungry tom)"});
+    }
+    if (names(t, act.pre.neg) == std::set<std::string>{"(fed tom)"}) {
+      ++with_neg;
+      REQUIRE(act.cond.size() == 1);
+      CHECK(names(t, act.cond[0].condition.pos) == std::set<std::string>{"(hungry tom)"});
+    }
+  }
+  CHECK(with_pos == 1);
+  CHECK(with_neg == 1);
+  // imply (light) (on home) == (or (not light) (on home)); (on home) is unreachable: one action, pre -light.
+  REQUIRE(count_actions(t, "(park") == 1);
+  const auto& park = t.actions[*t.find_action("(park)")];
+  CHECK(names(t, park.pre.neg) == std::set<std::string>{"(light)"});
+  CHECK(names(t, park.add) == std::set<std::string>{"(parked home)"});  // domain constant
+  // forall + when: one conditional effect per animal whose condition is reachable.
+  const auto& sw = t.actions[*t.find_action("(switch)")];
+  CHECK(sw.cond.size() == 2);
+  CHECK_FALSE(has_atom(t, "(happy nemo)"));
+  CHECK_FALSE(has_atom(t, "(fed nemo)"));
+  CHECK(solve(t) > 0);
+}
+
+TEST_CASE("grounding: action costs from numbers and static functions", "[pddl][ground]") {
+  const auto r = pd::load_strings(cost_domain, cost_problem);
+  const auto& t = r.task;
+  CHECK(t.has_costs);
+  CHECK(t.actions[*t.find_action("(go a b)")].cost == 3.0);
+  CHECK(t.actions[*t.find_action("(go b c)")].cost == 2.5);
+  CHECK(t.actions[*t.find_action("(jump b a)")].cost == 7.0);
+  CHECK_FALSE(has_atom(t, "(road a b)"));
+  // Without :action-costs every action costs 1.
+  const auto b = pd::load_strings(blocks_domain, blocks_problem);
+  CHECK_FALSE(b.task.has_costs);
+  for (const auto& a : b.task.actions) CHECK(a.cost == 1.0);
+}
+
+TEST_CASE("grounding: goals (negative, static, unreachable, disjunctive)", "[pddl][ground]") {
+  SECTION("negative goal on an unreachable atom is dropped") {
+    const auto r = pd::load_strings(reach_domain, replace(reach_problem, "(visited c)", "(and (visited c) (not (at d)))"));
+    CHECK(names(r.task, r.task.goal.pos) == std::set<std::string>{"(visited c)"});
+    CHECK(r.task.goal.neg.empty());
+  }
+  SECTION("negative goal on a fluent is kept") {
+    const auto r = pd::load_strings(reach_domain, replace(reach_problem, "(visited c)", "(and (visited c) (not (at a)))"));
+    CHECK(names(r.task, r.task.goal.neg) == std::set<std::string>{"(at a)"});
+  }
+  SECTION("unreachable goal atom makes the task unsolvable") {
+    const auto r = pd::load_strings(reach_domain, replace(reach_problem, "(visited c)", "(visited d)"));
+    CHECK(has_atom(r.task, "(visited d)"));
+    CHECK(solve(r.task) == -1);
+    sym::SearchOptions o;
+    CHECK(sym::plan(r.task, o).status == Status::unsolvable);
+  }
+  SECTION("static goal atoms are evaluated") {
+    const auto r = pd::load_strings(reach_domain, replace(reach_problem, "(visited c)", "(and (visited c) (link a b))"));
+    CHECK(names(r.task, r.task.goal.pos) == std::set<std::string>{"(visited c)"});
+  }
+  SECTION("disjunctive goal: one zero-cost artificial action per disjunct") {
+    const auto r = pd::load_strings(reach_domain, replace(reach_problem, "(visited c)", "(or (visited c) (visited d))"));
+    // (visited d) is unreachable: the only possible disjunct becomes the goal, no artificial action.
+    CHECK(count_actions(r.task, "(__reach-goal") == 0);
+    CHECK(names(r.task, r.task.goal.pos) == std::set<std::string>{"(visited c)"});
+    const auto r2 = pd::load_strings(reach_domain, replace(reach_problem, "(visited c)", "(or (visited c) (visited b))"));
+    CHECK(count_actions(r2.task, "(__reach-goal") == 2);
+    CHECK(solve(r2.task) == 2);  // move a b, reach-goal
+  }
+}
+
+TEST_CASE("grounding: Keva-style problem with 100 planks and static supports", "[pddl][ground]") {
+  const auto [d, p] = keva_style(100);
+  const auto r = pd::load_strings(d, p);
+  CHECK(count_actions(r.task, "(pick ") == 100);
+  CHECK(count_actions(r.task, "(place-base ") == 2);
+  CHECK(count_actions(r.task, "(place-on ") == 98);  // one per support fact, not 100^3
+  CHECK(r.task.num_actions() == 200);
+  CHECK(r.task.num_atoms() == 301);  // in-stock, placed, holding x100 + handempty
+  CHECK(solve(r.task) == 200);
+}
+
+TEST_CASE("grounding: blocksworld solves and matches the hand count", "[pddl][ground]") {
+  const auto r = pd::load_strings(blocks_domain, blocks_problem);
+  CHECK(r.task.num_actions() == 3 + 3 + 9 + 9);  // stack/unstack include ?x = ?y (no inequality in the domain)
+  CHECK(solve(r.task) >= 4);  // validated inside solve()
+}
+
+TEST_CASE("Keva files: default mode parses with the expected warnings", "[pddl][keva]") {
+  PLANKTON_REQUIRE_SHARED("keva/pddl");
+  const auto dir = plankton::test::shared_dir() / "keva" / "pddl";
+  const std::string dom = (dir / "keva_deterministic_domain.pddl").string();
+  const std::string tower = (dir / "keva_deterministic_tower_12.problem").string();
+  const std::string pi = (dir / "keva_deterministic_pi.problem").string();
+  const auto r = pd::load_files(dom, tower);
+  auto has = [&](const std::string& id, const std::string& file, int line, int col, const std::string& text = "") {
+    for (const auto& w : r.warnings)
+      if (w.id == id && w.location.file == file && w.location.line == line && w.location.column == col &&
+          w.message.find(text) != std::string::npos)
+        return true;
+    return false;
+  };
+  CHECK(has("plankton.pddl.duplicate_parameter", dom, 7, 34));
+  CHECK(has("plankton.pddl.undeclared_requirement", dom, 26, 30, ":disjunctive-preconditions"));
+  CHECK(has("plankton.pddl.undeclared_requirement", dom, 32, 30, ":negative-preconditions"));
+  CHECK(has("plankton.pddl.undeclared_requirement", dom, 36, 46, ":equality"));
+  CHECK(has("plankton.pddl.redeclared_constant", tower, 4, 2, "horizontal"));
+  CHECK(has("plankton.pddl.redeclared_constant", tower, 5, 20, "region_3"));
+  CHECK(has("plankton.pddl.undefined_object", tower, 13, 14, "assuming type location"));
+  CHECK(r.warnings.size() == 13);
+  // The inferred object is a location: it parameterises actions.
+  CHECK(has_atom(r.task, "(free location1)"));
+  CHECK(r.task.find_action("(human_place plank1 location1)"));
+  CHECK(r.task.num_actions() == 8472);
+  CHECK(r.stats.atoms == r.task.num_atoms());
+  CHECK(names(r.task, r.task.goal.neg).count("(clearplank plank1)"));
+  const auto rp = pd::load_files(dom, pi);
+  CHECK(rp.task.num_actions() > 0);
+  CHECK(solve(rp.task) > 0);
+}
+
+TEST_CASE("Keva files: strict mode rejects each quirk with its id", "[pddl][keva]") {
+  PLANKTON_REQUIRE_SHARED("keva/pddl");
+  const auto dir = plankton::test::shared_dir() / "keva" / "pddl";
+  const std::string dom = (dir / "keva_deterministic_domain.pddl").string();
+  const std::string tower = (dir / "keva_deterministic_tower_12.problem").string();
+  auto expect = [](auto&& f, const std::string& id, int line, int col) {
+    try {
+      f();
+      FAIL("no error");
+    } catch (const InputError& e) {
+      INFO(e.what());
+      CHECK(e.id() == id);
+      CHECK(e.location().line == line);
+      CHECK(e.location().column == col);
+    }
+  };
+  const pd::Options strict{true};
+  expect([&] { (void)pd::load_files(dom, tower, strict); }, "plankton.pddl.duplicate_parameter", 7, 34);
+  // The problem's own quirks, against the (tolerantly parsed) domain.
+  std::vector<pd::Warning> w;
+  const auto d = pd::parse_domain(pd::read_file(dom), w, {}, dom);
+  expect([&] { (void)pd::parse_problem(pd::read_file(tower), d, w, strict, tower); }, "plankton.pddl.redeclared_constant", 4, 2);
+  // Without the redeclarations, the undeclared location1 is next.
+  std::string text = pd::read_file(tower);
+  text = replace(text, " horizontal vertical - orientated\n region_1 region_2 region_3 - region", "");
+  REQUIRE(!text.empty());
+  expect([&] { (void)pd::parse_problem(text, d, w, strict, tower); }, "plankton.pddl.undefined_object", 12, 14);
+}
+
+TEST_CASE("writer: parse -> write -> parse gives the same grounded task", "[pddl][writer]") {
+  std::vector<std::pair<std::string, std::string>> pairs = {
+      {blocks_domain, blocks_problem}, {reach_domain, reach_problem}, {quant_domain, quant_problem},
+      {mix_domain, mix_problem},       {cost_domain, cost_problem},   keva_style(12)};
+  const auto shared = plankton::test::shared_dir();
+  if (!shared.empty() && std::filesystem::exists(shared / "keva/pddl")) {
+    pairs.emplace_back(pd::read_file((shared / "keva/pddl/keva_deterministic_domain.pddl").string()),
+                       pd::read_file((shared / "keva/pddl/keva_deterministic_tower_12.problem").string()));
+  }
+  for (const auto& [dt, pt] : pairs) {
+    std::vector<pd::Warning> w;
+    const auto d = pd::parse_domain(dt, w);
+    const auto p = pd::parse_problem(pt, d, w);
+    const std::string d2 = pd::to_pddl(d), p2 = pd::to_pddl(p);
+    INFO(d2 << "\n" << p2);
+    const auto a = pd::load_strings(dt, pt);
+    const auto b = pd::load_strings(d2, p2);
+    CHECK(canonical(a.task) == canonical(b.task));
+    // Writing is a fixpoint after one round.
+    std::vector<pd::Warning> w2;
+    const auto dd = pd::parse_domain(d2, w2);
+    CHECK(pd::to_pddl(dd) == d2);
+    CHECK(pd::to_pddl(pd::parse_problem(p2, dd, w2)) == p2);
+  }
+}
+
+TEST_CASE("writer: an AST built in code loads", "[pddl][writer]") {
+  pd::Domain d;
+  d.name = "lights";
+  d.requirements = {{":strips", {}}, {":typing", {}}, {":negative-preconditions", {}}, {":conditional-effects", {}}};
+  d.types = {{"lamp", {}, {}}};
+  d.predicates = {{"on", {{"?l", {"lamp"}, {}}}, {}}, {"wired", {{"?a", {"lamp"}, {}}, {"?b", {"lamp"}, {}}}, {}}};
+  pd::ActionDecl toggle;
+  toggle.name = "switch-on";
+  toggle.params = {{"?l", {"lamp"}, {}}};
+  toggle.precondition = pd::Formula::make_not(pd::Formula::make_atom("on", {"?l"}));
+  toggle.effect = pd::Effect::make_and(
+      {pd::Effect::make_add("on", {"?l"}),
+       pd::Effect::make_forall({{"?m", {"lamp"}, {}}},
+                               pd::Effect::make_when(pd::Formula::make_atom("wired", {"?l", "?m"}), pd::Effect::make_add("on", {"?m"})))});
+  d.actions.push_back(toggle);
+  pd::Problem p;
+  p.name = "two";
+  p.domain_name = "lights";
+  p.objects = {{"l1", {"lamp"}, {}}, {"l2", {"lamp"}, {}}, {"l3", {"lamp"}, {}}};
+  p.init.push_back(pd::Formula::make_atom("wired", {"l1", "l2"}).atom);
+  p.goal = pd::Formula::make_and({pd::Formula::make_atom("on", {"l2"}), pd::Formula::make_atom("on", {"l3"})});
+  const auto r = pd::load_strings(pd::to_pddl(d), pd::to_pddl(p), pd::Options{true});
+  CHECK(r.warnings.empty());
+  CHECK(r.task.num_actions() == 3);
+  const auto& a = r.task.actions[*r.task.find_action("(switch-on l1)")];
+  CHECK(a.cond.empty());  // (wired l1 l2) is static and true: the effect became unconditional
+  CHECK(names(r.task, a.add) == std::set<std::string>{"(on l1)", "(on l2)"});
+  CHECK(solve(r.task) == 2);
+}
+
+TEST_CASE("fuzz: mutated files load or throw InputError, never anything else", "[pddl][fuzz]") {
+  std::vector<std::pair<std::string, std::string>> seeds = {
+      {blocks_domain, blocks_problem}, {quant_domain, quant_problem}, {mix_domain, mix_problem}, {cost_domain, cost_problem}};
+  const auto shared = plankton::test::shared_dir();
+  if (!shared.empty() && std::filesystem::exists(shared / "keva/pddl"))
+    seeds.emplace_back(pd::read_file((shared / "keva/pddl/keva_deterministic_domain.pddl").string()),
+                       pd::read_file((shared / "keva/pddl/keva_deterministic_pi.problem").string()));
+  Rng rng(20261212);
+  int loaded = 0, rejected = 0;
+  // Tokens as source slices (so that mutations keep comments/strings realistic), re-joined with spaces.
+  auto pieces = [](const std::string& s) {
+    std::vector<std::string> out;
+    for (const auto& t : pd::tokenize(s)) out.push_back(t.text);
+    return out;
+  };
+  for (int iter = 0; iter < 600; ++iter) {
+    const auto& [dt, pt] = seeds[rng.below(seeds.size())];
+    const bool mutate_domain = rng.below(2) == 0;
+    auto toks = pieces(mutate_domain ? dt : pt);
+    const int edits = 1 + int(rng.below(3));
+    for (int e = 0; e < edits && !toks.empty(); ++e) {
+      const auto i = rng.below(toks.size());
+      switch (rng.below(5)) {
+        case 0: toks.erase(toks.begin() + std::ptrdiff_t(i)); break;                       // delete a token
+        case 1: toks.insert(toks.begin() + std::ptrdiff_t(i), toks[i]); break;              // duplicate a token
+        case 2: toks.insert(toks.begin() + std::ptrdiff_t(i), rng.below(2) ? "(" : ")"); break;  // stray paren
+        case 3: std::swap(toks[i], toks[rng.below(toks.size())]); break;                    // swap two tokens
+        default: {                                                                          // delete a paren
+          for (std::size_t k = i; k < toks.size(); ++k)
+            if (toks[k] == "(" || toks[k] == ")") {
+              toks.erase(toks.begin() + std::ptrdiff_t(k));
+              break;
+            }
+        }
+      }
+    }
+    std::string text;
+    for (const auto& t : toks) text += t + (rng.below(8) == 0 ? "\n" : " ");
+    INFO("iteration " << iter << ":\n" << text);
+    try {
+      const auto r = mutate_domain ? pd::load_strings(text, pt) : pd::load_strings(dt, text);
+      CHECK(r.task.finalized());
+      ++loaded;
+    } catch (const InputError& e) {
+      CHECK(!e.id().empty());
+      CHECK(e.id().rfind("plankton.pddl.", 0) == 0);
+      CHECK(e.location().line >= 0);
+      ++rejected;
+    }
+  }
+  CHECK(loaded > 0);
+  CHECK(rejected > 0);
+}
