@@ -3,8 +3,10 @@
 /// A posed collision primitive (`Body`): the geometry, its shared FCL geometry, one FCL collision object and
 /// cached world-frame data (tight AABB, capsule segment), plus the narrowphase tests between two bodies.
 ///
-/// Narrowphase: sphere/capsule pairs ("swept spheres") use the exact segment-segment distance
-/// (detail/analytic.hpp), everything else goes to FCL (`fcl::collide` / `fcl::distance`, libccd GJK).
+/// Narrowphase (yes/no tests): sphere/capsule pairs ("swept spheres") use the exact segment-segment distance,
+/// swept sphere vs box the exact segment-box distance, box vs box the separating-axis test
+/// (detail/analytic.hpp); cylinders and meshes go to FCL (`fcl::collide`, libccd GJK). Distances use the
+/// closed form for swept-sphere pairs and `fcl::distance` otherwise.
 /// `Narrowphase::fcl` sends every pair to FCL (the reference; tests compare both).
 #pragma once
 
@@ -41,9 +43,13 @@ class Body {
         half_(local_half_extents(geometry_)),
         swept_(geometry_.kind == ShapeKind::sphere || geometry_.kind == ShapeKind::capsule) {
     set_pose(pose);
+    sync();
   }
   /// Copy: shares the FCL geometry, new FCL object (user data copied).
-  Body(const Body& o) : Body(o.geometry_, o.fcl_geometry_, o.pose_) { object_->setUserData(o.object_->getUserData()); }
+  Body(const Body& o) : Body(o.geometry_, o.fcl_geometry_, o.pose_) {
+    object_->setUserData(o.object_->getUserData());
+    sync();
+  }
   /// Copy-assign (shares geometry).
   Body& operator=(const Body& o) {
     if (this != &o) *this = Body(o);
@@ -55,11 +61,11 @@ class Body {
   Body& operator=(Body&&) noexcept = default;
   ~Body() = default;
 
-  /// Place the body (updates the FCL transform and AABB, the tight AABB and the capsule segment).
+  /// Place the body: updates the tight AABB and the capsule segment now, the FCL object's transform and AABB
+  /// lazily (on the next `fcl_object()` call), since the analytic narrowphase never needs them.
   void set_pose(const Pose& T) noexcept {
     pose_ = T;
-    object_->setTransform(T);
-    object_->computeAABB();
+    fcl_dirty_ = true;
     aabb_ = world_aabb(half_, T);
     if (swept_) {
       const Vec3 axis = T.linear().col(2) * (geometry_.kind == ShapeKind::capsule ? geometry_.length / 2 : 0.0);
@@ -74,10 +80,24 @@ class Body {
   [[nodiscard]] const Pose& pose() const noexcept { return pose_; }
   /// Tight world-frame AABB.
   [[nodiscard]] const Aabb& aabb() const noexcept { return aabb_; }
-  /// The FCL object (pose kept in sync by set_pose).
-  [[nodiscard]] const fcl::CollisionObjectd& fcl_object() const noexcept { return *object_; }
-  /// Mutable FCL object (for FCL broadphase queries).
-  [[nodiscard]] fcl::CollisionObjectd& fcl_object() noexcept { return *object_; }
+  /// The FCL object, brought in sync with the pose first (so a body is not safe to share between threads
+  /// right after `set_pose`; call `sync()` once before sharing).
+  [[nodiscard]] const fcl::CollisionObjectd& fcl_object() const noexcept {
+    sync();
+    return *object_;
+  }
+  /// Mutable FCL object (for FCL broadphase queries), in sync with the pose.
+  [[nodiscard]] fcl::CollisionObjectd& fcl_object() noexcept {
+    sync();
+    return *object_;
+  }
+  /// Push the pose into the FCL object (transform + FCL AABB) if it changed.
+  void sync() const noexcept {
+    if (!fcl_dirty_) return;
+    object_->setTransform(pose_);
+    object_->computeAABB();
+    fcl_dirty_ = false;
+  }
   /// The shared FCL geometry.
   [[nodiscard]] const std::shared_ptr<fcl::CollisionGeometryd>& fcl_geometry() const noexcept { return fcl_geometry_; }
   /// True for spheres and capsules (segment + radius).
@@ -98,15 +118,32 @@ class Body {
   Pose pose_ = Pose::Identity();
   Aabb aabb_{};
   Vec3 p0_{0, 0, 0}, p1_{0, 0, 0};
+  mutable bool fcl_dirty_ = true;
 };
 
-/// True if the two bodies intersect (touching counts). Tight-AABB rejection first, then the narrowphase.
+namespace detail {
+/// Squared distance between a swept sphere's segment and a box body (exact, box frame).
+[[nodiscard]] inline double swept_box_dist2(const Body& s, const Body& box) noexcept {
+  const Pose inv = box.pose().inverse(Eigen::Isometry);
+  return segment_box_dist2(inv * s.segment_start(), inv * s.segment_end(), box.geometry().half_extents);
+}
+}  // namespace detail
+
+/// True if the two bodies intersect (touching counts). Tight-AABB rejection first, then the narrowphase:
+/// exact closed forms for sphere/capsule vs sphere/capsule/box and box vs box (analytic mode), FCL for the rest
+/// (cylinders, meshes).
 [[nodiscard]] inline bool intersect(const Body& a, const Body& b, Narrowphase mode = Narrowphase::analytic) noexcept {
   if (!a.aabb().overlaps(b.aabb())) return false;
-  if (mode == Narrowphase::analytic && a.swept_sphere() && b.swept_sphere()) {
-    const double r = a.radius() + b.radius();
-    return detail::segment_segment_dist2(a.segment_start(), a.segment_end(), b.segment_start(), b.segment_end()) <=
-           r * r;
+  if (mode == Narrowphase::analytic && a.swept_sphere()) {
+    const double r = a.radius() + (b.swept_sphere() ? b.radius() : 0.0);
+    if (b.swept_sphere())
+      return detail::segment_segment_dist2(a.segment_start(), a.segment_end(), b.segment_start(), b.segment_end()) <=
+             r * r;
+    if (b.geometry().kind == ShapeKind::box) return detail::swept_box_dist2(a, b) <= r * r;
+  } else if (mode == Narrowphase::analytic && a.geometry().kind == ShapeKind::box) {
+    if (b.swept_sphere()) return detail::swept_box_dist2(b, a) <= b.radius() * b.radius();
+    if (b.geometry().kind == ShapeKind::box)
+      return detail::obb_overlap(a.pose(), a.geometry().half_extents, b.pose(), b.geometry().half_extents);
   }
   fcl::CollisionRequestd req;  // one contact, no contact points: a yes/no answer
   fcl::CollisionResultd res;

@@ -46,6 +46,11 @@ struct CheckerSettings {
   Narrowphase narrowphase = Narrowphase::analytic;  ///< analytic swept spheres + FCL, or FCL only
   bool check_limits = true;                     ///< reject configurations outside [lower, upper]
   bool self_collision = true;                   ///< check robot self-collision
+  /// Drop link pairs that collide in every one of `always_samples` random configurations (the MoveIt Setup
+  /// Assistant's "always in collision" rule): they are artefacts of conservative link fits (e.g. YuMi's
+  /// shoulder link inside the body's bounding box), and keeping them would make every state invalid.
+  bool drop_always_colliding = true;
+  int always_samples = 200;                     ///< random configurations used for that test
 };
 
 /// Counters of the work a checker did (reset with `reset_counters`).
@@ -287,6 +292,10 @@ class RobotChecker {
   [[nodiscard]] const std::vector<std::pair<std::string, std::string>>& static_collisions() const noexcept {
     return static_collisions_;
   }
+  /// Moving link pairs dropped because they collided in every sampled configuration (see CheckerSettings).
+  [[nodiscard]] const std::vector<std::pair<std::string, std::string>>& always_colliding() const noexcept {
+    return always_colliding_;
+  }
 
  private:
   struct LinkBody {
@@ -312,6 +321,7 @@ class RobotChecker {
     bodies_.clear();
     self_pairs_.clear();
     static_collisions_.clear();
+    always_colliding_.clear();
     const int nl = robot_.link_count();
     Config lo = robot_.lower(), hi = robot_.upper();
     tmp_ = lo;
@@ -364,6 +374,24 @@ class RobotChecker {
         }
         self_pairs_.emplace_back(i, j);
       }
+    }
+    if (settings_.drop_always_colliding && settings_.always_samples > 0 && !self_pairs_.empty()) {
+      std::vector<int> hits(self_pairs_.size(), 0);
+      for (int k = 0; k < settings_.always_samples; ++k) {
+        Config q = lo;
+        for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = rng.uniform(lo[i], hi[i]);
+        place(q);
+        for (std::size_t p = 0; p < self_pairs_.size(); ++p)
+          hits[p] += intersect(bodies_[self_pairs_[p].first].body, bodies_[self_pairs_[p].second].body, Narrowphase::fcl);
+      }
+      std::vector<std::pair<std::size_t, std::size_t>> kept;
+      for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+        if (hits[p] == settings_.always_samples)
+          always_colliding_.emplace_back(bodies_[self_pairs_[p].first].name, bodies_[self_pairs_[p].second].name);
+        else
+          kept.push_back(self_pairs_[p]);
+      }
+      self_pairs_ = std::move(kept);
     }
     // held objects ignore the gripper links and the link the TCP is fixed to
     ignore_for_attached_.assign(static_cast<std::size_t>(nl), 0);
@@ -475,6 +503,7 @@ class RobotChecker {
   std::size_t moving_count_ = 0;
   std::vector<std::pair<std::size_t, std::size_t>> self_pairs_;
   std::vector<std::pair<std::string, std::string>> static_collisions_;
+  std::vector<std::pair<std::string, std::string>> always_colliding_;
   std::vector<char> ignore_for_attached_;
   std::vector<AttachedObject> attached_;
   std::uint64_t static_world_version_ = std::numeric_limits<std::uint64_t>::max();

@@ -45,6 +45,9 @@ struct DistanceReport {
 /// Static obstacles with ids, kept in an FCL dynamic AABB tree.
 class World {
  public:
+  /// Worlds with at most this many objects are scanned linearly (tight AABBs); larger ones use the FCL tree.
+  static constexpr std::size_t linear_threshold = 16;
+
   World() = default;
   /// Copy: shares FCL geometries, rebuilds objects and the broadphase tree.
   World(const World& o) { copy_from(o); }
@@ -108,6 +111,7 @@ class World {
     auto i = find_index(id);
     if (!i) throw InputError("plankton.collision.unknown_id", {"", 0, 0, std::string(id)}, "no object '" + std::string(id) + "'");
     objects_[*i]->body.set_pose(pose);
+    objects_[*i]->body.sync();
     manager_.update(&objects_[*i]->body.fcl_object());
     ++version_;
   }
@@ -147,6 +151,11 @@ class World {
                                              const std::vector<std::string>* skip = nullptr) const noexcept {
     if (objects_.empty()) return nullptr;
     HitData d{&query, mode, nullptr, narrow_tests, skip && !skip->empty() ? skip : nullptr};
+    if (objects_.size() <= linear_threshold) {  // a flat scan of tight AABBs beats the tree for small worlds
+      for (const auto& o : objects_)
+        if (test(d, o.get())) return d.hit;
+      return nullptr;
+    }
     manager_.collide(const_cast<fcl::CollisionObjectd*>(&query.fcl_object()), &d, &hit_callback);
     return d.hit;
   }
@@ -191,7 +200,10 @@ class World {
   static bool hit_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
     auto* d = static_cast<HitData*>(data);
     fcl::CollisionObjectd* mine = o1 == &d->query->fcl_object() ? o2 : o1;
-    const auto* obj = static_cast<const WorldObject*>(mine->getUserData());
+    return test(*d, static_cast<const WorldObject*>(mine->getUserData()));
+  }
+  static bool test(HitData& dd, const WorldObject* obj) noexcept {
+    HitData* d = &dd;
     if (!obj) return false;
     if (!obj->body.aabb().overlaps(d->query->aabb())) return false;
     if (d->skip && std::find(d->skip->begin(), d->skip->end(), obj->id) != d->skip->end()) return false;

@@ -3,7 +3,7 @@
 // bisection order, analytic vs FCL narrowphase.
 #include <catch2/catch.hpp>
 #include <plankton/collision.hpp>
-#include <plankton/kinematics.hpp>
+#include <plankton/kinematics/serial_chain.hpp>
 
 #include <cmath>
 #include <vector>

@@ -96,6 +96,60 @@ TEST_CASE("analytic swept-sphere narrowphase agrees with FCL on random pairs", "
   CHECK(hits > 200);  // the sample covers both outcomes
 }
 
+TEST_CASE("analytic swept-sphere vs box agrees with FCL on random pairs", "[collision][analytic]") {
+  Rng rng(43);
+  int hits = 0, compared = 0;
+  for (int i = 0; i < 4000; ++i) {
+    auto random_pose = [&] {
+      const Quat q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+      return pose_from_translation_quat(Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)), q);
+    };
+    const Geometry g = rng.bernoulli(0.3) ? Geometry::sphere(rng.uniform(0.02, 0.1))
+                                          : Geometry::capsule(rng.uniform(0.02, 0.1), rng.uniform(0.0, 0.4));
+    const Body a(g, random_pose());
+    const Body box(Geometry::box(rng.uniform(0.02, 0.4), rng.uniform(0.02, 0.4), rng.uniform(0.02, 0.4)), random_pose());
+    const Pose inv = box.pose().inverse();
+    const double seg = std::sqrt(collision::detail::segment_box_dist2(inv * a.segment_start(), inv * a.segment_end(),
+                                                           box.geometry().half_extents));
+    if (std::abs(seg - a.radius()) < 1e-4) continue;
+    ++compared;
+    const bool ana = intersect(a, box, Narrowphase::analytic), ref = intersect(a, box, Narrowphase::fcl);
+    CHECK(ana == ref);
+    CHECK(intersect(box, a, Narrowphase::analytic) == ana);  // symmetric
+    hits += ana;
+    // FCL (libccd GJK) distances carry ~1e-4 m of solver tolerance; the closed form is exact
+    if (!ref) CHECK(seg - a.radius() == Approx(distance(a, box, Narrowphase::fcl).distance).margin(1e-3));
+  }
+  CHECK(compared > 3900);
+  CHECK(hits > 300);
+  CHECK(hits < compared - 300);
+  // segment crossing a box face-to-face, parallel to an edge, and a point in a corner region
+  CHECK(collision::detail::segment_box_dist2(Vec3(-2, 0, 0), Vec3(2, 0, 0), Vec3(1, 1, 1)) == 0.0);
+  CHECK(collision::detail::segment_box_dist2(Vec3(-2, 2, 0), Vec3(2, 2, 0), Vec3(1, 1, 1)) == Approx(1.0));
+  CHECK(collision::detail::segment_box_dist2(Vec3(2, 2, 2), Vec3(2, 2, 2), Vec3(1, 1, 1)) == Approx(3.0));
+}
+
+TEST_CASE("analytic box-box separating-axis test agrees with FCL on random pairs", "[collision][analytic]") {
+  Rng rng(44);
+  int hits = 0, compared = 0;
+  for (int i = 0; i < 4000; ++i) {
+    auto random_pose = [&] {
+      const Quat q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+      return pose_from_translation_quat(Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)), q);
+    };
+    const Body a(Geometry::box(rng.uniform(0.02, 0.4), rng.uniform(0.02, 0.4), rng.uniform(0.02, 0.4)), random_pose());
+    const Body b(Geometry::box(rng.uniform(0.02, 0.4), rng.uniform(0.02, 0.4), rng.uniform(0.02, 0.4)), random_pose());
+    const bool ref = intersect(a, b, Narrowphase::fcl);
+    if (!ref && distance(a, b, Narrowphase::fcl).distance < 1e-4) continue;  // too close to call
+    ++compared;
+    CHECK(intersect(a, b, Narrowphase::analytic) == ref);
+    hits += ref;
+  }
+  CHECK(compared > 3800);
+  CHECK(hits > 300);
+  CHECK(hits < compared - 300);
+}
+
 TEST_CASE("world: add, remove, take, set_pose, copy, distance with ids", "[collision][world]") {
   World w;
   w.add("table", Geometry::box(1.0, 1.0, 0.1), at(0, 0, -0.05));
