@@ -10,5 +10,6 @@
 #include <plankton/kinematics/robot.hpp>
 #include <plankton/kinematics/serial_chain.hpp>
 #include <plankton/kinematics/shape.hpp>
+#include <plankton/kinematics/urdf.hpp>  // empty unless PLANKTON_WITH_URDF (target plankton::urdf)
 #include <plankton/kinematics/yumi.hpp>
 #include <plankton/kinematics/yumi_ik.hpp>

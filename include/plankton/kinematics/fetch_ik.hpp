@@ -106,6 +106,12 @@ class FetchIk {
     const int t0 = tn > 1 ? static_cast<int>(std::lround((std::clamp(seed[0], tlo, thi) - tlo) / tstep)) : 0;
     const int p0 = pn > 1 ? static_cast<int>(std::lround((std::clamp(seed[1], plo, phi) - plo) / pstep)) : 0;
     bool exhausted = false;
+    // The seed's own cell first: a seed that solves the target (or is close) yields the nearest solutions.
+    if (!o.torso || !o.free_value) {
+      ++res.stats.attempts;
+      solve_cell(target, o.torso ? *o.torso : std::clamp(seed[0], tlo, thi),
+                 o.free_value ? *o.free_value : std::clamp(seed[1], plo, phi), sink);
+    }
     Outward tw{t0, tn};
     int tk = 0;
     while (!sink.full() && !exhausted && tw.next(tk)) {

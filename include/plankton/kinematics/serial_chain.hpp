@@ -172,7 +172,7 @@ class SerialChain {
       }
     }
     if (!found)
-      detail::throw_input_error("plankton.kinematics.chain.unknown_joint", {"<model>", 0, 0, std::string(joint)},
+      ::plankton::detail::throw_input_error("plankton.kinematics.chain.unknown_joint", {"<model>", 0, 0, std::string(joint)},
                                 "no frozen (non-configuration) joint named '" + std::string(joint) + "'");
     for (auto& f : frames_)
       if (f.mimic_frozen >= 0) f.offset = f.mimic_mult * frames_[static_cast<std::size_t>(f.mimic_frozen)].offset +
@@ -331,7 +331,7 @@ class SerialChain {
   }
 
   [[noreturn]] static void fail(const std::string& what, const std::string& field, const std::string& msg) {
-    detail::throw_input_error("plankton.kinematics.chain." + what, {"<chain spec>", 0, 0, field}, msg);
+    ::plankton::detail::throw_input_error("plankton.kinematics.chain." + what, {"<chain spec>", 0, 0, field}, msg);
   }
 
   void build(const ChainSpec& spec) {
