@@ -368,6 +368,14 @@ class Grounder {
     return task_id_[seen_id];
   }
 
+  /// Task atom id of a bound lifted atom that was reached (-1 if it was not), without allocating.
+  std::int64_t reached_id(const LAtom& a, const std::vector<std::int64_t>& bind) {
+    const std::uint32_t* s = find(a, bind);
+    if (s == nullptr) return -1;
+    if (*s < task_id_.size() && task_id_[*s] >= 0) return task_id_[*s];
+    return atom_id(a.pred, ground_args(a, bind), false);
+  }
+
   /// Ground a conjunction of literals under `bind`: false if it can never hold.
   bool ground_condition(const std::vector<LLiteral>& lits, const std::vector<std::int64_t>& bind,
                         symbolic::Condition& out) {
@@ -376,13 +384,12 @@ class Grounder {
         if (!check(l, bind)) return false;
         continue;
       }
-      const auto args = ground_args(l.atom, bind);
-      const std::uint32_t* s = find(l.atom.pred, args);
-      if (s == nullptr) {
+      const std::int64_t id = reached_id(l.atom, bind);
+      if (id < 0) {
         if (!l.negated) return false;  // unreachable atom: never true
         continue;                      // its negation always holds
       }
-      (l.negated ? out.neg : out.pos).push_back(symbolic::AtomId(atom_id(l.atom.pred, args, false)));
+      (l.negated ? out.neg : out.pos).push_back(symbolic::AtomId(id));
     }
     return true;
   }
@@ -390,9 +397,13 @@ class Grounder {
   void add_effect(const LEffect& e, const std::vector<std::int64_t>& bind, symbolic::Action& act) {
     symbolic::ConditionalEffect ce;
     if (!ground_condition(e.condition, bind, ce.condition)) return;
-    for (const auto& x : e.add) ce.add.push_back(symbolic::AtomId(atom_id(x.pred, ground_args(x, bind), true)));
+    for (const auto& x : e.add) {
+      std::int64_t id = reached_id(x, bind);
+      if (id < 0) id = atom_id(x.pred, ground_args(x, bind), true);  // not expected: adds of fired rules are reached
+      ce.add.push_back(symbolic::AtomId(id));
+    }
     for (const auto& x : e.del) {
-      const auto id = atom_id(x.pred, ground_args(x, bind), false);
+      const auto id = reached_id(x, bind);
       if (id >= 0) ce.del.push_back(symbolic::AtomId(id));
     }
     if (ce.add.empty() && ce.del.empty()) return;

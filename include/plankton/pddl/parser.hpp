@@ -228,8 +228,8 @@ struct Checker {
     for (std::size_t i = 1; i < e.items.size(); ++i) {
       const SExpr& a = e.items[i];
       if (a.is_list()) {
-        fail("unsupported.numeric_fluent", a.loc(),
-             "a function term as argument (numeric fluents other than total-cost) is not supported");
+        unsupported("numeric_fluent", a.loc(),
+                    "a function term as argument (numeric fluents other than total-cost) is not supported");
       }
       if (a.is(TokenKind::variable)) {
         if (!allow_vars) fail("parse.unexpected_variable", a.loc(), "variable '" + a.tok.text + "' in a ground context");
