@@ -6,10 +6,10 @@
 ///    over the lifted schemas, in the spirit of Fast Downward's translator (Helmert 2009, AIJ 173, section 5)
 ///    and FF's grounding (Hoffmann & Nebel 2001, section 4): every atom is popped from a queue once; for
 ///    each body literal it unifies with, the remaining literals are joined against the atoms popped so far,
-///    choosing at every step the literal with the most bound arguments (static predicates first, then the
-///    smallest relation) and looking candidates up in a per-argument index. Parameters that no positive
-///    literal constrains are enumerated over their type last. Equalities and static negative literals are
-///    checked as soon as their arguments are bound.
+///    choosing at every step the most constrained literal: the one with the fewest candidates in a
+///    per-(argument, object) index over its bound arguments (ties: static predicates first). Parameters that
+///    no positive literal constrains are enumerated over their type last. Equalities and static negative
+///    literals are checked as soon as their arguments are bound.
 /// 2. Only action instances found by the fixpoint are instantiated; static predicates (in no effect) are
 ///    evaluated and removed, negative literals over unreachable atoms dropped (always true), conditional
 ///    effects whose condition is unreachable dropped, and actions needing the absence of an atom that holds

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "fixtures.hpp"
@@ -146,6 +147,70 @@ std::pair<std::string, std::string> keva_style(int planks) {
 
 }  // namespace
 
+/// Reference: naive relaxed reachability over *all* parameter bindings (no joins, no indexes).
+struct Brute {
+  std::set<std::string> atoms;    // fluent reachable atoms
+  std::set<std::string> actions;  // reachable action instances "(name args)"
+};
+Brute brute_force(const pd::NormalTask& nt) {
+  std::set<std::pair<std::uint32_t, std::vector<std::uint32_t>>> reached(nt.init.begin(), nt.init.end());
+  auto arg = [](const pd::LTerm& t, const std::vector<std::uint32_t>& b) { return t.is_var ? b[t.id] : t.id; };
+  auto ground = [&](const pd::LAtom& a, const std::vector<std::uint32_t>& b) {
+    std::vector<std::uint32_t> g;
+    for (const auto& t : a.args) g.push_back(arg(t, b));
+    return std::make_pair(a.pred, g);
+  };
+  auto holds = [&](const std::vector<pd::LLiteral>& lits, const std::vector<std::uint32_t>& b) {
+    for (const auto& l : lits) {
+      if (l.atom.pred == pd::equality_predicate) {
+        if ((arg(l.atom.args[0], b) == arg(l.atom.args[1], b)) == l.negated) return false;
+      } else if (!l.negated) {
+        if (!reached.count(ground(l.atom, b))) return false;
+      } else if (!nt.fluent[l.atom.pred] && reached.count(ground(l.atom, b))) {
+        return false;  // static negative literal
+      }
+    }
+    return true;
+  };
+  // Enumerate all bindings of `vars` (over their domains) on top of `b`.
+  std::function<void(const pd::LAction&, const std::vector<std::uint32_t>&, std::size_t, std::vector<std::uint32_t>&,
+                     const std::function<void()>&)>
+      each = [&](const pd::LAction& a, const std::vector<std::uint32_t>& vars, std::size_t i, std::vector<std::uint32_t>& b,
+                 const std::function<void()>& f) {
+        if (i == vars.size()) return f();
+        for (auto o : a.domains[vars[i]]) {
+          b[vars[i]] = o;
+          each(a, vars, i + 1, b, f);
+        }
+      };
+  Brute out;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& a : nt.actions) {
+      std::vector<std::uint32_t> b(a.domains.size(), 0), params;
+      for (std::uint32_t v = 0; v < a.num_params; ++v) params.push_back(v);
+      each(a, params, 0, b, [&] {
+        if (!holds(a.pre, b)) return;
+        std::string n = "(" + a.name;
+        for (std::uint32_t v = 0; v < a.num_params; ++v) n += " " + nt.objects.names[b[v]];
+        out.actions.insert(n + ")");
+        for (const auto& e : a.effects)
+          each(a, e.vars, 0, b, [&] {
+            if (!holds(e.condition, b)) return;
+            for (const auto& x : e.add) changed |= reached.insert(ground(x, b)).second;
+          });
+      });
+    }
+  }
+  for (const auto& [p, args] : reached) {
+    if (!nt.fluent[p]) continue;
+    std::string n = "(" + nt.predicates[p];
+    for (auto o : args) n += " " + nt.objects.names[o];
+    out.atoms.insert(n + ")");
+  }
+  return out;
+}
+
 TEST_CASE("grounding: reachability prunes unreachable atoms and actions; static predicates vanish", "[pddl][ground]") {
   const auto r = pd::load_strings(reach_domain, reach_problem);
   const auto& t = r.task;
@@ -280,6 +345,31 @@ TEST_CASE("grounding: Keva-style problem with 100 planks and static supports", "
   CHECK(r.task.num_actions() == 200);
   CHECK(r.task.num_atoms() == 301);  // in-stock, placed, holding x100 + handempty
   CHECK(solve(r.task) == 200);
+}
+
+TEST_CASE("grounding: the join-based fixpoint finds exactly what naive enumeration finds", "[pddl][ground]") {
+  std::vector<std::pair<std::string, std::string>> pairs = {
+      {blocks_domain, blocks_problem}, {reach_domain, reach_problem}, {quant_domain, quant_problem},
+      {cost_domain, cost_problem}, keva_style(9)};
+  const auto shared = plankton::test::shared_dir();
+  if (!shared.empty() && std::filesystem::exists(shared / "keva/pddl"))
+    pairs.emplace_back(pd::read_file((shared / "keva/pddl/keva_deterministic_domain.pddl").string()),
+                       pd::read_file((shared / "keva/pddl/keva_deterministic_pi.problem").string()));
+  for (const auto& [dt, pt] : pairs) {
+    std::vector<pd::Warning> w;
+    const auto d = pd::parse_domain(dt, w);
+    const auto p = pd::parse_problem(pt, d, w);
+    const auto nt = pd::normalize(d, p);
+    const auto task = pd::ground(nt);
+    const Brute ref = brute_force(nt);
+    INFO("domain " << d.name);
+    std::set<std::string> atoms, actions;
+    for (std::size_t i = 0; i < task.atoms.size(); ++i) atoms.insert(task.atom_name(sym::AtomId(i)));
+    for (std::size_t i = 0; i < task.actions.size(); ++i) actions.insert(task.action_name(sym::ActionId(i)));
+    CHECK(atoms == ref.atoms);
+    CHECK(actions == ref.actions);
+    CHECK(!ref.actions.empty());
+  }
 }
 
 TEST_CASE("grounding: blocksworld solves and matches the hand count", "[pddl][ground]") {
