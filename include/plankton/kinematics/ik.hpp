@@ -67,10 +67,11 @@ struct IkResult {
 /// Robots the IK layer works with: a `Robot` that also gives TCP + Jacobian in one pass and limit helpers
 /// (every `SerialChain` does).
 template <class R>
-concept IkRobot = Robot<R> && requires(const R& r, const typename R::Config& q, Pose& T,
+concept IkRobot = Robot<R> && requires(const R& r, const typename R::Config& q, typename R::Config& qm, Pose& T,
                                        typename R::Jacobian& J, Rng& rng) {
   { r.tcp_and_jacobian(q, T, J) } noexcept;
   { r.within_limits(q, 1e-9) } -> std::convertible_to<bool>;
+  r.clamp(qm);
   { r.random_config(rng) } -> std::convertible_to<typename R::Config>;
   { r.num_dof() } -> std::convertible_to<int>;
 };
