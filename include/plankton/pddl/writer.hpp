@@ -113,6 +113,67 @@ inline void requirements(std::string& out, const std::vector<Requirement>& rs) {
 
 }  // namespace detail
 
+namespace detail {
+inline void uses(const Formula& f, unsigned& r, bool under_not = false) {
+  switch (f.kind) {
+    case FormulaKind::atom:
+      if (f.atom.predicate == "=") r |= 1u << 4;
+      else if (under_not) r |= 1u << 2;
+      return;
+    case FormulaKind::neg:
+      if (f.children[0].kind != FormulaKind::atom) r |= 1u << 3;
+      uses(f.children[0], r, true);
+      return;
+    case FormulaKind::disj:
+    case FormulaKind::imply: r |= 1u << 3; break;
+    case FormulaKind::exists: r |= 1u << 5; break;
+    case FormulaKind::forall: r |= 1u << 6; break;
+    case FormulaKind::conj: break;
+  }
+  for (const auto& c : f.children) uses(c, r);
+}
+inline void uses(const Effect& e, unsigned& r) {
+  if (e.kind == EffectKind::when) {
+    r |= 1u << 7;
+    uses(e.condition, r);
+  }
+  if (e.kind == EffectKind::forall) r |= 1u << 7;
+  if (e.kind == EffectKind::increase) r |= 1u << 8;
+  for (const auto& c : e.children) uses(c, r);
+}
+inline bool typed(const std::vector<TypedName>& xs) {
+  for (const auto& x : xs)
+    if (!x.types.empty()) return true;
+  return false;
+}
+}  // namespace detail
+
+/// The requirements a domain (and optionally its problem) actually uses, in canonical order: set
+/// `domain.requirements` from this before writing a domain built in code, so that strict mode accepts it.
+[[nodiscard]] inline std::vector<Requirement> required_requirements(const Domain& d, const Problem* p = nullptr) {
+  unsigned r = 1u;  // :strips
+  bool typing = !d.types.empty() || detail::typed(d.constants);
+  for (const auto& x : d.predicates) typing |= detail::typed(x.params);
+  for (const auto& a : d.actions) {
+    typing |= detail::typed(a.params);
+    detail::uses(a.precondition, r);
+    detail::uses(a.effect, r);
+  }
+  if (p != nullptr) {
+    typing |= detail::typed(p->objects);
+    detail::uses(p->goal, r);
+    if (p->minimize_total_cost) r |= 1u << 8;
+  }
+  if (typing) r |= 1u << 1;
+  static const char* names[] = {":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+                                ":existential-preconditions", ":universal-preconditions", ":conditional-effects",
+                                ":action-costs"};
+  std::vector<Requirement> out;
+  for (unsigned i = 0; i < 9; ++i)
+    if (r & (1u << i)) out.push_back(Requirement{names[i], {}});
+  return out;
+}
+
 /// PDDL text of a domain.
 [[nodiscard]] inline std::string to_pddl(const Domain& d) {
   std::string out = "(define (domain " + d.name + ")\n";

@@ -487,8 +487,27 @@ TEST_CASE("writer: an AST built in code loads", "[pddl][writer]") {
   p.objects = {{"l1", {"lamp"}, {}}, {"l2", {"lamp"}, {}}, {"l3", {"lamp"}, {}}};
   p.init.push_back(pd::Formula::make_atom("wired", {"l1", "l2"}).atom);
   p.goal = pd::Formula::make_and({pd::Formula::make_atom("on", {"l2"}), pd::Formula::make_atom("on", {"l3"})});
+  // The declared requirements match what the AST uses (strict mode would reject anything missing).
+  std::vector<std::string> req;
+  for (const auto& q : pd::required_requirements(d, &p)) req.push_back(q.name);
+  CHECK(req == std::vector<std::string>{":strips", ":typing", ":negative-preconditions", ":conditional-effects"});
   const auto r = pd::load_strings(pd::to_pddl(d), pd::to_pddl(p), pd::Options{true});
   CHECK(r.warnings.empty());
+  // Requirements inferred for a file that under-declares them make it pass strict mode.
+  if (!plankton::test::shared_dir().empty() && std::filesystem::exists(plankton::test::shared_dir() / "keva/pddl")) {
+    const auto dir = plankton::test::shared_dir() / "keva/pddl";
+    std::vector<pd::Warning> w;
+    auto kd = pd::parse_domain(pd::read_file((dir / "keva_deterministic_domain.pddl").string()), w);
+    auto kp = pd::parse_problem(pd::read_file((dir / "keva_deterministic_tower_12.problem").string()), kd, w);
+    kd.requirements = pd::required_requirements(kd, &kp);
+    for (auto& pr : kd.predicates)  // the one quirk left: repeated predicate parameter names
+      for (std::size_t i = 0; i < pr.params.size(); ++i) pr.params[i].name = "?a" + std::to_string(i);
+    const auto strict = pd::load_strings(pd::to_pddl(kd), pd::to_pddl(kp), pd::Options{true});
+    CHECK(strict.warnings.empty());
+    CHECK(canonical(strict.task) == canonical(pd::load_strings(pd::read_file((dir / "keva_deterministic_domain.pddl").string()),
+                                                               pd::read_file((dir / "keva_deterministic_tower_12.problem").string()))
+                                                  .task));
+  }
   CHECK(r.task.num_actions() == 3);
   const auto& a = r.task.actions[*r.task.find_action("(switch-on l1)")];
   CHECK(a.cond.empty());  // (wired l1 l2) is static and true: the effect became unconditional
