@@ -12,3 +12,6 @@
 #include <plankton/keva/scene.hpp>
 #include <plankton/keva/json_io.hpp>
 #include <plankton/keva/collada.hpp>
+#include <plankton/keva/library.hpp>
+#include <plankton/keva/abstract_model.hpp>
+#include <plankton/keva/load.hpp>

@@ -31,8 +31,9 @@ namespace plankton::keva {
 /// Parameters of the stability test.
 struct StabilityOptions {
   double friction = 0.5;   ///< Coulomb coefficient (wood on wood: 0.3 - 0.6)
-  int cone_sides = 8;      ///< generators of the inscribed friction pyramid (>= 3)
+  int cone_sides = 4;      ///< generators of the inscribed friction pyramid (>= 3)
   bool com_check = true;   ///< run the centre-of-mass test first (a fast necessary condition)
+  bool lp = true;          ///< solve the contact-force LP (false: only the necessary centre-of-mass test)
 };
 
 /// Why an assembly is unstable.
@@ -179,6 +180,7 @@ struct GlpkProblem {
       if (!check_set(in, pts, i)) return r;
     }
   }
+  if (!opt.lp) return r;
   // 3. contact-force LP
   std::vector<int> row_of(n, -1);
   int rows = 0;
@@ -234,14 +236,15 @@ struct GlpkProblem {
     glp_add_cols(lp.p, cols);
     for (int j = 1; j <= cols; ++j) {
       glp_set_col_bnds(lp.p, j, GLP_LO, 0.0, 0.0);
-      glp_set_obj_coef(lp.p, j, 1.0);
+      glp_set_obj_coef(lp.p, j, 0.0);  // pure feasibility: every basis is dual feasible
     }
     glp_load_matrix(lp.p, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
   }
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
-  parm.presolve = GLP_ON;
+  parm.presolve = GLP_OFF;
+  parm.meth = GLP_DUALP;  // with a zero objective the dual simplex only repairs primal infeasibility
   const int ret = cols > 0 ? glp_simplex(lp.p, &parm) : GLP_ENOPFS;
   const int st = cols > 0 ? glp_get_status(lp.p) : GLP_NOFEAS;
   const bool feasible = ret == 0 && (st == GLP_OPT || st == GLP_FEAS);
@@ -267,15 +270,106 @@ struct OrderCheck {
   StabilityResult result;                    ///< the verdict at that stage
 };
 
+/// Incremental stage checker: planks are added one at a time and the contact-force LP is extended by the new
+/// plank's six equilibrium rows and its contacts' columns, then re-solved from the previous basis (dual simplex,
+/// warm start), so checking all n stages of an order costs far less than n independent LPs.
+class StageChecker {
+ public:
+  /// Prepare for `s` and its analysis `a` (both must outlive the checker).
+  StageChecker(const Structure& s, const Analysis& a, const StabilityOptions& opt = {})
+      : s_(s), a_(a), opt_(opt), present_(s.planks.size(), 0), row_of_(s.planks.size(), -1) {
+    glp_term_out(GLP_OFF);
+    glp_set_obj_dir(lp_.p, GLP_MIN);
+    const int L = std::max(3, opt.cone_sides);
+    for (int l = 0; l < L; ++l) {
+      const double t = 2.0 * 3.14159265358979323846 * l / L;
+      dirs_.emplace_back(opt.friction * std::cos(t), opt.friction * std::sin(t), 1.0);
+    }
+  }
+  /// Add plank `p` and return the verdict for the assembly placed so far.
+  StabilityResult add(std::size_t p) {
+    const std::size_t n = s_.planks.size();
+    present_[p] = 1;
+    StabilityOptions screen = opt_;
+    screen.lp = false;
+    StabilityResult r = check_stability(s_, a_, present_, screen);  // support + centre-of-mass tests
+    // extend the LP even when the screen failed, so later stages stay consistent
+    const int row0 = glp_get_num_rows(lp_.p);
+    glp_add_rows(lp_.p, 6);
+    row_of_[p] = row0;
+    for (int k = 0; k < 6; ++k) glp_set_row_bnds(lp_.p, row0 + k + 1, GLP_FX, k == 2 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
+    auto is = [&](int j) { return j < 0 || present_[static_cast<std::size_t>(j)]; };
+    for (const auto& c : a_.contacts) {
+      const bool mine = (c.above == p && is(c.below)) || (c.below == static_cast<int>(p) && present_[c.above]);
+      if (!mine) continue;
+      for (const Vec2& v : c.polygon) {
+        const Vec3 q(v.x(), v.y(), c.z);
+        for (const Vec3& d : dirs_) {
+          std::vector<int> idx{0};
+          std::vector<double> val{0.0};
+          auto put = [&](int row, double x) {
+            if (std::abs(x) > 1e-15) idx.push_back(row + 1), val.push_back(x);
+          };
+          const int ra = row_of_[c.above];
+          const Vec3 ma = ((q - s_.planks[c.above].pose.translation()) * 1000.0).cross(d);
+          for (int k = 0; k < 3; ++k) put(ra + k, d[k]), put(ra + 3 + k, ma[k]);
+          if (c.below >= 0) {
+            const std::size_t b = static_cast<std::size_t>(c.below);
+            const Vec3 mb = ((q - s_.planks[b].pose.translation()) * 1000.0).cross(-d);
+            for (int k = 0; k < 3; ++k) put(row_of_[b] + k, -d[k]), put(row_of_[b] + 3 + k, mb[k]);
+          }
+          const int col = glp_add_cols(lp_.p, 1);
+          glp_set_col_bnds(lp_.p, col, GLP_LO, 0.0, 0.0);
+          glp_set_mat_col(lp_.p, col, static_cast<int>(idx.size()) - 1, idx.data(), val.data());
+        }
+      }
+    }
+    if (!r.stable) return r;
+    (void)n;
+    r.lp_rows = glp_get_num_rows(lp_.p);
+    r.lp_cols = glp_get_num_cols(lp_.p);
+    bool feasible = false;
+    if (r.lp_cols > 0) {
+      glp_smcp parm;
+      glp_init_smcp(&parm);
+      parm.msg_lev = GLP_MSG_OFF;
+      parm.presolve = GLP_OFF;
+      parm.meth = GLP_DUALP;
+      int ret = glp_simplex(lp_.p, &parm);
+      if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND) {
+        glp_std_basis(lp_.p);
+        ret = glp_simplex(lp_.p, &parm);
+      }
+      const int st = glp_get_status(lp_.p);
+      feasible = ret == 0 && (st == GLP_OPT || st == GLP_FEAS);
+    }
+    if (!feasible) {
+      r.stable = false;
+      r.reason = Instability::no_equilibrium;
+      r.message = "no contact forces within the friction cones (mu = " + std::to_string(opt_.friction) +
+                  ") hold every plank in equilibrium";
+    }
+    return r;
+  }
+
+ private:
+  const Structure& s_;
+  const Analysis& a_;
+  StabilityOptions opt_;
+  std::vector<char> present_;
+  std::vector<int> row_of_;
+  std::vector<Vec3> dirs_;
+  detail::GlpkProblem lp_;
+};
+
 /// Check the assemblies order[0..k] for k = 0, 1, ... (stops at the first unstable stage).
 [[nodiscard]] inline OrderCheck check_order(const Structure& s, const Analysis& a,
                                             const std::vector<std::size_t>& order,
                                             const StabilityOptions& opt = {}) {
   OrderCheck out;
-  std::vector<char> present(s.planks.size(), 0);
+  StageChecker checker(s, a, opt);
   for (std::size_t k = 0; k < order.size(); ++k) {
-    present[order[k]] = 1;
-    StabilityResult r = check_stability(s, a, present, opt);
+    StabilityResult r = checker.add(order[k]);
     if (!r.stable) {
       out.stable = false;
       out.first_unstable = k;

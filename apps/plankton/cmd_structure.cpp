@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: MIT
+/// @file apps/plankton/cmd_structure.cpp
+/// `plankton structure info|export|pddl`: inspect, convert and abstract Keva structures (files or library names).
+#if defined(PLANKTON_WITH_KEVA)
+#include <plankton/keva.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "cli.hpp"
+
+namespace {
+
+namespace keva = plankton::keva;
+using plankton::cli::Parser;
+using plankton::cli::UsageError;
+
+/// Options every structure subcommand shares.
+struct Common {
+  std::string spec, nodes, plank, gap;
+  bool no_settle = false;
+  void declare(Parser& p) {
+    p.positional("FILE|NAME", "a .json / .dae file, or a library name such as tower:12", &spec)
+        .option("--nodes", "REGEX", "Collada: node names that form the structure (default: automatic)", &nodes)
+        .option("--plank", "PRESET", "plank model: default, kapla, keva", &plank)
+        .option("--gap-tol", "MM", "bridge gaps up to this many mm (default 1.5)", &gap)
+        .flag("--no-settle", "keep the file's heights (no settling onto z = 0)", &no_settle);
+  }
+  keva::LoadOptions options() const {
+    keva::LoadOptions o;
+    o.structure_nodes = nodes;
+    o.settle = !no_settle;
+    if (!plank.empty()) o.plank = keva::PlankSize::preset(plank, "--plank");
+    if (!gap.empty()) {
+      auto v = plankton::cli::parse_double(gap);
+      if (!v || *v < 0) throw UsageError("--gap-tol: '" + gap + "' is not a non-negative number");
+      o.validation.gap_tolerance = *v / 1000.0;
+    }
+    return o;
+  }
+};
+
+std::string mm(double m) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", m * 1000.0);
+  return b;
+}
+
+std::string name_of(const keva::Structure& s, int j) { return j < 0 ? "table" : s.planks[static_cast<std::size_t>(j)].name; }
+
+int run_info(const std::vector<std::string>& args) {
+  Common c;
+  bool json = false, no_plan = false;
+  Parser p("plankton structure info", "Plank count, size, orientations, support graph, layers, footprint, stability and the\n"
+                                      "first unstable stage of the build order the abstract planner produces.");
+  c.declare(p);
+  p.flag("--json", "print one JSON object", &json).flag("--no-plan", "skip the abstract planner (order = by layer)", &no_plan);
+  p.epilog("Exit codes: 0 stable, 1 unstable, 2 usage, 3 input error.");
+  if (!p.parse(args)) return 0;
+  const keva::Loaded L = keva::load_structure(c.spec, c.options());
+  const keva::Structure& s = L.structure;
+  const keva::Analysis a = keva::analyse(s, c.options().validation);
+  const keva::StabilityResult st = keva::check_stability(s, a);
+  std::vector<std::size_t> order = keva::layer_order(a);
+  keva::OrderCheck oc;
+  bool repaired = false, planned = false;
+  std::string plan_status = "skipped";
+  if (!no_plan && st.stable) {
+    const auto model = keva::make_abstract_model(s, a);
+    const auto bp = keva::solve_abstract(model, s, a);
+    plan_status = std::string(plankton::to_string(bp.status));
+    if (plankton::has_solution(bp.status)) {
+      planned = true;
+      oc = bp.stability;  // the planner's order as produced
+      order = bp.order;   // after repair, if it was needed
+      repaired = bp.repaired;
+    }
+  }
+  if (!planned) oc = keva::check_order(s, a, order);
+  std::map<std::string, int> hist{{"horizontal", 0}, {"vertical", 0}, {"sideways", 0}};
+  for (auto o : a.orientation) ++hist[std::string(keva::to_string(o))];
+  const keva::Bounds b = s.bounds();
+  if (json) {
+    nlohmann::json j;
+    j["name"] = s.name;
+    j["source"] = L.report.source;
+    j["format"] = L.report.format;
+    j["planks"] = s.count();
+    j["plank_size_mm"] = {s.size.length * 1000, s.size.width * 1000, s.size.thickness * 1000};
+    j["orientations"] = hist;
+    nlohmann::json sup = nlohmann::json::object();
+    for (std::size_t i = 0; i < s.count(); ++i) {
+      nlohmann::json l = nlohmann::json::array();
+      for (int k : a.supports[i]) l.push_back(name_of(s, k));
+      sup[s.planks[i].name] = l;
+    }
+    j["supports"] = sup;
+    nlohmann::json layers = nlohmann::json::array();
+    for (const auto& l : a.layers) {
+      nlohmann::json row = nlohmann::json::array();
+      for (auto i : l) row.push_back(s.planks[i].name);
+      layers.push_back(row);
+    }
+    j["layers"] = layers;
+    j["footprint_mm"] = {{"x", b.size().x() * 1000}, {"y", b.size().y() * 1000}, {"height", b.max.z() * 1000}};
+    j["stable"] = st.stable;
+    j["stability_message"] = st.message;
+    nlohmann::json ord = nlohmann::json::array();
+    for (auto i : order) ord.push_back(s.planks[i].name);
+    j["order"] = ord;
+    j["order_source"] = planned ? "planner" : "layers";
+    j["plan_status"] = plan_status;
+    if (oc.first_unstable) {
+      j["first_unstable_stage"] = {{"stage", *oc.first_unstable + 1}, {"reason", oc.result.message}};
+    } else {
+      j["first_unstable_stage"] = nullptr;
+    }
+    j["order_repaired"] = repaired;
+    nlohmann::json ign = nlohmann::json::array();
+    for (const auto& g : L.report.ignored) ign.push_back({{"name", g.name}, {"kind", g.kind}});
+    j["ignored_nodes"] = ign;
+    nlohmann::json gaps = nlohmann::json::array();
+    for (const auto& g : L.report.settle.gaps) gaps.push_back({{"plank", g.plank}, {"support", g.support}, {"gap_mm", g.gap * 1000}});
+    j["bridged_gaps"] = gaps;
+    j["settle_shift_mm"] = L.report.settle.shift * 1000;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "structure " << s.name << " (" << L.report.format << ": " << L.report.source << ")\n"
+              << "planks:      " << s.count() << " of " << mm(s.size.length) << " x " << mm(s.size.width) << " x "
+              << mm(s.size.thickness) << " mm\n"
+              << "orientation: " << hist["horizontal"] << " horizontal, " << hist["vertical"] << " vertical, "
+              << hist["sideways"] << " sideways\n"
+              << "footprint:   " << mm(b.size().x()) << " x " << mm(b.size().y()) << " mm, height " << mm(b.max.z()) << " mm\n"
+              << "layers:      " << a.layers.size() << "\n";
+    for (std::size_t l = 0; l < a.layers.size(); ++l) {
+      std::cout << "  " << l << ":";
+      for (auto i : a.layers[l]) std::cout << " " << s.planks[i].name;
+      std::cout << "\n";
+    }
+    std::cout << "supports:\n";
+    for (std::size_t i = 0; i < s.count(); ++i) {
+      std::cout << "  " << s.planks[i].name << " (" << keva::to_string(a.orientation[i]) << ") on";
+      for (int k : a.supports[i]) std::cout << " " << name_of(s, k);
+      std::cout << "\n";
+    }
+    if (!L.report.settle.gaps.empty() || L.report.settle.shift != 0) {
+      std::cout << "settled:     shifted " << mm(L.report.settle.shift) << " mm, " << L.report.settle.gaps.size() << " gap(s) bridged\n";
+      for (const auto& g : L.report.settle.gaps) std::cout << "  " << g.plank << " on " << g.support << ": " << mm(g.gap) << " mm\n";
+    }
+    for (const auto& g : L.report.ignored) std::cout << "ignored:     " << g.name << " (" << g.kind << ")\n";
+    std::cout << "stable:      " << (st.stable ? "yes" : "no") << (st.stable ? "" : " -- " + st.message) << "\n"
+              << "order:       " << (planned ? "abstract planner" : "by layer") << ";";
+    for (auto i : order) std::cout << " " << s.planks[i].name;
+    std::cout << "\n";
+    if (oc.first_unstable)
+      std::cout << "first unstable stage: " << *oc.first_unstable + 1 << " -- " << oc.result.message
+                << (repaired ? " (order repaired)" : "") << "\n";
+    else
+      std::cout << "every stage of the order is stable\n";
+  }
+  return st.stable ? 0 : 1;
+}
+
+int run_export(const std::vector<std::string>& args) {
+  Common c;
+  std::string format, out;
+  Parser p("plankton structure export", "Write a structure as JSON or Collada (Blender / MeshLab read the .dae).");
+  c.declare(p);
+  p.option("--format", "json|dae", "output format", &format).option("--out", "FILE", "output file", &out);
+  if (!p.parse(args)) return 0;
+  if (format != "json" && format != "dae") throw UsageError("plankton structure export: --format must be json or dae");
+  if (out.empty()) throw UsageError("plankton structure export: --out FILE is required");
+  const auto L = keva::load_structure(c.spec, c.options());
+  std::ofstream f(out, std::ios::binary);
+  if (!f) plankton::detail::throw_input_error("plankton.keva.io.write", plankton::SourceLocation{out, 0, 0, ""}, "cannot write the file");
+  f << (format == "json" ? keva::to_json_string(L.structure) : keva::to_collada(L.structure));
+  std::cout << "wrote " << out << " (" << L.structure.count() << " planks)\n";
+  return 0;
+}
+
+int run_pddl(const std::vector<std::string>& args) {
+  Common c;
+  std::string robot = "yumi", stations = "2", out;
+  Parser p("plankton structure pddl", "Generate the abstract PDDL domain and problem of a structure (thesis ch. 2.1).");
+  c.declare(p);
+  p.option("--robot", "yumi|fetch", "robot (grippers: yumi 2, fetch 1; default yumi)", &robot)
+      .option("--stations", "N", "number of plank stations (default 2)", &stations)
+      .option("--out", "DIR", "directory for domain.pddl and problem.pddl", &out);
+  if (!p.parse(args)) return 0;
+  if (out.empty()) throw UsageError("plankton structure pddl: --out DIR is required");
+  const auto n = plankton::cli::parse_int(stations);
+  if (!n || *n < 1 || *n > 100) throw UsageError("plankton structure pddl: --stations must be an integer in [1, 100]");
+  const auto L = keva::load_structure(c.spec, c.options());
+  const auto a = keva::analyse(L.structure, c.options().validation);
+  keva::ModelOptions mo;
+  mo.robot = keva::RobotSpec::from_name(robot);
+  mo.stations = static_cast<int>(*n);
+  const auto m = keva::make_abstract_model(L.structure, a, mo);
+  std::filesystem::create_directories(out);
+  for (const auto& [file, text] : {std::pair{std::string("domain.pddl"), m.domain_text()}, std::pair{std::string("problem.pddl"), m.problem_text()}}) {
+    const std::string path = (std::filesystem::path(out) / file).string();
+    std::ofstream f(path, std::ios::binary);
+    if (!f) plankton::detail::throw_input_error("plankton.keva.io.write", plankton::SourceLocation{path, 0, 0, ""}, "cannot write the file");
+    f << text;
+  }
+  std::cout << "wrote " << out << "/domain.pddl and problem.pddl (" << L.structure.count() << " planks, " << mo.robot.grippers
+            << " gripper(s), " << mo.stations << " station(s), " << m.must_precede.size() << " stability precedence(s))\n";
+  for (auto pl : m.unbuildable)
+    std::cerr << "warning: plank '" << L.structure.planks[pl].name << "' cannot be placed stably one plank at a time\n";
+  return 0;
+}
+
+int run_structure(const std::vector<std::string>& args) {
+  const std::vector<plankton::cli::Command> subs{
+      {"info", "plank count, supports, layers, footprint, stability, build order", run_info, 0},
+      {"export", "write a structure as JSON or Collada", run_export, 1},
+      {"pddl", "generate the abstract PDDL domain + problem", run_pddl, 2},
+  };
+  return plankton::cli::dispatch("plankton structure", subs, args);
+}
+
+}  // namespace
+
+PLANKTON_REGISTER_COMMAND("structure", "inspect, convert and abstract Keva plank structures", 40, run_structure);
+#endif
