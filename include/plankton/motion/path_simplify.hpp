@@ -40,7 +40,8 @@ struct SimplifyResult {
 };
 
 /// Shorten `path` in place by random shortcutting and redundant-waypoint removal (see file comment).
-/// The input path must be valid; each accepted change was checked with `checker.is_motion_valid`.
+/// The input path must be valid; each new waypoint was checked with `is_valid` and each new segment with
+/// `is_motion_valid`.
 template <class Space, class Checker>
 SimplifyResult simplify_path(const Space& space, Checker& checker, std::vector<typename Space::State>& path,
                              const SimplifySettings& settings = {}, const Budget& budget = {},
@@ -95,8 +96,9 @@ SimplifyResult simplify_path(const Space& space, Checker& checker, std::vector<t
         ++fails;
         continue;
       }
+      // p1 lies on a checked segment but maybe between two checked states: check it too
       ++r.motion_checks;
-      if (!checker.is_motion_valid(p1, p2)) {
+      if ((t1 > 0.0 && !checker.is_valid(p1)) || !checker.is_motion_valid(p1, p2)) {
         ++fails;
         continue;
       }

@@ -5,6 +5,9 @@
 
 #include <plankton/motion.hpp>
 
+#include <algorithm>
+#include <iostream>
+
 #include "toy_worlds.hpp"
 
 using namespace plankton;
@@ -250,4 +253,121 @@ TEST_CASE("bit_star: anytime cost is non-increasing and converges toward the opt
     CHECK(valid_fine(space, test::narrow_passage_2d(0.1), r.path, 0.01));
     CHECK(r.stats.batches >= 2);
   }
+}
+
+namespace {
+/// A 7-D world of random C-space balls (kept away from the two query corners).
+template <int N>
+test::ToyChecker<N> random_balls(std::size_t count, double radius, std::uint64_t seed, int dim) {
+  test::ToyChecker<N> w;
+  Rng rng(seed);
+  while (w.balls.size() < count) {
+    Eigen::Matrix<double, N, 1> c(dim);
+    for (int i = 0; i < dim; ++i) c[i] = rng.uniform(-3.0, 3.0);
+    const auto corner = Eigen::Matrix<double, N, 1>::Constant(dim, 2.5);
+    if ((c - corner).norm() < radius + 0.3 || (c + corner).norm() < radius + 0.3) continue;  // keep the corners free
+    w.balls.push_back({c, radius});
+  }
+  return w;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("planner laws: 7-D, static and dynamic size", "[motion][planner]", RrtcPlanner, BitStarPlanner) {
+  const double res = 0.05;
+  SECTION("JointSpace<7>") {
+    using V = Eigen::Matrix<double, 7, 1>;
+    const JointSpace<7> space(V::Constant(-3.0), V::Constant(3.0));
+    const auto world0 = random_balls<7>(40, 1.0, 3, 7);
+    for (std::uint64_t seed : {1u, 2u}) {
+      auto world = test::inflated(world0, res);
+      DiscreteMotionValidator<JointSpace<7>, test::ToyChecker<7>> checker(space, world, res);
+      const V a = V::Constant(-2.5), b = V::Constant(2.5);
+      const auto r = TestType::solve(space, checker, make_problem<V>(a, b), Budget::of_seconds(10), seed);
+      REQUIRE(r.ok());
+      CHECK(r.path.front() == a);
+      CHECK(r.path.back() == b);
+      CHECK(valid_fine(space, world0, r.path, res));
+    }
+  }
+  SECTION("JointSpace<Eigen::Dynamic>") {
+    using V = Eigen::VectorXd;
+    const DynamicJointSpace space(V::Constant(7, -3.0), V::Constant(7, 3.0));
+    const auto world0 = random_balls<Eigen::Dynamic>(40, 1.0, 3, 7);
+    auto world = test::inflated(world0, res);
+    DiscreteMotionValidator<DynamicJointSpace, test::ToyChecker<Eigen::Dynamic>> checker(space, world, res);
+    const V a = V::Constant(7, -2.5), b = V::Constant(7, 2.5);
+    const auto r = TestType::solve(space, checker, make_problem<V>(a, b), Budget::of_seconds(10), 1);
+    REQUIRE(r.ok());
+    CHECK(r.path.front() == a);
+    CHECK(r.path.back() == b);
+    DiscreteMotionValidator<DynamicJointSpace, test::ToyChecker<Eigen::Dynamic>> fine(space, world, res / 10);
+    CHECK(is_path_valid(fine, r.path));
+  }
+}
+
+// Not run by default: `plankton-tests-motion "[.bench]"` prints planner timings on a 7-D toy world.
+TEST_CASE("planner benchmark: 7-D random balls", "[.bench][planner]") {
+  using V = Eigen::Matrix<double, 7, 1>;
+  const JointSpace<7> space(V::Constant(-3.0), V::Constant(3.0));
+  const std::size_t balls = GENERATE(60u, 400u);
+  const auto world0 = random_balls<7>(balls, 1.0, 3, 7);
+  const std::string scenario = "toy7d-balls" + std::to_string(balls);
+  Rng rng(17);
+  std::vector<std::pair<V, V>> queries;
+  auto world_q = world0;
+  while (queries.size() < 100) {
+    V a, b;
+    for (int i = 0; i < 7; ++i) {
+      a[i] = rng.uniform(-3.0, 3.0);
+      b[i] = rng.uniform(-3.0, 3.0);
+    }
+    if (world_q.is_valid(a) && world_q.is_valid(b)) queries.emplace_back(a, b);
+  }
+  auto run = [&](const char* name, auto&& solve) {
+    std::vector<double> ms, checks, len;
+    std::size_t solved = 0;
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+      auto world = world0;
+      DiscreteMotionValidator<JointSpace<7>, test::ToyChecker<7>> checker(space, world, 0.02);
+      const auto r = solve(checker, make_problem<V>(queries[i].first, queries[i].second), i);
+      if (!r.ok()) continue;
+      ++solved;
+      ms.push_back(static_cast<double>(r.stats.total_ns) * 1e-6);
+      checks.push_back(static_cast<double>(r.stats.checks));
+      len.push_back(r.cost);
+    }
+    auto median = [](std::vector<double> v) {
+      if (v.empty()) return 0.0;
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    auto p95 = [](std::vector<double> v) {
+      if (v.empty()) return 0.0;
+      std::sort(v.begin(), v.end());
+      return v[std::min(v.size() - 1, v.size() * 95 / 100)];
+    };
+    std::cout << scenario << "," << name << "," << queries.size() << "," << solved << "," << median(ms) << ","
+              << p95(ms) << "," << median(checks) << "," << median(len) << "\n";
+  };
+  std::cout << "scenario,planner,queries,solved,median_ms,p95_ms,median_checks,median_length\n";
+  run("plankton-rrtconnect", [&](auto& checker, const auto& p, std::size_t seed) {
+    RrtConnect<JointSpace<7>, std::decay_t<decltype(checker)>> planner(space, checker);
+    return planner.solve(p, Budget::of_seconds(1.0), seed);
+  });
+  run("plankton-rrtconnect-bruteforce-nn", [&](auto& checker, const auto& p, std::size_t seed) {
+    RrtConnect<JointSpace<7>, std::decay_t<decltype(checker)>, UniformSampler<JointSpace<7>>, LinearNeighbors<7>> planner(
+        space, checker);
+    return planner.solve(p, Budget::of_seconds(1.0), seed);
+  });
+  run("plankton-bitstar-first", [&](auto& checker, const auto& p, std::size_t seed) {
+    BitStarSettings st;
+    st.stop_on_first_solution = true;
+    BitStar<JointSpace<7>, std::decay_t<decltype(checker)>> planner(space, checker, st);
+    return planner.solve(p, Budget::of_seconds(1.0), seed);
+  });
+  run("plankton-bitstar-100ms", [&](auto& checker, const auto& p, std::size_t seed) {
+    BitStar<JointSpace<7>, std::decay_t<decltype(checker)>> planner(space, checker);
+    return planner.solve(p, Budget::of_seconds(0.1), seed);
+  });
+  SUCCEED();
 }
