@@ -408,6 +408,14 @@ struct Compiler {
 
 }  // namespace detail
 
+/// True if the effect contains `(increase (total-cost) ...)`.
+[[nodiscard]] inline bool has_increase(const Effect& e) noexcept {
+  if (e.kind == EffectKind::increase) return true;
+  for (const auto& c : e.children)
+    if (has_increase(c)) return true;
+  return false;
+}
+
 /// Compile a checked domain + problem into the ADL-free lifted task (see the file comment).
 [[nodiscard]] inline NormalTask normalize(const Domain& d, const Problem& p) {
   NormalTask nt;
@@ -419,7 +427,9 @@ struct Compiler {
     nt.arity.push_back(std::uint32_t(pd.params.size()));
   }
   for (const auto& f : d.functions) nt.functions.push_back(f.name);
-  nt.has_costs = d.has_requirement(":action-costs") || p.minimize_total_cost;
+  // Costs are used when the problem minimises total-cost or some action increases it; otherwise every action
+  // costs 1 (also when :action-costs is declared but unused).
+  nt.has_costs = p.minimize_total_cost;
   detail::Compiler cc(nt);
   for (const auto& a : d.actions) {
     ++nt.schemas;
@@ -440,9 +450,7 @@ struct Compiler {
     std::vector<detail::Compiler::Env> cond_envs;
     cc.budget = 0;
     cc.flatten(a.effect, env, vars, conds, cond_envs, base, units);
-    if (!units.empty() || base.cost_constant > 0 || !base.cost_terms.empty()) {
-      if (base.cost_constant > 0 || !base.cost_terms.empty()) nt.has_costs = true;
-    }
+    if (has_increase(a.effect)) nt.has_costs = true;
     // Group units by (vars, condition disjunct).
     std::map<std::pair<std::vector<std::uint32_t>, std::vector<LLiteral>>, std::size_t> group;
     for (auto& u : units) {

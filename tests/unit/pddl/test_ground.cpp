@@ -298,10 +298,17 @@ TEST_CASE("grounding: action costs from numbers and static functions", "[pddl][g
   CHECK(t.actions[*t.find_action("(go b c)")].cost == 2.5);
   CHECK(t.actions[*t.find_action("(jump b a)")].cost == 7.0);
   CHECK_FALSE(has_atom(t, "(road a b)"));
-  // Without :action-costs every action costs 1.
-  const auto b = pd::load_strings(blocks_domain, blocks_problem);
+  // Costs are in use through the increase effects even without a metric.
+  const auto nm = pd::load_strings(cost_domain, replace(cost_problem, "(:metric minimize (total-cost))", ""));
+  CHECK(nm.task.has_costs);
+  CHECK(nm.task.actions[*nm.task.find_action("(go a b)")].cost == 3.0);
+  // Without increase effects and metric every action costs 1, even with :action-costs declared.
+  const auto b = pd::load_strings(replace(blocks_domain, ":strips :typing", ":strips :typing :action-costs"), blocks_problem);
   CHECK_FALSE(b.task.has_costs);
   for (const auto& a : b.task.actions) CHECK(a.cost == 1.0);
+  // With costs in use, an action without increase costs 0 (IPC semantics).
+  const auto z = pd::load_strings(replace(cost_domain, "(increase (total-cost) 7)", "(and)"), cost_problem);
+  CHECK(z.task.actions[*z.task.find_action("(jump b a)")].cost == 0.0);
 }
 
 TEST_CASE("grounding: goals (negative, static, unreachable, disjunctive)", "[pddl][ground]") {
