@@ -8,9 +8,10 @@
 /// joint j7 on a grid that starts at the seed and alternates outward; at each j7 value the remaining 6R is solved
 /// by a projected Levenberg-Marquardt iteration (6 x 6, square, so Newton converges quadratically near a solution)
 /// seeded by continuation (the solutions found at the neighbouring j7 value), by the caller's seed and by random
-/// restarts. Every solution is polished to |e| < 1e-11 and FK-verified. `ik_near` first runs the unlocked 7-DOF
-/// iteration from the seed (the nearest solution when the seed is close) before sweeping; if the sweep finds
-/// nothing, unlocked random restarts use the rest of the budget.
+/// restarts. Every solution is polished to |e| < 1e-11 and FK-verified. `ik_near` (first solution) does not
+/// sweep: it runs the unlocked 7-DOF iteration from the seed (the nearest solution when the seed is close) and
+/// then from random restarts, which succeeds more often per attempt than the locked 6R. `ik_all` sweeps; if the
+/// sweep finds nothing, unlocked random restarts use the rest of the budget.
 #pragma once
 
 #include <cmath>
@@ -46,15 +47,21 @@ class YumiIk {
     Rng rng(o.seed);
     bool exhausted = false;
     if (o.first_only && !o.free_value) {
-      Config q = seed;
-      r_.clamp(q);
-      ++res.stats.attempts;
-      if (detail::lm_solve(r_, target, q, o.max_iterations, -1, res.stats)) sink.offer(q);
-      if (sink.full()) {
-        sink.finish(false);
-        res.stats.seconds = clock.elapsed();
-        return res;
+      // First solution: unlocked 7-DOF iterations from the seed, then from random restarts. (Measured: an
+      // unlocked restart succeeds more often than a locked one, so the j7 sweep is kept for ik_all.)
+      for (std::uint64_t attempt = 0; !sink.full(); ++attempt) {
+        if (attempt > 0 && (clock.expired_now() || attempt >= o.budget.iterations)) {
+          exhausted = true;
+          break;
+        }
+        Config q = attempt == 0 ? seed : r_.random_config(rng);
+        r_.clamp(q);
+        ++res.stats.attempts;
+        if (detail::lm_solve(r_, target, q, o.max_iterations, -1, res.stats)) sink.offer(q);
       }
+      sink.finish(exhausted);
+      res.stats.seconds = clock.elapsed();
+      return res;
     }
     const double lo = r_.lower()[free_index], hi = r_.upper()[free_index];
     const double step = o.free_resolution > 0 ? o.free_resolution : default_resolution;
@@ -107,7 +114,7 @@ class YumiIk {
   [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
     return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
   }
-  /// First solution: the unlocked iteration from the seed, then the j7 sweep from the seed's j7 outward.
+  /// First solution: the unlocked iteration from the seed, then unlocked random restarts.
   [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
     o.first_only = true;
     return ik_all(target, seed, o);

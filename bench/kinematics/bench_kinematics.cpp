@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+/// @file bench/kinematics/bench_kinematics.cpp
+/// `plankton-bench-kinematics [--samples N] [--seed S]`: FK/Jacobian cost and IK solve rate/latency of the
+/// analytic solvers and the numeric fallback (and, in the `-kdl` build, KDL's ChainIkSolverPos_NR_JL with
+/// random restarts) on the same random reachable poses (FK of uniform in-limit configurations), 5 ms budget.
+/// CSV on stdout. median_us_all is measured on the first min(N, 1000) poses (ik_all runs to its budget).
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <plankton/core/stopwatch.hpp>
+#include <plankton/kinematics.hpp>
+
+#ifdef PLANKTON_BENCH_KDL
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+#endif
+
+using namespace plankton;
+using namespace plankton::kinematics;
+
+namespace {
+
+constexpr double kBudget = 0.005;
+
+struct Row {
+  std::string robot, chain, solver;
+  int samples = 0;
+  double solve_rate = 0, median_first = 0, median_all = 0, p95_first = 0, fk_ns = 0, jac_ns = 0;
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+void print(const Row& r) {
+  std::printf("%s,%s,%s,%d,%.4f,%.2f,%.2f,%.2f,%.1f,%.1f\n", r.robot.c_str(), r.chain.c_str(), r.solver.c_str(),
+              r.samples, r.solve_rate, r.median_first, r.median_all, r.p95_first, r.fk_ns, r.jac_ns);
+  std::fflush(stdout);
+}
+
+template <class R>
+std::pair<double, double> fk_jac_ns(const R& r, const std::vector<typename R::Config>& qs) {
+  auto ws = r.make_workspace();
+  double sink = 0;
+  const int reps = 20;
+  Stopwatch sw;
+  for (int k = 0; k < reps; ++k)
+    for (const auto& q : qs) {
+      r.fk(q, ws);
+      sink += ws.link_pose(r.tcp_link()).translation().x();
+    }
+  const double fk = sw.seconds() * 1e9 / (reps * static_cast<double>(qs.size()));
+  sw.reset();
+  for (int k = 0; k < reps; ++k)
+    for (const auto& q : qs) sink += r.jacobian(q)(0, 0);
+  const double jac = sw.seconds() * 1e9 / (reps * static_cast<double>(qs.size()));
+  if (sink == 12345.678) std::printf("#\n");
+  return {fk, jac};
+}
+
+template <class R, class Solver>
+Row run_solver(const std::string& robot, const std::string& chain, const std::string& name, const R& r,
+               const Solver& ik, const std::vector<Pose>& targets, const std::vector<typename R::Config>& qs) {
+  Row row{robot, chain, name, static_cast<int>(targets.size())};
+  const typename R::Config seed = (r.lower() + r.upper()) / 2;
+  IkOptions o;
+  o.budget = Budget::of_seconds(kBudget);
+  std::vector<double> first, all;
+  int solved = 0;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    Stopwatch sw;
+    const auto res = ik.ik_near(targets[i], seed, o);
+    first.push_back(sw.seconds() * 1e6);
+    solved += res.ok();
+  }
+  for (std::size_t i = 0; i < std::min<std::size_t>(targets.size(), 1000); ++i) {
+    Stopwatch sw;
+    const auto res = ik.ik_all(targets[i], seed, o);
+    all.push_back(sw.seconds() * 1e6);
+  }
+  row.solve_rate = static_cast<double>(solved) / static_cast<double>(targets.size());
+  row.median_first = quantile(first, 0.5);
+  row.p95_first = quantile(first, 0.95);
+  row.median_all = quantile(all, 0.5);
+  std::tie(row.fk_ns, row.jac_ns) = fk_jac_ns(r, qs);
+  return row;
+}
+
+#ifdef PLANKTON_BENCH_KDL
+/// KDL's NR_JL (Newton-Raphson with joint limits, pseudo-inverse velocity solver) with random restarts until
+/// the budget; a solution counts when its FK (plankton's model) matches to 1e-6 m / 1e-6 rad.
+template <class R>
+Row run_kdl(const std::string& robot, const std::string& chain_name, const R& r, const std::string& urdf,
+            const std::string& base, const std::string& tip, double tcp_z, const std::vector<Pose>& targets,
+            std::uint64_t seed_value) {
+  Row row{robot, chain_name, "kdl_nr_jl", static_cast<int>(targets.size())};
+  KDL::Tree tree;
+  if (!kdl_parser::treeFromFile(urdf, tree)) {
+    std::fprintf(stderr, "kdl: cannot parse %s\n", urdf.c_str());
+    return row;
+  }
+  KDL::Chain chain;
+  tree.getChain(base, tip, chain);
+  if (tcp_z != 0) chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Vector(0, 0, tcp_z))));
+  const unsigned n = chain.getNrOfJoints();
+  KDL::JntArray lo(n), hi(n), q0(n), out(n);
+  for (unsigned i = 0; i < n; ++i) {
+    lo(i) = r.lower()[static_cast<int>(i)];
+    hi(i) = r.upper()[static_cast<int>(i)];
+  }
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::ChainIkSolverVel_pinv vik(chain);
+  KDL::ChainIkSolverPos_NR_JL ik(chain, lo, hi, fk, vik, 100, 1e-6);
+  Rng rng(seed_value);
+  std::vector<double> first;
+  int solved = 0;
+  IkOptions verify;
+  for (const auto& T : targets) {
+    KDL::Frame F;
+    for (int a = 0; a < 3; ++a) {
+      F.p(a) = T.translation()[a];
+      for (int b = 0; b < 3; ++b) F.M(a, b) = T.linear()(a, b);
+    }
+    Stopwatch sw;
+    bool ok = false;
+    for (int attempt = 0; !ok && sw.seconds() < kBudget; ++attempt) {
+      const auto q = attempt == 0 ? typename R::Config((r.lower() + r.upper()) / 2) : r.random_config(rng);
+      for (unsigned i = 0; i < n; ++i) q0(i) = q[static_cast<int>(i)];
+      if (ik.CartToJnt(q0, F, out) >= 0) {
+        typename R::Config s;
+        for (unsigned i = 0; i < n; ++i) s[static_cast<int>(i)] = out(i);
+        ok = r.within_limits(s, 1e-9) && pose_matches(r.tcp(s), T, verify);
+      }
+    }
+    first.push_back(sw.seconds() * 1e6);
+    solved += ok;
+  }
+  row.solve_rate = static_cast<double>(solved) / static_cast<double>(targets.size());
+  row.median_first = quantile(first, 0.5);
+  row.p95_first = quantile(first, 0.95);
+  // FK cost of KDL's recursive solver on the chain.
+  KDL::Frame F;
+  Stopwatch sw;
+  const int reps = 20000;
+  for (int k = 0; k < reps; ++k) fk.JntToCart(q0, F);
+  row.fk_ns = sw.seconds() * 1e9 / reps;
+  return row;
+}
+#endif
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int samples = 10000;
+  std::uint64_t seed = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--samples" && i + 1 < argc) {
+      samples = std::atoi(argv[++i]);
+    } else if (a == "--seed" && i + 1 < argc) {
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--help" || a == "-h") {
+      std::printf("usage: plankton-bench-kinematics [--samples N] [--seed S]\n");
+      return 0;
+    } else {
+      std::fprintf(stderr, "plankton-bench-kinematics: unknown argument '%s'\n", a.c_str());
+      return 2;
+    }
+  }
+  if (samples <= 0) {
+    std::fprintf(stderr, "plankton-bench-kinematics: --samples must be positive\n");
+    return 2;
+  }
+  std::printf("robot,chain,solver,samples,solve_rate,median_us_first,median_us_all,p95_us_first,fk_ns,jacobian_ns\n");
+  Rng rng(seed);
+  const Fetch fetch;
+  std::vector<Fetch::Config> fq;
+  std::vector<Pose> ft;
+  for (int i = 0; i < samples; ++i) {
+    fq.push_back(fetch.random_config(rng));
+    ft.push_back(fetch.tcp(fq.back()));
+  }
+  const std::string fchain = "base_link->gripper_link";
+  print(run_solver("fetch", fchain, "analytic", fetch, FetchIk(fetch), ft, fq));
+  print(run_solver("fetch", fchain, "numeric_lm", fetch, NumericIk<Fetch>(fetch), ft, fq));
+  const YumiArm yumi(Arm::left);
+  std::vector<YumiArm::Config> yq;
+  std::vector<Pose> yt;
+  for (int i = 0; i < samples; ++i) {
+    yq.push_back(yumi.random_config(rng));
+    yt.push_back(yumi.tcp(yq.back()));
+  }
+  const std::string ychain = "yumi_body->gripper_l_base+tcp";
+  print(run_solver("yumi_left", ychain, "j7_sweep_lm", yumi, YumiIk(yumi), yt, yq));
+  print(run_solver("yumi_left", ychain, "numeric_lm", yumi, NumericIk<YumiArm>(yumi), yt, yq));
+#ifdef PLANKTON_BENCH_KDL
+  const std::string robots = PLANKTON_SHARED_ROBOTS;
+  print(run_kdl("fetch", fchain, fetch, robots + "/fetch/robots/fetch.urdf", "base_link", "gripper_link", 0.0, ft, seed));
+  print(run_kdl("yumi_left", ychain, yumi, robots + "/yumi/urdf/yumi.urdf", "yumi_body", "gripper_l_base", yumi_tcp_z,
+                yt, seed));
+#endif
+  return 0;
+}
