@@ -109,6 +109,11 @@ struct SearchSpace {
   }
 };
 
+/// Iteration limit or time limit reached (the clock is read every call: an evaluation costs far more).
+inline bool out_of_budget(BudgetClock& clock, std::uint64_t expanded) noexcept {
+  return clock.exhausted(expanded) || clock.expired_now();
+}
+
 inline Status budget_status(const BudgetClock& clock) noexcept {
   return clock.cancelled() ? Status::cancelled : Status::budget_exhausted;
 }
@@ -155,7 +160,7 @@ inline SearchResult eager_best_first(const Task& task, Heuristic& heur, double w
   State s(task.num_atoms()), t(task.num_atoms());
   std::vector<ActionId> app;
   while (!open.empty()) {
-    if (clock.exhausted(st.expanded)) {
+    if (out_of_budget(clock, st.expanded)) {
       r.status = budget_status(clock);
       st.registered = reg.size();
       return r;
@@ -175,6 +180,7 @@ inline SearchResult eager_best_first(const Task& task, Heuristic& heur, double w
     ++st.expanded;
     task.applicable(s, app);
     for (ActionId a : app) {
+      if (clock.expired_now()) break;  // per generated state: one evaluation can be slow on big tasks
       task.apply_into(a, s, t);
       ++st.generated;
       const double g2 = sp.g[e.id] + task.actions[a].cost;
@@ -260,7 +266,7 @@ inline SearchResult lazy_gbfs(const Task& task, Heuristic& heur, bool use_prefer
     return r;
   }
   while (!regular.empty() || !preferred.empty()) {
-    if (clock.exhausted(st.expanded)) {
+    if (out_of_budget(clock, st.expanded)) {
       r.status = budget_status(clock);
       st.registered = reg.size();
       return r;
@@ -333,7 +339,7 @@ inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bo
     sp.parent[cur] = SearchSpace::none;
     bool improved = false;
     while (!queue.empty() && !improved) {
-      if (clock.exhausted(st.expanded)) {
+      if (out_of_budget(clock, st.expanded)) {
         r.status = budget_status(clock);
         st.registered = reg.size();
         return r;
@@ -350,6 +356,7 @@ inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bo
       task.applicable(s, app);
       for (ActionId a : app) {
         if (use_pref && !std::binary_search(it.pref.begin(), it.pref.end(), a)) continue;
+        if (clock.expired_now()) break;  // per generated state: one evaluation can be slow on big tasks
         task.apply_into(a, s, t);
         ++st.generated;
         const auto [id, fresh] = reg.insert(t);
@@ -374,7 +381,7 @@ inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bo
       }
     }
     if (!improved) {
-      r.status = Status::failed;  // EHC is incomplete: no proof of unsolvability
+      r.status = clock.expired_now() ? budget_status(clock) : Status::failed;  // EHC is incomplete: no proof
       st.registered = reg.size();
       return r;
     }
