@@ -401,6 +401,14 @@ inline std::string lower(std::string s) {
   // recognise planks
   std::vector<PlankSize> candidates = opt.plank ? std::vector<PlankSize>{*opt.plank}
                                                 : std::vector<PlankSize>{PlankSize::lab(), PlankSize::kapla(), PlankSize::keva()};
+  if (!opt.plank)  // plankton's writer records the plank model, so user sizes survive a round trip
+    for (auto extra : root.children("extra"))
+      for (auto tech : extra.children("technique"))
+        if (std::string(tech.attribute("profile").value()) == "plankton" && tech.child("plank_size")) {
+          const auto v = x.numbers(tech.child("plank_size"), "extra/plank_size");
+          if (v.size() != 3) x.fail(tech, "plankton.keva.collada.bad_box", "extra/plank_size", "<plank_size> needs 3 numbers");
+          candidates.insert(candidates.begin(), PlankSize::custom(v[0] * unit, v[1] * unit, v[2] * unit, "extra/plank_size"));
+        }
   std::vector<int> match(objs.size(), -1);
   std::vector<int> votes(candidates.size(), 0);
   for (std::size_t i = 0; i < objs.size(); ++i) {
@@ -598,7 +606,9 @@ inline std::string lower(std::string s) {
        << "<instance_material symbol=\"wood\" target=\"#wood\"/></technique_common></bind_material></instance_geometry>\n"
        << "      </node>\n";
   }
-  os << "    </visual_scene>\n  </library_visual_scenes>\n  <scene><instance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n";
+  os << "    </visual_scene>\n  </library_visual_scenes>\n  <scene><instance_visual_scene url=\"#scene\"/></scene>\n"
+     << "  <extra><technique profile=\"plankton\"><plank_size>" << s.size.length << ' ' << s.size.width << ' '
+     << s.size.thickness << "</plank_size></technique></extra>\n</COLLADA>\n";
   return os.str();
 }
 
