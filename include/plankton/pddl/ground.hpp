@@ -4,7 +4,7 @@
 ///
 /// 1. Relaxed reachability (delete relaxation, negative literals ignored) as a semi-naive Datalog fixpoint
 ///    over the lifted schemas, in the spirit of Fast Downward's translator (Helmert 2009, AIJ 173, section 5)
-///    and FF's grounding (Hoffmann & Nebel 2001, section 4): every atom is popped from a queue once; for
+///    and FF's grounding (Hoffmann & Nebel 2001): every atom is popped from a queue once; for
 ///    each body literal it unifies with, the remaining literals are joined against the atoms popped so far,
 ///    choosing at every step the most constrained literal: the one with the fewest candidates in a
 ///    per-(argument, object) index over its bound arguments (ties: static predicates first). Parameters that

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file pddl/normalize.hpp
-/// ADL compilation on the lifted level, the way FF does it (Hoffmann & Nebel 2001, JAIR 14, section 4 and
+/// ADL compilation on the lifted level, the way FF does it (Hoffmann & Nebel 2001, JAIR 14, and
 /// FF's preprocessing; also Gazen & Knoblock 1997): `imply` rewritten, negation normal form, quantifiers in
 /// conditions expanded over the typed objects (forall -> conjunction, exists -> disjunction), equalities
 /// between constants folded, conditions brought into disjunctive normal form; each disjunct of a
