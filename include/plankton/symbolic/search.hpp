@@ -9,6 +9,7 @@
 /// successors are generated in the successor generator's fixed order.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <limits>
