@@ -13,7 +13,8 @@
 /// Implementation notes: queue keys are lazy (stored at push, recomputed when an entry reaches the top;
 /// costs only decrease, and the end-of-batch test re-keys the whole edge queue, so no promising edge is
 /// dropped); failed edges are cached until the next prune; ties are broken by insertion order, so a seed
-/// fixes the result. Goals may be several configurations (h^ = distance to the nearest); informed
+/// fixes the result; the start is also joined to every goal by an implicit edge (so a free straight line
+/// is the first edge tried). Goals may be several configurations (h^ = distance to the nearest); informed
 /// sampling uses the hyperspheroid for a single goal and rejection sampling otherwise.
 #pragma once
 
@@ -439,6 +440,15 @@ class BitStar {
       nn_.k_nearest(nn_.point(nn_id(v)), k_ + 1, near_);
     }
     const bool new_vertex = added_batch_[v] == batch_;
+    if (v == 0) {
+      // the start also gets edges to every unconnected goal, so a free straight line is found in the
+      // first batch whatever k is (an extra edge of the implicit graph; the queue order decides when)
+      for (std::uint32_t x = 1; x < tags_.size(); ++x) {
+        if (goal_index_[x] == no_goal || tags_[x] != tag_sample) continue;
+        const double c_hat = space_->distance(states_[0], states_[x]);
+        if (c_hat < c_best_) push_edge(0, x, c_hat);
+      }
+    }
     for (const Neighbor& nb : near_) {
       const std::uint32_t w = state_of_nn_[nb.id];
       if (w == v) continue;
