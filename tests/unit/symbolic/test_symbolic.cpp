@@ -353,9 +353,10 @@ TEST_CASE("Budgets: expansion limit, time limit and cancellation are respected",
 
 TEST_CASE("Searches are deterministic", "[symbolic][search]") {
   Rng rng(11);
-  const Task t = test::blocksworld(10, test::random_towers(10, rng), test::random_towers(10, rng));
+  const Task big = test::blocksworld(10, test::random_towers(10, rng), test::random_towers(10, rng));
+  const Task small = test::blocksworld(5, test::random_towers(5, rng), test::random_towers(5, rng));
   for (const auto& [sk, hk] : all_configs) {
-    if (hk == HeuristicKind::blind) continue;
+    const Task& t = sk == SearchKind::astar ? small : big;  // A* is exponential on 10 blocks
     SearchOptions o;
     o.search = sk;
     o.heuristic = hk;
