@@ -153,6 +153,8 @@ class KdTreeNeighbors {
  public:
   /// Points per leaf before it splits.
   static constexpr std::uint32_t bucket = 12;
+  /// nearest() scans linearly while the structure holds at most this many points.
+  static constexpr std::size_t linear_below = 64;
 
   /// Clear and set the dimension.
   void reset(int dim) {
@@ -194,6 +196,15 @@ class KdTreeNeighbors {
   [[nodiscard]] Neighbor nearest(const double* q, NeighborFilter f = {}) const noexcept {
     Neighbor best{std::numeric_limits<std::uint32_t>::max(), std::numeric_limits<double>::infinity()};
     if (size() == 0) return best;
+    if (size() <= linear_below) {  // small sets: a linear scan beats the descent (same result, same ties)
+      const auto n = static_cast<std::uint32_t>(size());
+      for (std::uint32_t i = 0; i < n; ++i) {
+        if (!f.accepts(i)) continue;
+        const double d = detail::sq_dist<D>(point(i), q, dim_, best.sq_dist);
+        if (d < best.sq_dist) best = {i, d};
+      }
+      return best;
+    }
     std::fill(offsets_.begin(), offsets_.end(), 0.0);
     search_nearest(0, q, 0.0, f, best);
     return best;
