@@ -5,8 +5,10 @@
 function(plankton_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   if(PLANKTON_SANITIZE)
+    # GCC 12's flow analysis is unreliable under ASan: -Wmaybe-uninitialized fires inside libstdc++
+    # (std::function in <regex>), so that one warning is not an error in sanitizer builds.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=undefined)
+                                             -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
   target_compile_definitions(${target} PRIVATE
