@@ -350,13 +350,13 @@ TEST_CASE("planner benchmark: 7-D random balls", "[.bench][planner]") {
               << p95(ms) << "," << median(checks) << "," << median(len) << "\n";
   };
   std::cout << "scenario,planner,queries,solved,median_ms,p95_ms,median_checks,median_length\n";
-  run("plankton-rrtconnect", [&](auto& checker, const auto& p, std::size_t seed) {
-    RrtConnect<JointSpace<7>, std::decay_t<decltype(checker)>> planner(space, checker);
-    return planner.solve(p, Budget::of_seconds(1.0), seed);
-  });
   run("plankton-rrtconnect-bruteforce-nn", [&](auto& checker, const auto& p, std::size_t seed) {
     RrtConnect<JointSpace<7>, std::decay_t<decltype(checker)>, UniformSampler<JointSpace<7>>, LinearNeighbors<7>> planner(
         space, checker);
+    return planner.solve(p, Budget::of_seconds(1.0), seed);
+  });
+  run("plankton-rrtconnect", [&](auto& checker, const auto& p, std::size_t seed) {
+    RrtConnect<JointSpace<7>, std::decay_t<decltype(checker)>> planner(space, checker);
     return planner.solve(p, Budget::of_seconds(1.0), seed);
   });
   run("plankton-bitstar-first", [&](auto& checker, const auto& p, std::size_t seed) {
