@@ -8,5 +8,6 @@
 #include <plankton/collision/body.hpp>
 #include <plankton/collision/checker.hpp>
 #include <plankton/collision/geometry.hpp>
+#include <plankton/collision/presets.hpp>
 #include <plankton/collision/scene.hpp>
 #include <plankton/collision/world.hpp>

@@ -46,11 +46,15 @@ struct CheckerSettings {
   Narrowphase narrowphase = Narrowphase::analytic;  ///< analytic swept spheres + FCL, or FCL only
   bool check_limits = true;                     ///< reject configurations outside [lower, upper]
   bool self_collision = true;                   ///< check robot self-collision
-  /// Drop link pairs that collide in every one of `always_samples` random configurations (the MoveIt Setup
-  /// Assistant's "always in collision" rule): they are artefacts of conservative link fits (e.g. YuMi's
-  /// shoulder link inside the body's bounding box), and keeping them would make every state invalid.
+  /// Drop link pairs that collide in at least `always_fraction` of `always_samples` random configurations
+  /// (the MoveIt Setup Assistant's "always in collision" rule, whose default fraction is 95%): such pairs are
+  /// artefacts of conservative link fits, and keeping them would make (almost) every state invalid.
   bool drop_always_colliding = true;
   int always_samples = 200;                     ///< random configurations used for that test
+  double always_fraction = 0.95;                ///< collision fraction from which a pair counts as "always"
+  /// Extra link pairs (by name) never checked against each other, on top of the robot's own ACM (a runtime
+  /// allowed-collision-matrix edit, as MoveIt's planning scene allows). Unknown names are an InputError.
+  std::vector<std::pair<std::string, std::string>> allowed_pairs{};
 };
 
 /// Counters of the work a checker did (reset with `reset_counters`).
@@ -363,10 +367,22 @@ class RobotChecker {
     // place the static bodies once
     robot_.fk(tmp_, ws_);
     for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+    std::vector<char> extra(static_cast<std::size_t>(nl) * static_cast<std::size_t>(nl), 0);
+    auto link_named = [&](const std::string& n) {
+      for (int l = 0; l < nl; ++l)
+        if (robot_.link(l).name == n) return l;
+      throw InputError("plankton.collision.unknown_link", {"<CheckerSettings>", 0, 0, "allowed_pairs"},
+                       "no robot link named '" + n + "'");
+    };
+    for (const auto& [a, b] : settings_.allowed_pairs) {
+      const auto la = static_cast<std::size_t>(link_named(a)), lb = static_cast<std::size_t>(link_named(b));
+      extra[la * static_cast<std::size_t>(nl) + lb] = extra[lb * static_cast<std::size_t>(nl) + la] = 1;
+    }
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
       for (std::size_t j = i + 1; j < bodies_.size(); ++j) {
         const int li = bodies_[i].link, lj = bodies_[j].link;
         if (li == lj || robot_.allowed_collision(li, lj)) continue;
+        if (extra[static_cast<std::size_t>(li) * static_cast<std::size_t>(nl) + static_cast<std::size_t>(lj)]) continue;
         if (rigid(li, lj)) {
           if (intersect(bodies_[i].body, bodies_[j].body, Narrowphase::fcl))
             static_collisions_.emplace_back(bodies_[i].name, bodies_[j].name);
@@ -386,7 +402,7 @@ class RobotChecker {
       }
       std::vector<std::pair<std::size_t, std::size_t>> kept;
       for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
-        if (hits[p] == settings_.always_samples)
+        if (hits[p] >= settings_.always_fraction * settings_.always_samples)
           always_colliding_.emplace_back(bodies_[self_pairs_[p].first].name, bodies_[self_pairs_[p].second].name);
         else
           kept.push_back(self_pairs_[p]);
