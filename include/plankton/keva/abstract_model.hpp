@@ -220,7 +220,7 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
   pred("slots", {{"?q", "plank"}, {"?n", "count"}});
   pred("table-slots", {{"?n", "count"}});
   pred("succ", {{"?n", "count"}, {"?m", "count"}});
-  pred("plank-slot-free", {{"?n", "count"}});
+  pred("plank-slot-free", {{"?q", "plank"}, {"?n", "count"}});
   pred("table-slot-free", {{"?n", "count"}});
   pred("target-orient", {{"?p", "plank"}, {"?o", "orient"}});
   pred("target-table", {{"?p", "plank"}});
@@ -296,7 +296,7 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
       target.push_back(q);
       pre.push_back(atom("placed", {q}));
       pre.push_back(atom("slots", {q, nn}));
-      pre.push_back(atom("plank-slot-free", {nn}));
+      pre.push_back(atom("plank-slot-free", {q, nn}));
       pre.push_back(atom("succ", {nn, mm}));
       eff.push_back(E::make_add("on", {"?p", q}));
       eff.push_back(E::make_del("slots", {q, nn}));
@@ -324,7 +324,11 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
   for (int g = 0; g < opt.robot.grippers; ++g) init("free", {"g" + std::to_string(g + 1)});
   init("table-slots", {cnt(0)});
   for (int k = 0; k < max_count; ++k) init("succ", {cnt(k), cnt(k + 1)});
-  for (int k = 0; k < opt.plank_capacity; ++k) init("plank-slot-free", {cnt(k)});
+  // a plank takes at most plank_capacity (3) planks side by side; the static facts stop at the number it
+  // carries in the target, which changes no plan but keeps relaxed reachability (and the grounding) tight
+  for (std::size_t j = 0; j < n; ++j)
+    for (int k = 0; k < std::min(opt.plank_capacity, static_cast<int>(carried[j])); ++k)
+      init("plank-slot-free", {m.plank_object[j], cnt(k)});
   for (int k = 0; k < table_cap; ++k) init("table-slot-free", {cnt(k)});
   std::vector<F> goal;
   for (std::size_t i = 0; i < n; ++i) {

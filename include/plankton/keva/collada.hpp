@@ -24,6 +24,7 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -163,7 +164,7 @@ inline void add_geometry(const XmlCtx& x, const pugi::xml_node& geom, const Eige
         x.fail(in, "plankton.keva.collada.bad_reference", field + "/mesh", "POSITION source '" + src + "' not found");
       const auto fa = x.numbers(it->second.child("float_array"), field + "/mesh/float_array");
       int stride = it->second.child("technique_common").child("accessor").attribute("stride").as_int(3);
-      if (stride < 3) stride = 3;
+      if (stride < 3 || stride > 64) stride = 3;
       std::vector<Vec3> pts;
       for (std::size_t k = 0; k + 2 < fa.size(); k += static_cast<std::size_t>(stride))
         pts.push_back(xf(Vec3(fa[k], fa[k + 1], fa[k + 2])));
@@ -179,6 +180,8 @@ inline void add_geometry(const XmlCtx& x, const pugi::xml_node& geom, const Eige
     int stride = 0, voff = -1;
     for (auto in : prim.children("input")) {
       const int off = in.attribute("offset").as_int(0);
+      if (off < 0 || off > 64)
+        x.fail(in, "plankton.keva.collada.bad_index", field + "/mesh/" + tag, "input offset out of range");
       stride = std::max(stride, off + 1);
       if (std::string(in.attribute("semantic").value()) == "VERTEX") voff = off;
     }
@@ -186,7 +189,8 @@ inline void add_geometry(const XmlCtx& x, const pugi::xml_node& geom, const Eige
     std::vector<std::vector<std::size_t>> polys;
     auto read_p = [&](const pugi::xml_node& p) {
       std::vector<std::size_t> idx;
-      for (double d : x.numbers(p, field + "/mesh/p")) idx.push_back(static_cast<std::size_t>(std::max(0.0, d)));
+      for (double d : x.numbers(p, field + "/mesh/p"))  // out-of-range values fail the index check below
+        idx.push_back(d >= 0 && d < 1e15 ? static_cast<std::size_t>(d) : std::numeric_limits<std::size_t>::max());
       return idx;
     };
     if (tag == "triangles") {
@@ -200,7 +204,8 @@ inline void add_geometry(const XmlCtx& x, const pugi::xml_node& geom, const Eige
       std::size_t k = 0;
       for (double vc : x.numbers(prim.child("vcount"), field + "/mesh/vcount")) {
         std::vector<std::size_t> poly;
-        for (int v = 0; v < static_cast<int>(vc) && k + static_cast<std::size_t>(voff) < idx.size(); ++v, k += static_cast<std::size_t>(stride))
+        const int count = vc > 0 && vc < 1e6 ? static_cast<int>(vc) : 0;
+        for (int v = 0; v < count && k + static_cast<std::size_t>(voff) < idx.size(); ++v, k += static_cast<std::size_t>(stride))
           poly.push_back(idx[k + static_cast<std::size_t>(voff)]);
         polys.push_back(std::move(poly));
       }
