@@ -31,8 +31,10 @@ struct GripperSpec {
   double max_opening = 0.050;   ///< widest jaw gap (m)
   double finger_tip = 0.0217;   ///< distance from the TCP to the fingertips along the approach axis (m)
   double pad_length = 0.052;    ///< finger length in contact range, tip backwards (m)
-  double clearance = 0.004;     ///< extra opening beyond the part's width when approaching (m)
+  double clearance = 0.012;     ///< extra opening beyond the part's width when approaching (m): the fitted finger
+                                ///< primitives stand a few mm proud of the pads
   double tip_margin = 0.001;    ///< keep the fingertips this far inside the far face (m)
+  double palm_margin = 0.003;   ///< keep the part's near face this far in front of the palm (the pads' back end, m)
 
   /// YuMi Smart Gripper with servo fingers: TCP = gripper_*_base + 0.1142 z, fingers close along x, tips at
   /// 0.1359 (KINEMATICS.md §1.3).
@@ -84,8 +86,11 @@ struct BoxGrasp {
     for (int a = 0; a < 3; ++a) {
       if (a == c) continue;
       const int r = 3 - a - c;
-      // TCP position along the approach direction from the centre: centred unless the tips would poke out.
-      const double u = std::min(0.0, dims[a] / 2 - g.tip_margin - g.finger_tip);
+      // TCP offset u along the approach direction from the centre (the part spans [-u - d/2, -u + d/2] ahead
+      // of the TCP): centred unless the tips would poke out of the far face, and never so deep that the near
+      // face reaches the palm (a long axis is held by its end, the rest sticking out beyond the tips).
+      const double u = std::min({0.0, dims[a] / 2 - g.tip_margin - g.finger_tip,
+                                 g.pad_length - g.finger_tip - dims[a] / 2 - g.palm_margin});
       const double contact = std::min(u + g.finger_tip, dims[a] / 2) - std::max(u + g.finger_tip - g.pad_length, -dims[a] / 2);
       if (contact < s.min_contact) continue;
       const double half_free = dims[r] / 2;

@@ -1,0 +1,449 @@
+// SPDX-License-Identifier: MIT
+/// @file tamp/build.hpp
+/// Hierarchical TAMP end to end (thesis ch. 4-5): generate the abstract model of a structure (keva), plan
+/// with the symbolic planner, refine the plan action by action (tamp/refine.hpp), backtrack and replan
+/// with failure facts, and assemble the timed whole-robot trajectory with its grasp / release events.
+///
+/// The loop (interface layer of Srivastava et al. 2014):
+///  1. task plan for the abstract problem with the current hook facts (`keva::make_abstract_model` +
+///     `keva::solve_abstract`);
+///  2. keep the refined prefix that the new plan shares with the previous one, roll the world back to it;
+///  3. refine the remaining actions: `human_place_plank` puts the plank on its station (an obstacle),
+///     `pick_plank` + the plank's `put_down_*` are refined together (one grasp serves both);
+///  4. on a failure the abstract model can express, add the fact (`cannot-place g p` when no grasp reaches the
+///     put-down, `cannot-pick g s` when the station is out of reach, `obstructs q p` when placed plank q is in
+///     the way) and go to 1; on other failures retry the action with new seeds, then backtrack to the
+///     previous transfer (chronologically), within `BuildOptions::max_backtracks`;
+///  5. every event is logged; the total time budget bounds everything.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <plankton/core/budget.hpp>
+#include <plankton/core/error.hpp>
+#include <plankton/core/pose.hpp>
+#include <plankton/core/stopwatch.hpp>
+#include <plankton/keva/abstract_model.hpp>
+#include <plankton/keva/contacts.hpp>
+#include <plankton/keva/stability.hpp>
+#include <plankton/keva/structure.hpp>
+#include <plankton/tamp/refine.hpp>
+#include <plankton/tamp/robots.hpp>
+#include <plankton/tamp/scene.hpp>
+#include <plankton/tamp/trajectory.hpp>
+
+namespace plankton::tamp {
+
+/// Options of a build.
+struct BuildOptions {
+  double timeout = 300;                  ///< total time budget (s)
+  std::uint64_t seed = 1;                ///< same seed, same result
+  std::optional<Placement> placement;    ///< fixed placement; nullopt = automatic
+  int placement_samples = 40;            ///< automatic placement: candidates sampled
+  int max_replans = 12;                  ///< error-guided replans
+  int max_backtracks = 8;                ///< backtracks (retries with new candidates, earlier actions)
+  int retries_per_action = 2;            ///< fresh candidate streams per action before backtracking further
+  RefineSettings refine{};               ///< refinement settings
+  TimingSettings timing{};               ///< time scaling of the output trajectory
+  std::function<void(const std::string&)> progress;  ///< progress lines ("action 3/12 put_down ...")
+};
+
+/// A grasp or release event.
+struct BuildEvent {
+  double t = 0;            ///< trajectory time (robot at rest)
+  std::string type;        ///< "grasp" / "release"
+  std::string arm;         ///< group name
+  std::string plank;       ///< plank name
+  Pose plank_pose;         ///< plank pose at the event (base frame)
+};
+
+/// One log line of refinement (replans, backtracks, failures).
+struct LogEvent {
+  double at_s = 0;          ///< seconds since the build started
+  std::string kind;         ///< "plan", "refined", "failure", "fact", "replan", "backtrack", "retry"
+  std::string message;      ///< details
+};
+
+/// Statistics of a build (the summary table / result.json "stats").
+struct BuildStats {
+  bool success = false;           ///< every plank placed
+  double task_planning_s = 0;     ///< symbolic planning
+  double refinement_s = 0;        ///< refinement (includes motion planning)
+  double motion_planning_s = 0;   ///< sampling-based planners
+  double total_s = 0;             ///< wall time
+  int replans = 0;                ///< error-guided replans
+  int backtracks = 0;             ///< backtracks
+};
+
+/// Result of `build_structure`.
+struct BuildResult {
+  BuildStats stats;                        ///< statistics
+  std::string failure;                     ///< why it failed (empty on success)
+  std::string failure_id;                  ///< stable id of the failure ("plankton.tamp.unreachable", ...)
+  Placement placement;                     ///< placement used
+  std::vector<std::string> plan;           ///< the final task plan (PDDL action strings)
+  Trajectory trajectory;                   ///< whole-robot timed trajectory
+  std::vector<BuildEvent> events;          ///< grasp / release events
+  std::vector<LogEvent> log;               ///< refinement log
+  std::vector<Pose> targets;               ///< plank targets (base frame), structure order
+};
+
+namespace detail {
+
+/// Tokens of a PDDL action string "(name a b c)".
+inline std::vector<std::string> action_tokens(const std::string& s) {
+  std::string t;
+  for (char c : s) t += (c == '(' || c == ')') ? ' ' : c;
+  std::istringstream is(t);
+  std::vector<std::string> out;
+  for (std::string w; is >> w;) out.push_back(w);
+  return out;
+}
+
+/// Index from a PDDL object name like "g2" / "s1" (1-based in PDDL, 0-based result), -1 if malformed.
+inline int pddl_index(const std::string& obj) {
+  if (obj.size() < 2) return -1;
+  try {
+    return std::stoi(obj.substr(1)) - 1;
+  } catch (...) {
+    return -1;
+  }
+}
+
+}  // namespace detail
+
+/// Check that every plank's put-down has a collision-free IK solution for some arm and some grasp at
+/// placement `pl` (scene obstacles only). Returns the number of planks without one (0 = reachable).
+template <class M>
+[[nodiscard]] std::size_t unreachable_planks(const RobotSetup<M>& setup, const WorkScene& scene, const keva::Structure& s,
+                                             const Placement& pl, const RefineSettings& rs, std::uint64_t seed,
+                                             std::vector<std::string>* names = nullptr) {
+  RefineWorld<M> world(setup, scene, rs);
+  const Pose W = pl.pose(scene.surface.z);
+  const Vec3 dims(s.size.length, s.size.width, s.size.thickness);
+  const auto grasps = box_grasps(dims, setup.gripper);
+  kinematics::IkOptions io;
+  io.budget = Budget::of_seconds(rs.ik_seconds);
+  io.max_solutions = 8;
+  io.seed = seed;
+  std::size_t bad = 0;
+  for (const auto& p : s.planks) {
+    const Pose target = W * p.pose;
+    bool ok = false;
+    for (std::size_t g = 0; g < setup.groups.size() && !ok; ++g) {
+      for (const auto& gr : grasps) {
+        for (const Pose& S : box_symmetries()) {
+          auto& c = world.checker(static_cast<int>(g), gr.opening);
+          c.attach(p.name, plank_geometry(s.size, rs.plank_margin), gr.object_T_tcp.inverse());
+          IkRejections why;
+          if (!valid_ik(c, PlaceCandidate{gr, S}.put_tcp(target), setup.groups[g].home, 1, io, why).empty()) {
+            ok = true;
+            break;
+          }
+        }
+        if (ok) break;
+      }
+    }
+    if (!ok) {
+      ++bad;
+      if (names) names->push_back(p.name);
+    }
+  }
+  return bad;
+}
+
+/// Choose a placement: the nominal one if every plank is reachable there, else seeded samples of the work
+/// surface area (x, y, yaw), keeping the first with every put-down reachable. nullopt when none is.
+template <class M>
+[[nodiscard]] std::optional<Placement> choose_placement(const RobotSetup<M>& setup, const WorkScene& scene,
+                                                        const keva::Structure& s, const RefineSettings& rs,
+                                                        std::uint64_t seed, int samples, BudgetClock& clock) {
+  Placement nominal{scene.surface.nominal.x(), scene.surface.nominal.y(), 0.0};
+  if (unreachable_planks(setup, scene, s, nominal, rs, seed) == 0) return nominal;
+  Rng rng(seed ^ 0x91ace3e7ULL);
+  for (int k = 0; k < samples && !clock.expired_now(); ++k) {
+    Placement p{rng.uniform(scene.surface.min.x(), scene.surface.max.x()),
+                rng.uniform(scene.surface.min.y(), scene.surface.max.y()), rng.uniform(-3.14159265358979, 3.14159265358979)};
+    if (unreachable_planks(setup, scene, s, p, rs, seed) == 0) return p;
+  }
+  return std::nullopt;
+}
+
+/// Build `structure` with robot `setup` in `scene`: task planning, refinement with backtracking and
+/// error-guided replanning, trajectory assembly. Never throws for geometric failures (see `failure`);
+/// throws `InputError` for structures the abstract model cannot express.
+template <class M>
+[[nodiscard]] BuildResult build_structure(const keva::Structure& structure, const RobotSetup<M>& setup,
+                                          const WorkScene& scene, const BuildOptions& opt) {
+  using Config = typename M::Config;
+  BuildResult out;
+  Stopwatch total;
+  BudgetClock clock = Budget::of_seconds(opt.timeout).start();
+  auto log = [&](std::string kind, std::string msg) {
+    if (opt.progress && (kind != "refined")) opt.progress(kind + ": " + msg);
+    out.log.push_back({total.seconds(), std::move(kind), std::move(msg)});
+  };
+  auto fail = [&](std::string id, std::string msg) {
+    out.failure_id = std::move(id);
+    out.failure = std::move(msg);
+    out.stats.total_s = total.seconds();
+    log("failure", out.failure);
+    return out;
+  };
+  if (!(opt.timeout > 0)) return fail("plankton.tamp.budget", "the time budget is zero");
+  const keva::Analysis analysis = keva::analyse(structure);
+  const keva::StabilityResult full = keva::check_stability(structure, analysis);
+  if (!full.stable) return fail("plankton.tamp.unstable", "the structure is not statically stable: " + full.message);
+  // ---- placement -----------------------------------------------------------------------------------
+  Stopwatch refine_watch;
+  if (opt.placement) {
+    out.placement = *opt.placement;
+    std::vector<std::string> names;
+    if (unreachable_planks(setup, scene, structure, out.placement, opt.refine, opt.seed, &names) > 0) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      return fail("plankton.tamp.unreachable", "structure out of reach at the given placement: no arm reaches plank(s) " + list);
+    }
+  } else {
+    auto p = choose_placement(setup, scene, structure, opt.refine, opt.seed, opt.placement_samples, clock);
+    if (!p) return fail("plankton.tamp.unreachable", "structure out of reach: no placement on the work surface lets an arm put every plank down");
+    out.placement = *p;
+  }
+  double refine_s = refine_watch.seconds();
+  const Pose W = out.placement.pose(scene.surface.z);
+  for (const auto& p : structure.planks) out.targets.push_back(W * p.pose);
+  log("placement", "x " + std::to_string(out.placement.x) + " y " + std::to_string(out.placement.y) + " yaw " +
+                       std::to_string(out.placement.yaw));
+
+  // ---- refinement state --------------------------------------------------------------------------------
+  struct Committed {
+    std::string action;                      // the plan step this entry refines
+    std::vector<WorldItem> world_before;     // world items before this step (for rollback)
+    std::vector<Config> configs_before;      // group configurations before
+    std::optional<TransferPlan<M>> transfer; // put-down steps: the refined transfer
+    int group = -1;
+    std::size_t plank = 0;
+  };
+  RefineWorld<M> world(setup, scene, opt.refine);
+  std::vector<Config> configs;
+  for (const auto& g : setup.groups) configs.push_back(g.home);
+  std::vector<Committed> done;
+  keva::Hooks hooks;
+  keva::ModelOptions mo;
+  mo.robot = setup.kind == RobotKind::yumi ? keva::RobotSpec::yumi() : keva::RobotSpec::fetch();
+  mo.robot.grippers = static_cast<int>(setup.groups.size());
+  mo.stations = static_cast<int>(scene.stations.size());
+  std::uint64_t attempt_seed = opt.seed;
+  int backtracks = 0;
+  auto rollback_to = [&](std::size_t k) {
+    if (k >= done.size()) return;
+    // restore the world items and configurations recorded before step k
+    while (!world.items().empty()) world.remove(world.items().back().id);
+    for (const auto& it : done[k].world_before) world.add(it);
+    configs = done[k].configs_before;
+    done.resize(k);
+  };
+  for (int replan = 0;; ++replan) {
+    if (clock.expired_now()) return fail("plankton.tamp.budget", "time budget exhausted");
+    Stopwatch tw;
+    const keva::AbstractModel model = keva::make_abstract_model(structure, analysis, mo, hooks);
+    symbolic::SearchOptions so;
+    so.budget = Budget::of_seconds(std::max(0.01, clock.remaining()));
+    const keva::BuildPlan bp = keva::solve_abstract(model, structure, analysis, so);
+    out.stats.task_planning_s += tw.seconds();
+    if (!has_solution(bp.status))
+      return fail("plankton.tamp.task_planning", "the abstract problem has no plan (" + std::string(to_string(bp.status)) + ")" +
+                                                     (replan > 0 ? " after adding the failure facts" : ""));
+    if (!bp.stability.stable)
+      return fail("plankton.tamp.unstable", "the task plan's build order has an unstable stage: " + bp.stability.result.message);
+    out.plan = bp.steps;
+    log("plan", std::to_string(bp.steps.size()) + " actions" + (replan > 0 ? " (replan " + std::to_string(replan) + ")" : ""));
+    // keep the refined prefix shared with this plan
+    std::size_t keep = 0;
+    while (keep < done.size() && keep < bp.steps.size() && done[keep].action == bp.steps[keep]) ++keep;
+    if (keep < done.size()) {
+      log("rollback", "plan differs from the refined prefix at action " + std::to_string(keep + 1));
+      rollback_to(keep);
+    }
+    bool replan_needed = false;
+    Stopwatch rw;
+    for (std::size_t i = done.size(); i < bp.steps.size();) {
+      if (clock.expired_now()) return fail("plankton.tamp.budget", "time budget exhausted during refinement");
+      const std::string& step = bp.steps[i];
+      const auto tok = detail::action_tokens(step);
+      if (opt.progress) opt.progress("action " + std::to_string(i + 1) + " of " + std::to_string(bp.steps.size()) + ": " + step);
+      Committed c{step, world.items(), configs, std::nullopt, -1, 0};
+      if (tok.empty()) return fail("plankton.tamp.plan", "empty plan step");
+      if (tok[0] == "human_place_plank" && tok.size() >= 3) {
+        const auto p = model.plank_of(tok[1]);
+        const int st = detail::pddl_index(tok[2]);
+        if (!p || st < 0 || st >= static_cast<int>(scene.stations.size())) return fail("plankton.tamp.plan", "cannot interpret " + step);
+        world.add({structure.planks[*p].name + "@" + scene.stations[static_cast<std::size_t>(st)].id,
+                   plank_geometry(structure.size), scene.stations[static_cast<std::size_t>(st)].plank_pose, false});
+        c.plank = *p;
+        done.push_back(std::move(c));
+        ++i;
+        continue;
+      }
+      if (tok[0] == "pick_plank") {  // refined together with the plank's put-down
+        done.push_back(std::move(c));
+        ++i;
+        continue;
+      }
+      if (tok[0].rfind("put_down_on", 0) != 0 || tok.size() < 3) return fail("plankton.tamp.plan", "cannot interpret " + step);
+      const int g = detail::pddl_index(tok[1]);
+      const auto p = model.plank_of(tok[2]);
+      if (!p || g < 0 || g >= static_cast<int>(setup.groups.size())) return fail("plankton.tamp.plan", "cannot interpret " + step);
+      // the station the plank was picked from
+      int st = -1;
+      for (std::size_t k = done.size(); k-- > 0;) {
+        const auto t2 = detail::action_tokens(done[k].action);
+        if (t2.size() >= 4 && t2[0] == "pick_plank" && t2[2] == tok[2]) {
+          st = detail::pddl_index(t2[3]);
+          break;
+        }
+      }
+      if (st < 0 || st >= static_cast<int>(scene.stations.size())) return fail("plankton.tamp.plan", "no pick before " + step);
+      const auto& plank = structure.planks[*p];
+      TransferRequest<M> req;
+      req.group = g;
+      req.plank = plank.name;
+      req.station_item = plank.name + "@" + scene.stations[static_cast<std::size_t>(st)].id;
+      req.station_pose = scene.stations[static_cast<std::size_t>(st)].plank_pose;
+      req.target = out.targets[*p];
+      req.start = configs[static_cast<std::size_t>(g)];
+      req.go_home = setup.groups.size() > 1;
+      TransferFailure why;
+      std::optional<TransferPlan<M>> tp;
+      for (int r = 0; r <= opt.retries_per_action && !tp; ++r) {
+        req.seed = attempt_seed++ * 1000003ULL + i;
+        if (r > 0) log("retry", "action " + std::to_string(i + 1) + " with a fresh candidate stream");
+        tp = refine_transfer(world, setup, structure.size, req, opt.refine, clock, why);
+        if (!tp && why.kind != TransferFailure::Kind::motion) break;
+      }
+      if (tp) {
+        out.stats.motion_planning_s += tp->motion_seconds;
+        configs[static_cast<std::size_t>(g)] = tp->home.empty() ? tp->retreat.back() : tp->home.back();
+        c.transfer = std::move(tp);
+        c.group = g;
+        c.plank = *p;
+        done.push_back(std::move(c));
+        log("refined", step);
+        ++i;
+        continue;
+      }
+      log("failure", why.detail);
+      if (why.kind == TransferFailure::Kind::budget) return fail("plankton.tamp.budget", "time budget exhausted during refinement");
+      const std::string gname = setup.groups[static_cast<std::size_t>(g)].name;
+      if (why.kind == TransferFailure::Kind::unreachable) {
+        hooks.cannot_place.emplace_back(g, *p);
+        log("fact", "(cannot-place " + tok[1] + " " + tok[2] + ")  arm " + gname + " cannot put " + plank.name + " down");
+        replan_needed = true;
+        break;
+      }
+      if (why.kind == TransferFailure::Kind::station_unreachable) {
+        const std::pair<int, int> f{g, st};
+        if (std::find(hooks.cannot_pick.begin(), hooks.cannot_pick.end(), f) == hooks.cannot_pick.end()) {
+          hooks.cannot_pick.push_back(f);
+          log("fact", "(cannot-pick " + tok[1] + " s" + std::to_string(st + 1) + ")  " + why.detail);
+          replan_needed = true;
+          break;
+        }
+      }
+      if (why.kind == TransferFailure::Kind::obstructed) {
+        const auto q = structure.find(why.blocker);
+        if (q && std::find(hooks.obstructs.begin(), hooks.obstructs.end(), std::make_pair(*q, *p)) == hooks.obstructs.end()) {
+          hooks.obstructs.emplace_back(*q, *p);
+          log("fact", "(obstructs " + model.plank_object[*q] + " " + tok[2] + ")  " + why.detail);
+          replan_needed = true;
+          break;
+        }
+      }
+      // not expressible (or already known): backtrack to the previous transfer
+      if (backtracks >= opt.max_backtracks) return fail("plankton.tamp.refinement", "refinement failed at " + step + ": " + why.detail);
+      ++backtracks;
+      std::size_t prev = done.size();
+      while (prev > 0 && !done[prev - 1].transfer) --prev;
+      if (prev == 0) {
+        log("backtrack", "no earlier transfer; retrying " + step);
+        continue;
+      }
+      log("backtrack", "to action " + std::to_string(prev) + " (" + done[prev - 1].action + ")");
+      i = prev - 1;
+      rollback_to(prev - 1);
+      // the pick and station steps before it stay; re-refine from the transfer itself
+    }
+    refine_s += rw.seconds();
+    if (!replan_needed) break;
+    if (replan + 1 > opt.max_replans) return fail("plankton.tamp.refinement", "too many replans");
+    ++out.stats.replans;
+    log("replan", "from action " + std::to_string(done.size() + 1) + " with the new facts");
+  }
+  out.stats.backtracks = backtracks;
+  out.stats.refinement_s = refine_s;
+
+  // ---- trajectory ------------------------------------------------------------------------------------
+  const auto nj = static_cast<Eigen::Index>(setup.joint_names.size());
+  Eigen::VectorXd q = setup.home();
+  Eigen::VectorXd amax = setup.acceleration;
+  Trajectory& tr = out.trajectory;
+  tr.start(q);
+  auto whole = [&](int g, const Config& c, double gap) {
+    Eigen::VectorXd w = q;
+    const auto& grp = setup.groups[static_cast<std::size_t>(g)];
+    for (std::size_t k = 0; k < grp.whole_index.size(); ++k) w[grp.whole_index[k]] = c[static_cast<Eigen::Index>(k)];
+    for (int fi : grp.finger_index) w[fi] = gap / 2;
+    return w;
+  };
+  auto run = [&](int g, const std::vector<Config>& path, double gap) {
+    if (path.empty()) return;
+    std::vector<Eigen::VectorXd> wp;
+    for (const auto& c : path) wp.push_back(whole(g, c, gap));
+    tr.append(wp, setup.velocity, amax, opt.timing);
+    q = wp.back();
+  };
+  auto set_gap = [&](int g, double gap) {
+    const auto& grp = setup.groups[static_cast<std::size_t>(g)];
+    Eigen::VectorXd w = q;
+    for (int fi : grp.finger_index) w[fi] = gap / 2;
+    if ((w - q).cwiseAbs().maxCoeff() > 1e-12) tr.append({q, w}, setup.velocity, amax, opt.timing);
+    q = w;
+  };
+  for (const auto& c : done) {
+    if (!c.transfer) continue;
+    const auto& tp = *c.transfer;
+    const int g = c.group;
+    const auto& grp = setup.groups[static_cast<std::size_t>(g)];
+    const double open = tp.grasp.approach_opening, hold = tp.grasp.opening;
+    set_gap(g, open);
+    run(g, tp.transit, open);
+    run(g, tp.approach, open);
+    // grasp at rest with the jaws still open; they close on the plank once it is held
+    const Pose tcp_grasp = grp.model.tcp(tp.approach.back());
+    out.events.push_back({tr.duration(), "grasp", grp.name, structure.planks[c.plank].name, held_object_pose(tcp_grasp, tp.grasp)});
+    set_gap(g, hold);
+    run(g, tp.lift, hold);
+    run(g, tp.transfer, hold);
+    run(g, tp.down, hold);
+    const Pose tcp_put = grp.model.tcp(tp.down.back());
+    out.events.push_back({tr.duration(), "release", grp.name, structure.planks[c.plank].name, held_object_pose(tcp_put, tp.grasp)});
+    set_gap(g, open);
+    run(g, tp.retreat, open);
+    run(g, tp.home, open);
+    // a tucked arm waits with closed jaws (how the other arm's planning model sees it)
+    if (!tp.home.empty()) set_gap(g, 0.0);
+  }
+  (void)nj;
+  out.stats.success = true;
+  out.stats.total_s = total.seconds();
+  log("done", std::to_string(out.events.size() / 2) + " planks placed");
+  return out;
+}
+
+}  // namespace plankton::tamp

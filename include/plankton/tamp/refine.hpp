@@ -1,0 +1,435 @@
+// SPDX-License-Identifier: MIT
+/// @file tamp/refine.hpp
+/// Geometric refinement of one plank transfer (the interface layer of Srivastava et al. 2014, "Combined task
+/// and motion planning through an extensible planner-independent interface layer", ICRA 2014): bind the
+/// continuous parameters of `pick` + `put-down` (grasp, IK solutions, pre/post poses) through the lazy
+/// generators, plan the connecting motions (RRT-Connect or BIT*) and straight-line moves, and update the
+/// world (attach on grasp; detach and add as an obstacle on release).
+///
+/// When no candidate works the failure is classified for error-guided replanning: `unreachable` (no grasp of
+/// the plank has an IK solution at its put-down for this arm) or `obstructed` (solutions exist but collide
+/// with an already placed plank, which is named), else `motion` (a motion could not be found).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <plankton/collision/checker.hpp>
+#include <plankton/collision/geometry.hpp>
+#include <plankton/collision/world.hpp>
+#include <plankton/core/budget.hpp>
+#include <plankton/core/pose.hpp>
+#include <plankton/core/random.hpp>
+#include <plankton/keva/plank.hpp>
+#include <plankton/motion/bit_star.hpp>
+#include <plankton/motion/goal.hpp>
+#include <plankton/motion/rrt_connect.hpp>
+#include <plankton/motion/space.hpp>
+#include <plankton/tamp/generator.hpp>
+#include <plankton/tamp/generators.hpp>
+#include <plankton/tamp/grasp.hpp>
+#include <plankton/tamp/robots.hpp>
+#include <plankton/tamp/scene.hpp>
+
+namespace plankton::tamp {
+
+/// Which sampling-based planner connects the pre/post poses.
+enum class MotionPlanner : std::uint8_t {
+  rrt_connect,  ///< Kuffner & LaValle 2000 (default)
+  bit_star,     ///< Gammell et al. 2015, stopped at the first solution within 1.3x of the straight line
+};
+
+/// Settings of refinement.
+struct RefineSettings {
+  MotionPlanner planner = MotionPlanner::rrt_connect;  ///< transit / transfer planner
+  std::size_t max_grasps = 64;      ///< (grasp, symmetry) candidates tried per transfer
+  int grasp_offsets = 5;            ///< grasp positions along the free axis of the part
+  double grasp_offset_span = 0.8;   ///< fraction of the free half-length they cover
+  std::size_t ik_per_pose = 3;      ///< collision-free IK solutions tried per pose
+  double approach = 0.05;           ///< pre-grasp / post-put-down retreat distance along the approach axis (m)
+  double lift = 0.05;               ///< post-grasp lift (m, world z)
+  double pre_put = 0.04;            ///< pre-put-down height above the target (m, world z)
+  double plank_margin = 0.0005;     ///< held plank checked this much smaller per side (touching contacts)
+  double resolution = 0.02;         ///< joint-space collision-check resolution (rad)
+  double motion_seconds = 1.5;      ///< time limit per motion query (s)
+  double ik_seconds = 0.01;         ///< time limit per IK call (s)
+  int shortcut_iterations = 60;     ///< random shortcutting attempts per motion
+  LineSettings line{};              ///< straight-line moves
+};
+
+/// Classified failure of a transfer.
+struct TransferFailure {
+  enum class Kind : std::uint8_t { none, unreachable, station_unreachable, obstructed, motion, budget };
+  Kind kind = Kind::none;  ///< what went wrong
+  std::string blocker;     ///< obstructed: the placed plank in the way
+  std::string detail;      ///< one line for the log
+};
+
+/// The refined geometry of one transfer: joint paths of the acting group and the grasp used.
+template <class M>
+struct TransferPlan {
+  using Config = typename M::Config;          ///< group configuration
+  BoxGrasp grasp;                             ///< object_T_tcp used for pick and put-down
+  std::vector<Config> transit;                ///< current -> pre-grasp
+  std::vector<Config> approach;               ///< pre-grasp -> grasp (straight line)
+  std::vector<Config> lift;                   ///< grasp -> lifted (straight line, plank held)
+  std::vector<Config> transfer;               ///< lifted -> pre-put-down (plank held)
+  std::vector<Config> down;                   ///< pre-put-down -> put-down (straight line, plank held)
+  std::vector<Config> retreat;                ///< put-down -> retreat (straight line, gripper open)
+  std::vector<Config> home;                   ///< retreat -> home (YuMi: the arm tucks again; may be empty)
+  double motion_seconds = 0;                  ///< time spent in sampling-based planners
+};
+
+/// An obstacle of the refinement world.
+struct WorldItem {
+  std::string id;            ///< unique id (placed planks: the plank name; station planks: name@station)
+  collision::Geometry geometry;  ///< shape
+  Pose pose;                 ///< pose in the base frame
+  bool placed_plank = false; ///< a plank of the structure at its target (can be blamed by `obstructs`)
+};
+
+/// The geometric state refinement works on: scene obstacles, planks on stations, placed planks, and one
+/// collision checker per (arm group, jaw gap), each kept in sync with the item list.
+template <class M>
+class RefineWorld {
+ public:
+  using Config = typename M::Config;  ///< group configuration
+
+  /// World for `setup` in `scene`.
+  RefineWorld(const RobotSetup<M>& setup, const WorkScene& scene, const RefineSettings& s)
+      : setup_(&setup), settings_(s) {
+    for (const auto& o : scene.obstacles.objects) items_.push_back({o.id, o.geometry, o.pose});
+  }
+  /// Add an obstacle (station plank or placed plank).
+  void add(WorldItem it) {
+    items_.push_back(std::move(it));
+    ++version_;
+  }
+  /// Remove an obstacle; false if unknown.
+  bool remove(std::string_view id) {
+    auto it = std::find_if(items_.begin(), items_.end(), [&](const WorldItem& w) { return w.id == id; });
+    if (it == items_.end()) return false;
+    items_.erase(it);
+    ++version_;
+    return true;
+  }
+  /// Obstacles.
+  [[nodiscard]] const std::vector<WorldItem>& items() const noexcept { return items_; }
+  /// True if an item has this id.
+  [[nodiscard]] bool contains(std::string_view id) const noexcept {
+    return std::any_of(items_.begin(), items_.end(), [&](const WorldItem& w) { return w.id == id; });
+  }
+
+  /// The checker of group `g` with its gripper at jaw gap `gap`, synchronised with the items, nothing attached.
+  collision::RobotChecker<M>& checker(int g, double gap) {
+    const long key = g * 100000L + std::lround(gap * 1e4);
+    auto it = checkers_.find(key);
+    if (it == checkers_.end()) {
+      collision::CheckerSettings cs;
+      cs.resolution = settings_.resolution;
+      auto c = std::make_unique<collision::RobotChecker<M>>(with_gripper(setup_->groups[static_cast<std::size_t>(g)].model, gap),
+                                                            collision::World{}, cs);
+      it = checkers_.emplace(key, Entry{std::move(c), {}, ~std::uint64_t{0}}).first;
+    }
+    Entry& e = it->second;
+    for (const auto& a : std::vector<collision::AttachedObject>(e.checker->attached())) e.checker->remove_attached(a.id);
+    if (e.version != version_) {
+      for (const auto& id : e.ids)
+        if (!contains(id)) e.checker->world().remove(id);
+      for (const auto& w : items_)
+        if (std::find(e.ids.begin(), e.ids.end(), w.id) == e.ids.end()) e.checker->world().add(w.id, w.geometry, w.pose);
+      e.ids.clear();
+      for (const auto& w : items_) e.ids.push_back(w.id);
+      e.version = version_;
+    }
+    return *e.checker;
+  }
+
+ private:
+  struct Entry {
+    std::unique_ptr<collision::RobotChecker<M>> checker;
+    std::vector<std::string> ids;
+    std::uint64_t version;
+  };
+  const RobotSetup<M>* setup_;
+  RefineSettings settings_;
+  std::vector<WorldItem> items_;
+  std::uint64_t version_ = 0;
+  std::map<long, Entry> checkers_;
+};
+
+/// Geometry of the plank being moved.
+[[nodiscard]] inline collision::Geometry plank_geometry(const keva::PlankSize& p, double shrink = 0) {
+  return collision::Geometry::box(p.length - 2 * shrink, p.width - 2 * shrink, p.thickness - 2 * shrink);
+}
+
+namespace detail {
+
+/// Random shortcutting (Geraerts & Overmars 2007): replace a sub-path by its straight segment when valid.
+template <class Checker, class Config>
+void shortcut(Checker& c, std::vector<Config>& path, int iterations, Rng& rng) {
+  for (int it = 0; it < iterations && path.size() > 2; ++it) {
+    const auto i = static_cast<std::size_t>(rng.below(path.size() - 2));
+    const auto j = i + 2 + static_cast<std::size_t>(rng.below(path.size() - i - 2));
+    if (c.is_motion_valid(path[i], path[j])) path.erase(path.begin() + static_cast<std::ptrdiff_t>(i) + 1, path.begin() + static_cast<std::ptrdiff_t>(j));
+  }
+}
+
+}  // namespace detail
+
+/// Plan a collision-free joint path from `a` to `b` for `checker`; empty on failure. Adds the planner time.
+template <class M>
+[[nodiscard]] std::vector<typename M::Config> plan_motion(collision::RobotChecker<M>& checker,
+                                                          const typename M::Config& a, const typename M::Config& b,
+                                                          const RefineSettings& s, double seconds,
+                                                          std::uint64_t seed, double& planner_seconds) {
+  using Config = typename M::Config;
+  if ((a - b).cwiseAbs().maxCoeff() < 1e-12) return {a};
+  Stopwatch w;
+  std::vector<Config> path;
+  if (checker.is_valid(a) && checker.is_motion_valid(a, b)) {
+    path = {a, b};
+  } else {
+    motion::JointSpace<M::dof> space(checker.robot().lower(), checker.robot().upper());
+    auto problem = motion::make_problem<Config>(a, b);
+    const Budget budget = Budget::of_seconds(std::max(0.01, seconds));
+    if (s.planner == MotionPlanner::bit_star) {
+      motion::BitStarSettings bs;
+      bs.stop_at_cost_factor = 1.3;
+      auto r = motion::bit_star(space, checker, problem, budget, seed, bs);
+      if (has_solution(r.status) && r.status == Status::solved) path = std::move(r.path);
+    } else {
+      auto r = motion::rrt_connect(space, checker, problem, budget, seed);
+      if (r.status == Status::solved) path = std::move(r.path);
+    }
+    if (!path.empty()) {
+      Rng rng(seed ^ 0x5107cafeULL);
+      detail::shortcut(checker, path, s.shortcut_iterations, rng);
+    }
+  }
+  planner_seconds += w.seconds();
+  return path;
+}
+
+/// The rotations that map a box onto itself (identity and the half turns about its axes): a plank's target is
+/// reached by any of them, since all planks of a structure are identical.
+[[nodiscard]] inline const std::array<Pose, 4>& box_symmetries() {
+  static const std::array<Pose, 4> s{Pose::Identity(), rotation(Vec3::UnitX(), 3.14159265358979323846),
+                                     rotation(Vec3::UnitY(), 3.14159265358979323846),
+                                     rotation(Vec3::UnitZ(), 3.14159265358979323846)};
+  return s;
+}
+
+/// One pick-and-place candidate: a grasp of the plank (in its frame on the station) and the box symmetry with
+/// which it arrives at its target, so the put-down TCP is `target * symmetry * grasp.object_T_tcp`.
+struct PlaceCandidate {
+  BoxGrasp grasp;                       ///< grasp in the plank frame
+  Pose symmetry = Pose::Identity();     ///< element of box_symmetries()
+  /// TCP pose that puts the plank down at `target`.
+  [[nodiscard]] Pose put_tcp(const Pose& target) const { return target * symmetry * grasp.object_T_tcp; }
+};
+
+/// Pick-and-place candidates of a box for a put-down at `target`, best first: approaching from above (the
+/// approach direction's downward component) and holding high (TCP height above the part's centre) score
+/// higher, so the gripper stays clear of the table and of lower layers; seeded noise breaks ties (thesis 2.2:
+/// several candidates per plank, so a grasp that collides with placed planks can be swapped for another).
+[[nodiscard]] inline std::vector<PlaceCandidate> ordered_candidates(const Vec3& dims, const GripperSpec& spec, const Pose& target,
+                                                                    const RefineSettings& s, std::uint64_t seed) {
+  GraspSampling gs;
+  gs.offsets = s.grasp_offsets;
+  gs.offset_span = s.grasp_offset_span;
+  const std::vector<BoxGrasp> all = box_grasps(dims, spec, gs);
+  Rng rng(seed);
+  std::vector<std::pair<double, PlaceCandidate>> scored;
+  for (const auto& g : all)
+    for (const Pose& S : box_symmetries()) {
+      PlaceCandidate c{g, S};
+      const Pose T = c.put_tcp(target);
+      const double down = -approach_direction(T, spec).z();
+      const double high = T.translation().z() - target.translation().z();
+      scored.emplace_back(-(down + 4.0 * high + 0.05 * rng.uniform()), c);
+    }
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<PlaceCandidate> out;
+  for (const auto& [sc, c] : scored) out.push_back(c);
+  return out;
+}
+
+/// Everything a transfer needs to know.
+template <class M>
+struct TransferRequest {
+  int group = 0;                    ///< acting arm group
+  std::string plank;                ///< plank name
+  std::string station_item;         ///< world item id of the plank on its station
+  Pose station_pose;                ///< plank pose on the station
+  Pose target;                      ///< plank target pose (base frame)
+  typename M::Config start;         ///< group configuration at the start
+  bool go_home = false;             ///< append a motion back to the group's home configuration
+  std::uint64_t seed = 1;           ///< candidate order and planner seeds
+};
+
+/// Refine one transfer of a plank from its station to its target: try grasps (seeded order) x collision-free IK
+/// solutions at the put-down and at the station, straight-line moves, then the transit and transfer motions.
+/// On success the world is updated (station plank removed, plank added at its target).
+template <class M>
+[[nodiscard]] std::optional<TransferPlan<M>> refine_transfer(RefineWorld<M>& world, const RobotSetup<M>& setup,
+                                                             const keva::PlankSize& plank,
+                                                             const TransferRequest<M>& req, const RefineSettings& s,
+                                                             BudgetClock& clock, TransferFailure& why) {
+  using Config = typename M::Config;
+  const auto& grp = setup.groups[static_cast<std::size_t>(req.group)];
+  const GripperSpec& spec = setup.gripper;
+  const Vec3 dims(plank.length, plank.width, plank.thickness);
+  ShuffledGenerator<PlaceCandidate> candidates(ordered_candidates(dims, spec, req.target, s, req.seed), req.seed, false);
+  kinematics::IkOptions io;
+  io.budget = Budget::of_seconds(s.ik_seconds);
+  io.max_solutions = 16;
+  io.seed = req.seed;
+  const collision::Geometry held = plank_geometry(plank, s.plank_margin);
+  const collision::Geometry full = plank_geometry(plank);
+  IkRejections put_why;
+  std::size_t put_poses_with_ik = 0, tried = 0, pick_attempts = 0, pick_poses_with_ik = 0;
+  // where candidates failed (for the log): down line, retreat line, home motion, pick IK, approach, lift,
+  // transfer motion, transit motion
+  std::size_t f_down = 0, f_retreat = 0, f_home = 0, f_pick = 0, f_approach = 0, f_lift = 0, f_transfer = 0, f_transit = 0;
+  IkRejections pick_all;
+  double planner_s = 0;
+  std::uint64_t mseed = req.seed * 7919 + 17;
+  why = {};
+  auto out_of_time = [&] { return clock.expired_now(); };
+  while (auto cand = candidates.next()) {
+    const BoxGrasp* g = &cand->grasp;
+    if (tried++ >= s.max_grasps) break;
+    if (out_of_time()) {
+      why = {TransferFailure::Kind::budget, "", "time budget exhausted"};
+      return std::nullopt;
+    }
+    const double open_gap = g->approach_opening, hold_gap = g->opening;
+    const Pose tcp_T_object = g->object_T_tcp.inverse();
+    // --- put-down side: collision-free IK with the plank held, at the target --------------------------
+    const Pose T_put = cand->put_tcp(req.target);
+    auto& hold = world.checker(req.group, hold_gap);
+    hold.attach(req.plank, held, tcp_T_object);
+    const std::size_t unreach_before = put_why.unreachable;
+    auto put_sols = valid_ik(hold, T_put, grp.home, s.ik_per_pose, io, put_why);
+    if (put_why.unreachable == unreach_before) ++put_poses_with_ik;
+    for (const Config& q_put : put_sols) {
+      auto& hold2 = world.checker(req.group, hold_gap);
+      hold2.attach(req.plank, held, tcp_T_object);
+      auto down = cartesian_line(hold2, q_put, lifted(T_put, s.pre_put), s.line);
+      if (down.empty()) {
+        ++f_down;
+        continue;
+      }
+      std::reverse(down.begin(), down.end());
+      // retreat with the gripper open, the plank now an obstacle at its target
+      world.add({req.plank, full, req.target, true});
+      auto& open = world.checker(req.group, open_gap);
+      std::vector<Config> retreat = open.is_valid(q_put) ? cartesian_line(open, q_put, backed_off(T_put, spec, s.approach), s.line)
+                                                         : std::vector<Config>{};
+      std::vector<Config> home;
+      if (retreat.empty()) ++f_retreat;
+      if (!retreat.empty() && req.go_home) {
+        home = plan_motion(open, retreat.back(), grp.home, s, std::min(s.motion_seconds, clock.remaining()), mseed++, planner_s);
+        if (home.empty()) {
+          retreat.clear();
+          ++f_home;
+        }
+      }
+      world.remove(req.plank);
+      if (retreat.empty()) continue;
+      // --- pick side ---------------------------------------------------------------------------------
+      const Pose T_grasp = gripper_pose(req.station_pose, *g);
+      auto& open_pick = world.checker(req.group, open_gap);
+      IkRejections pick_why;
+      auto grasp_sols = valid_ik(open_pick, T_grasp, req.start, s.ik_per_pose, io, pick_why);
+      ++pick_attempts;
+      if (pick_why.unreachable == 0) ++pick_poses_with_ik;
+      if (grasp_sols.empty()) ++f_pick;
+      pick_all.in_collision += pick_why.in_collision;
+      for (const auto& [k, n] : pick_why.pairs) pick_all.pairs[k] += n;
+      for (const Config& q_grasp : grasp_sols) {
+        auto& op = world.checker(req.group, open_gap);
+        auto approach = cartesian_line(op, q_grasp, backed_off(T_grasp, spec, s.approach), s.line);
+        if (approach.empty()) {
+          ++f_approach;
+          continue;
+        }
+        std::reverse(approach.begin(), approach.end());
+        // lift with the plank attached (it leaves the station)
+        world.remove(req.station_item);
+        auto& hl = world.checker(req.group, hold_gap);
+        hl.attach(req.plank, held, tcp_T_object);
+        auto lift = cartesian_line(hl, q_grasp, lifted(T_grasp, s.lift), s.line);
+        std::vector<Config> transfer;
+        if (!lift.empty()) {
+          auto& ht = world.checker(req.group, hold_gap);
+          ht.attach(req.plank, held, tcp_T_object);
+          transfer = plan_motion(ht, lift.back(), down.front(), s, std::min(s.motion_seconds, clock.remaining()), mseed++, planner_s);
+        }
+        world.add({req.station_item, full, req.station_pose, false});
+        if (lift.empty()) ++f_lift;
+        else if (transfer.empty()) ++f_transfer;
+        if (transfer.empty()) continue;
+        auto& ot = world.checker(req.group, open_gap);
+        auto transit = plan_motion(ot, req.start, approach.front(), s, std::min(s.motion_seconds, clock.remaining()), mseed++, planner_s);
+        if (transit.empty()) {
+          ++f_transit;
+          continue;
+        }
+        // success: commit the world update
+        world.remove(req.station_item);
+        world.add({req.plank, full, req.target, true});
+        TransferPlan<M> plan;
+        plan.grasp = *g;
+        plan.transit = std::move(transit);
+        plan.approach = std::move(approach);
+        plan.lift = std::move(lift);
+        plan.transfer = std::move(transfer);
+        plan.down = std::move(down);
+        plan.retreat = std::move(retreat);
+        plan.home = std::move(home);
+        plan.motion_seconds = planner_s;
+        return plan;
+      }
+    }
+  }
+  // --- classify the failure ---------------------------------------------------------------------------
+  if (put_poses_with_ik == 0 && tried > 0) {
+    why = {TransferFailure::Kind::unreachable, "", "no grasp of " + req.plank + " has an IK solution for arm " + grp.name};
+  } else if (pick_attempts > 0 && pick_poses_with_ik == 0) {
+    why = {TransferFailure::Kind::station_unreachable, "", "arm " + grp.name + " reaches no grasp of " + req.plank + " at its station"};
+  } else {
+    std::string best;
+    std::size_t n = 0;
+    for (const auto& [id, k] : put_why.blockers) {
+      // only placed planks can be blamed in the abstract model (not tables or the robot itself)
+      const bool placed = std::any_of(world.items().begin(), world.items().end(),
+                                      [&](const WorldItem& it) { return it.id == id && it.placed_plank; });
+      if (placed && k > n && id != req.plank) {
+        best = id;
+        n = k;
+      }
+    }
+    if (!best.empty() && put_why.in_collision > 0)
+      why = {TransferFailure::Kind::obstructed, best, "placed plank " + best + " obstructs the put-down of " + req.plank};
+    else
+      why = {TransferFailure::Kind::motion, "", "no candidate of " + req.plank + " could be refined (" + std::to_string(tried) +
+                                                      " candidates; failed at down " + std::to_string(f_down) + ", retreat " + std::to_string(f_retreat) +
+                                                      ", home " + std::to_string(f_home) + ", pick IK " + std::to_string(f_pick) +
+                                                      (pick_all.pairs.empty() ? std::string() : " [" + pick_all.top_pairs(2) + "]") +
+                                                      ", approach " + std::to_string(f_approach) + ", lift " + std::to_string(f_lift) +
+                                                      ", transfer " + std::to_string(f_transfer) + ", transit " + std::to_string(f_transit) + "; " +
+                                                      std::to_string(put_why.in_collision) + " put-down IK solutions in collision" +
+                                                      (put_why.pairs.empty() ? std::string() : ": " + put_why.top_pairs()) + ")"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace plankton::tamp

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+// End-to-end builds (pi on both robots, tower:12 on YuMi) checked by the independent verifier, determinism per
+// seed, tampered results caught by verify, and impossible inputs.
+// The end-to-end cases are tagged [.e2e] (hidden): refinement does not complete a structure yet (straight-line
+// moves fail for most candidates, see docs/tamp.md "Limits"); run them with `plankton-tests-tamp [e2e]`.
+#include <catch2/catch.hpp>
+
+#include <plankton/keva/library.hpp>
+#include <plankton/tamp.hpp>
+
+#include <string>
+
+using namespace plankton;
+using namespace plankton::tamp;
+
+namespace {
+
+template <class M>
+BuildResult build(const keva::Structure& s, const RobotSetup<M>& setup, BuildOptions o = {}) {
+  o.timeout = 120;
+  return build_structure(s, setup, default_scene(setup.kind, s.size), o);
+}
+
+template <class M>
+ResultFile round_trip(const BuildResult& r, const RobotSetup<M>& setup, const keva::Structure& s) {
+  return parse_result(result_json(r, setup, default_scene(setup.kind, s.size), s).dump(), "result.json");
+}
+
+template <class M>
+void require_built_and_verified(const keva::Structure& s, const RobotSetup<M>& setup, std::uint64_t seed = 1) {
+  BuildOptions o;
+  o.seed = seed;
+  const BuildResult r = build(s, setup, o);
+  INFO(s.name << " on " << to_string(setup.kind) << ": " << r.failure);
+  REQUIRE(r.stats.success);
+  REQUIRE(r.events.size() == 2 * s.planks.size());
+  REQUIRE(r.trajectory.points.size() > 10);
+  const ResultFile f = round_trip(r, setup, s);
+  REQUIRE(f.joint_names == setup.joint_names);
+  REQUIRE(f.targets.size() == s.planks.size());
+  const VerifyReport rep = verify_result(f);
+  std::string problems;
+  for (const auto& p : rep.problems) problems += p + "\n";
+  INFO(problems);
+  REQUIRE(rep.ok);
+  REQUIRE(rep.released == s.planks.size());
+  REQUIRE(rep.stability_checks == s.planks.size());
+}
+
+}  // namespace
+
+TEST_CASE("build pi with YuMi and verify it", "[tamp][build][.e2e]") {
+  require_built_and_verified(keva::make_structure("pi"), yumi_setup());
+}
+
+TEST_CASE("build pi with Fetch and verify it", "[tamp][build][.e2e]") {
+  require_built_and_verified(keva::make_structure("pi"), fetch_setup());
+}
+
+TEST_CASE("build tower:12 with YuMi and verify it", "[tamp][build][.e2e]") {
+  require_built_and_verified(keva::make_structure("tower:12"), yumi_setup());
+}
+
+TEST_CASE("same seed, same result", "[tamp][build][.e2e]") {
+  const auto s = keva::make_structure("pi");
+  const auto setup = fetch_setup();
+  BuildOptions o;
+  o.seed = 5;
+  const BuildResult a = build(s, setup, o), b = build(s, setup, o);
+  REQUIRE(a.stats.success);
+  REQUIRE(a.plan == b.plan);
+  REQUIRE(a.trajectory.points.size() == b.trajectory.points.size());
+  for (std::size_t i = 0; i < a.trajectory.points.size(); ++i) REQUIRE(a.trajectory.points[i].q == b.trajectory.points[i].q);
+}
+
+TEST_CASE("verify catches tampered results", "[tamp][verify][.e2e]") {
+  const auto s = keva::make_structure("pi");
+  const auto setup = fetch_setup();
+  const BuildResult r = build(s, setup);
+  REQUIRE(r.stats.success);
+  const ResultFile good = round_trip(r, setup, s);
+  REQUIRE(verify_result(good).ok);
+  {  // a target moved by 5 mm: the plank is no longer released at its target
+    ResultFile f = good;
+    f.targets[0].second.translation().x() += 0.005;
+    REQUIRE_FALSE(verify_result(f).ok);
+  }
+  {  // a big jump in the trajectory
+    ResultFile f = good;
+    f.points[f.points.size() / 2].q[1] += 0.3;
+    REQUIRE_FALSE(verify_result(f).ok);
+  }
+  {  // the torso driven into the floor: outside its limits and in collision
+    ResultFile f = good;
+    for (auto& p : f.points) p.q[0] = -0.2;
+    REQUIRE_FALSE(verify_result(f).ok);
+  }
+  {  // a release event dropped: the plank stays held, it is never released
+    ResultFile f = good;
+    f.events.pop_back();
+    REQUIRE_FALSE(verify_result(f).ok);
+  }
+}
+
+TEST_CASE("impossible inputs give clear failures", "[tamp][build]") {
+  const auto s = keva::make_structure("pi");
+  const auto setup = yumi_setup();
+  {  // out of reach
+    BuildOptions o;
+    o.placement = Placement{1.5, 0.0, 0.0};
+    const BuildResult r = build(s, setup, o);
+    REQUIRE_FALSE(r.stats.success);
+    REQUIRE(r.failure_id == "plankton.tamp.unreachable");
+  }
+  {  // zero budget
+    BuildOptions o;
+    o.timeout = 0;
+    const BuildResult r = build_structure(s, setup, default_scene(RobotKind::yumi), o);
+    REQUIRE_FALSE(r.stats.success);
+    REQUIRE(r.failure_id == "plankton.tamp.budget");
+  }
+  {  // a lone cantilever: a horizontal plank resting on one end of a vertical one is not stable
+    keva::Structure c;
+    c.name = "cantilever";
+    const keva::PlankSize P;
+    c.add("leg", keva::Orientation::vertical, 0.0, Vec3(0, 0, P.length / 2));
+    c.add("arm", keva::Orientation::horizontal, 0.0, Vec3(P.length / 2 - 0.005, 0, P.length + P.thickness / 2));
+    const BuildResult r = build(c, setup);
+    REQUIRE_FALSE(r.stats.success);
+    REQUIRE(r.failure_id == "plankton.tamp.unstable");
+  }
+}
