@@ -109,7 +109,7 @@ TEST_CASE("RobotChecker: a static link colliding with the world invalidates ever
   CHECK(c.is_valid(q));
 }
 
-TEST_CASE("RobotChecker: attached plank vs table, robot and gripper; attach/detach as a plan proceeds",
+TEST_CASE("RobotChecker: attached plank vs table, robot and gripper, attach/detach as a plan proceeds",
           "[collision][checker][attached]") {
   World w = table_world();
   REQUIRE(w.remove("post"));

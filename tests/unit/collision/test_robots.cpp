@@ -131,7 +131,7 @@ TEST_CASE("Fetch: valid at zero, torso first, collides with a table through the 
   CHECK(r.b == "table");
 }
 
-TEST_CASE("end to end: RRT-Connect + shortcutting with the YuMi checker; the path re-checks at 4x finer resolution",
+TEST_CASE("end to end: RRT-Connect + shortcutting with the YuMi checker, the path re-checks at 4x finer resolution",
           "[collision][plan]") {
   World w;
   w.add("work_table", Geometry::box(0.8, 1.2, 0.05), translation(0.55, 0, -0.125));

@@ -7,7 +7,7 @@
 
 using namespace plankton;
 
-TEST_CASE("Rng: same seed, same sequence; different seeds differ", "[core][random]") {
+TEST_CASE("Rng: same seed, same sequence, different seeds differ", "[core][random]") {
   Rng a(7), b(7), c(8);
   for (int i = 0; i < 100; ++i) {
     const auto x = a(), y = b();

@@ -105,7 +105,7 @@ TEST_CASE("keva: interpenetration tolerance", "[keva][physics]") {
   }
 }
 
-TEST_CASE("keva: a lone cantilever tips; its counterweight holds it", "[keva][physics][stability]") {
+TEST_CASE("keva: a lone cantilever tips, its counterweight holds it", "[keva][physics][stability]") {
   // arm shifted by 70 mm: its centre lies 11 mm beyond the base's end
   const Structure lone = cantilever(0.07);
   const Analysis al = analyse(lone);
@@ -131,7 +131,7 @@ TEST_CASE("keva: a lone cantilever tips; its counterweight holds it", "[keva][ph
   CHECK(check_stability(cantilever(0.05), analyse(cantilever(0.05))).stable);
 }
 
-TEST_CASE("keva: intermediate stages of a build order; repair puts the counterweight first", "[keva][physics][stability]") {
+TEST_CASE("keva: intermediate stages of a build order, repair puts the counterweight first", "[keva][physics][stability]") {
   const Structure tipping = loaded_arm(false);
   CHECK_FALSE(check_stability(tipping, analyse(tipping)).stable);
   const Structure s = loaded_arm(true);  // base 0, arm 1, load 2, counter 3
@@ -160,7 +160,7 @@ TEST_CASE("keva: intermediate stages of a build order; repair puts the counterwe
   }
 }
 
-TEST_CASE("keva: library structures are stable at every stage of the layer order; long corbels are not", "[keva][physics][stability]") {
+TEST_CASE("keva: library structures are stable at every stage of the layer order, long corbels are not", "[keva][physics][stability]") {
   for (const char* name : {"tower:12", "pi", "double-pi", "triple-pi", "spiral-tower:24", "bridge:11", "wall:3:4", "house", "stairs:4", "pyramid:3"}) {
     INFO(name);
     const Structure s = make_structure(name);

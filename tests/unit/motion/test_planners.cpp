@@ -194,7 +194,7 @@ TEMPLATE_TEST_CASE("planner laws: goal sets and goal samplers", "[motion][planne
   CHECK(valid_fine(space, test::narrow_passage_2d(0.05), rs.path, 0.01));
 }
 
-TEST_CASE("rrt_connect: free space is solved by the direct connection; approximate solutions", "[motion][rrt_connect]") {
+TEST_CASE("rrt_connect: free space is solved by the direct connection, approximate solutions", "[motion][rrt_connect]") {
   const auto space = test::unit_space<2>();
   using V = Eigen::Vector2d;
   test::ToyChecker<2> world;

@@ -211,7 +211,7 @@ Brute brute_force(const pd::NormalTask& nt) {
   return out;
 }
 
-TEST_CASE("grounding: reachability prunes unreachable atoms and actions; static predicates vanish", "[pddl][ground]") {
+TEST_CASE("grounding: reachability prunes unreachable atoms and actions, static predicates vanish", "[pddl][ground]") {
   const auto r = pd::load_strings(reach_domain, reach_problem);
   const auto& t = r.task;
   CHECK(r.warnings.empty());

@@ -58,7 +58,7 @@ Plan map_plan(const Task& from, const Plan& p, const Task& to, const PddlText& t
 
 }  // namespace
 
-TEST_CASE("Bundled classic domains: every configuration solves and validates; unsolvable ones are proven",
+TEST_CASE("Bundled classic domains: every configuration solves and validates, unsolvable ones are proven",
           "[symbolic][pddl]") {
   const auto instances = bundled();
   REQUIRE(instances.size() >= 15);

@@ -241,7 +241,7 @@ TEST_CASE("Heuristics: conditional effects are relaxed as separate operators", "
   CHECK(validate(t, r.plan).valid);
 }
 
-TEST_CASE("Every search solves blocksworld and gripper; plans validate", "[symbolic][search]") {
+TEST_CASE("Every search solves blocksworld and gripper, plans validate", "[symbolic][search]") {
   Rng rng(7);
   std::vector<Task> tasks;
   tasks.push_back(test::blocksworld(3, {{2, 0}, {1}}, {{2, 1, 0}}));  // b0 on b2, goal b0 on b1 on b2
