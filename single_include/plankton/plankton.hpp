@@ -500,37 +500,15924 @@ inline constexpr const char* version_string = PLANKTON_VERSION_STRING;
 // #include <plankton/symbolic.hpp>
 // SPDX-License-Identifier: MIT
 /// @file symbolic.hpp
-/// Umbrella header of the symbolic module.
+/// Umbrella header of the symbolic module: grounded task model, successor generation, heuristics,
+/// searches, plan validation and the PDDL writer.
 
+// #include <plankton/symbolic/state.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/state.hpp
+/// A propositional state as a compact bitset: bit i is true iff ground atom i holds.
+
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+
+namespace plankton::symbolic {
+
+/// A set of ground atoms stored as a bitset of `size()` bits (64 atoms per word).
+///
+/// Value type: copyable, comparable, hashable. Bits beyond `size()` are always zero, so equality and
+/// hashing can work word by word.
+class State {
+ public:
+  using word_type = std::uint64_t;                       ///< storage word
+  static constexpr std::size_t word_bits = 64;           ///< bits per word
+
+  /// Empty state over zero atoms.
+  State() = default;
+  /// All-false state over `num_atoms` atoms.
+  explicit State(std::size_t num_atoms) : bits_(num_atoms), words_(words_for(num_atoms), 0) {}
+
+  /// Number of words needed for `n` bits.
+  [[nodiscard]] static constexpr std::size_t words_for(std::size_t n) noexcept {
+    return (n + word_bits - 1) / word_bits;
+  }
+
+  /// Number of atoms (bits).
+  [[nodiscard]] std::size_t size() const noexcept { return bits_; }
+  /// True iff atom `i` holds (i < size()).
+  [[nodiscard]] bool test(std::size_t i) const noexcept {
+    PLANKTON_ASSERT(i < bits_, "State::test: atom id out of range");
+    return (words_[i / word_bits] >> (i % word_bits)) & 1U;
+  }
+  /// Make atom `i` true.
+  void set(std::size_t i) noexcept {
+    PLANKTON_ASSERT(i < bits_, "State::set: atom id out of range");
+    words_[i / word_bits] |= word_type{1} << (i % word_bits);
+  }
+  /// Make atom `i` false.
+  void reset(std::size_t i) noexcept {
+    PLANKTON_ASSERT(i < bits_, "State::reset: atom id out of range");
+    words_[i / word_bits] &= ~(word_type{1} << (i % word_bits));
+  }
+  /// Set atom `i` to `value`.
+  void assign(std::size_t i, bool value) noexcept { value ? set(i) : reset(i); }
+  /// Make every atom false (size unchanged).
+  void clear() noexcept { std::fill(words_.begin(), words_.end(), 0); }
+  /// Number of true atoms.
+  [[nodiscard]] std::size_t popcount() const noexcept {
+    std::size_t n = 0;
+    for (word_type w : words_) n += static_cast<std::size_t>(std::popcount(w));
+    return n;
+  }
+  /// The true atoms in increasing order.
+  [[nodiscard]] std::vector<std::uint32_t> atoms() const {
+    std::vector<std::uint32_t> out;
+    out.reserve(popcount());
+    for (std::size_t w = 0; w < words_.size(); ++w)
+      for (word_type x = words_[w]; x != 0; x &= x - 1)
+        out.push_back(static_cast<std::uint32_t>(w * word_bits + static_cast<std::size_t>(std::countr_zero(x))));
+    return out;
+  }
+  /// Read-only view of the words (for packing into a state registry).
+  [[nodiscard]] std::span<const word_type> words() const noexcept { return words_; }
+  /// Mutable view of the words (callers must keep bits beyond size() zero).
+  [[nodiscard]] std::span<word_type> words() noexcept { return words_; }
+  /// Overwrite from packed words (`w.size() == words_for(size())`).
+  void assign_words(std::span<const word_type> w) noexcept {
+    PLANKTON_ASSERT(w.size() == words_.size(), "State::assign_words: size mismatch");
+    std::copy(w.begin(), w.end(), words_.begin());
+  }
+
+  /// 64-bit hash of the bits (splitmix64 finaliser over the words).
+  [[nodiscard]] std::uint64_t hash() const noexcept { return hash_words(words_); }
+  /// Hash of a packed word range; equals `State::hash()` of the state holding these words.
+  [[nodiscard]] static std::uint64_t hash_words(std::span<const word_type> w) noexcept {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ w.size();
+    for (word_type x : w) {
+      std::uint64_t z = h + x + 0x9e3779b97f4a7c15ULL;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      h = z ^ (z >> 31);
+    }
+    return h;
+  }
+
+  /// Same size and same atoms.
+  friend bool operator==(const State& a, const State& b) noexcept {
+    return a.bits_ == b.bits_ && a.words_ == b.words_;
+  }
+
+ private:
+  std::size_t bits_ = 0;
+  std::vector<word_type> words_;
+};
+
+/// Hash functor for unordered containers of states.
+struct StateHash {
+  /// `s.hash()` truncated to size_t.
+  std::size_t operator()(const State& s) const noexcept { return static_cast<std::size_t>(s.hash()); }
+};
+
+}  // namespace plankton::symbolic
+
+/// std::hash for State, so `std::unordered_set<State>` works.
+template <>
+struct std::hash<plankton::symbolic::State> {
+  /// Delegates to `State::hash()`.
+  std::size_t operator()(const plankton::symbolic::State& s) const noexcept {
+    return static_cast<std::size_t>(s.hash());
+  }
+};
+// #include <plankton/symbolic/successor_generator.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/successor_generator.hpp
+/// Precondition decision tree: finds the applicable actions of a state without scanning every action.
+///
+/// The tree follows the successor generator of Fast Downward (Helmert 2006, "The Fast Downward Planning
+/// System", JAIR 26, sec. 5.3) specialised to binary variables: every node tests one atom and has a
+/// "true" child (actions that need the atom), a "false" child (actions that need its negation) and a
+/// "don't care" successor (actions whose next literal is on a later atom). Actions whose literals are all
+/// consumed on the path are stored at the node. A query visits only the branches consistent with the
+/// state, so its cost is proportional to the tree nodes on consistent paths plus the number of results.
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+
+namespace plankton::symbolic {
+
+/// Immutable precondition decision tree over literals (atom, polarity).
+class SuccessorGenerator {
+ public:
+  /// A literal: `atom << 1 | negated`.
+  using Literal = std::uint32_t;
+
+  /// Empty generator (no actions).
+  SuccessorGenerator() = default;
+
+  /// Build from each action's precondition literals (any order; duplicates allowed).
+  /// Actions whose precondition is contradictory (p and not p) are left out: they are never applicable.
+  explicit SuccessorGenerator(std::vector<std::vector<Literal>> preconditions) {
+    const auto n = static_cast<std::uint32_t>(preconditions.size());
+    lits_ = std::move(preconditions);
+    cursor_.assign(n, 0);
+    std::vector<std::uint32_t> all;
+    all.reserve(n);
+    for (std::uint32_t a = 0; a < n; ++a) {
+      auto& l = lits_[a];
+      std::sort(l.begin(), l.end());
+      l.erase(std::unique(l.begin(), l.end()), l.end());
+      bool contradictory = false;
+      for (std::size_t i = 1; i < l.size(); ++i)
+        if ((l[i] >> 1) == (l[i - 1] >> 1)) contradictory = true;
+      if (!contradictory) all.push_back(a);
+    }
+    root_ = build(std::move(all));
+    lits_.clear();
+    lits_.shrink_to_fit();
+    cursor_.clear();
+    cursor_.shrink_to_fit();
+  }
+
+  /// Append the ids of the actions applicable in `s` to `out` (order is deterministic).
+  void applicable(const State& s, std::vector<std::uint32_t>& out) const noexcept { visit(root_, s, out); }
+
+  /// Number of tree nodes (for statistics).
+  [[nodiscard]] std::size_t num_nodes() const noexcept { return nodes_.size(); }
+
+ private:
+  static constexpr std::uint32_t no_atom = std::numeric_limits<std::uint32_t>::max();
+  struct Node {
+    std::uint32_t atom = no_atom;        // tested atom (no_atom: leaf)
+    std::uint32_t imm_begin = 0;         // actions stored at this node: imm_[imm_begin, imm_end)
+    std::uint32_t imm_end = 0;
+    std::int32_t on_true = -1;           // child if atom holds
+    std::int32_t on_false = -1;          // child if atom does not hold
+    std::int32_t next = -1;              // don't-care successor (tests a later atom)
+  };
+
+  void visit(std::int32_t node, const State& s, std::vector<std::uint32_t>& out) const noexcept {
+    while (node >= 0) {
+      const Node& n = nodes_[static_cast<std::size_t>(node)];
+      for (std::uint32_t i = n.imm_begin; i < n.imm_end; ++i) out.push_back(imm_[i]);
+      if (n.atom != no_atom) {
+        const std::int32_t child = s.test(n.atom) ? n.on_true : n.on_false;
+        if (child >= 0) visit(child, s, out);  // recursion depth <= longest precondition
+      }
+      node = n.next;
+    }
+  }
+
+  // Build the chain of nodes for `acts` at their current cursors; returns its first node (-1 if empty).
+  std::int32_t build(std::vector<std::uint32_t> acts) {
+    if (acts.empty()) return -1;
+    std::vector<std::uint32_t> immediate, rest;
+    for (std::uint32_t a : acts) (cursor_[a] == lits_[a].size() ? immediate : rest).push_back(a);
+    std::stable_sort(rest.begin(), rest.end(),
+                     [&](std::uint32_t x, std::uint32_t y) { return current(x) >> 1 < current(y) >> 1; });
+    // one chain node per distinct tested atom; the first also holds the immediate actions
+    std::vector<std::pair<std::size_t, std::size_t>> groups;
+    for (std::size_t i = 0; i < rest.size();) {
+      std::size_t j = i;
+      while (j < rest.size() && current(rest[j]) >> 1 == current(rest[i]) >> 1) ++j;
+      groups.emplace_back(i, j);
+      i = j;
+    }
+    const std::size_t count = std::max<std::size_t>(groups.size(), 1);
+    const auto first = static_cast<std::int32_t>(nodes_.size());
+    nodes_.resize(nodes_.size() + count);
+    auto& head = nodes_[static_cast<std::size_t>(first)];
+    head.imm_begin = static_cast<std::uint32_t>(imm_.size());
+    imm_.insert(imm_.end(), immediate.begin(), immediate.end());
+    head.imm_end = static_cast<std::uint32_t>(imm_.size());
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const auto idx = static_cast<std::size_t>(first) + g;
+      std::vector<std::uint32_t> pos, neg;
+      for (std::size_t i = groups[g].first; i < groups[g].second; ++i) {
+        const std::uint32_t a = rest[i];
+        ((current(a) & 1U) ? neg : pos).push_back(a);
+        ++cursor_[a];
+      }
+      nodes_[idx].atom = current_atom_of_group(rest[groups[g].first]);
+      if (g + 1 < groups.size()) nodes_[idx].next = static_cast<std::int32_t>(idx + 1);
+      const std::int32_t t = build(std::move(pos));
+      const std::int32_t f = build(std::move(neg));
+      nodes_[idx].on_true = t;
+      nodes_[idx].on_false = f;
+    }
+    return first;
+  }
+  [[nodiscard]] Literal current(std::uint32_t a) const { return lits_[a][cursor_[a]]; }
+  // atom tested by a group (its members' cursors were just advanced past it)
+  [[nodiscard]] std::uint32_t current_atom_of_group(std::uint32_t a) const { return lits_[a][cursor_[a] - 1] >> 1; }
+
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> imm_;
+  std::int32_t root_ = -1;
+  std::vector<std::vector<Literal>> lits_;  // construction only
+  std::vector<std::uint32_t> cursor_;       // construction only
+};
+
+}  // namespace plankton::symbolic
+// #include <plankton/symbolic/task.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/task.hpp
+/// The grounded planning task: atoms, actions with (conditional) effects and costs, initial state, goal.
+///
+/// Semantics are those of PDDL: an action is applicable when its precondition holds; its conditional
+/// effects are evaluated in the predecessor state; all deletes are applied before all adds (so an atom
+/// both added and deleted ends up true). A `Task` is filled in, then `finalize()`d, after which it is
+/// immutable and may be shared by any number of concurrent searches (all scratch lives in workspaces).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+
+namespace plankton::symbolic {
+
+/// Index of a ground atom in `Task::atoms`.
+using AtomId = std::uint32_t;
+/// Index of a ground action in `Task::actions`.
+using ActionId = std::uint32_t;
+/// A sequential plan: action ids in execution order.
+using Plan = std::vector<ActionId>;
+
+/// A ground atom such as `(on a b)`: predicate and object names, lowercase.
+struct Atom {
+  std::string predicate;          ///< predicate name
+  std::vector<std::string> args;  ///< object names
+};
+
+/// A conjunction of positive and negative atoms (sorted and unique after `Task::finalize()`).
+struct Condition {
+  std::vector<AtomId> pos;  ///< atoms that must hold
+  std::vector<AtomId> neg;  ///< atoms that must not hold
+
+  /// True iff every `pos` atom holds and no `neg` atom holds in `s`.
+  [[nodiscard]] bool holds(const State& s) const noexcept {
+    for (AtomId a : pos)
+      if (!s.test(a)) return false;
+    for (AtomId a : neg)
+      if (s.test(a)) return false;
+    return true;
+  }
+  /// True iff the condition is the empty conjunction.
+  [[nodiscard]] bool empty() const noexcept { return pos.empty() && neg.empty(); }
+};
+
+/// `when condition then add/del`, evaluated in the predecessor state.
+struct ConditionalEffect {
+  Condition condition;       ///< effect condition
+  std::vector<AtomId> add;   ///< atoms made true when the condition holds
+  std::vector<AtomId> del;   ///< atoms made false when the condition holds
+};
+
+/// A ground action such as `(pick-up a)`.
+struct Action {
+  std::string name;                      ///< schema name, lowercase
+  std::vector<std::string> args;         ///< object names
+  Condition pre;                         ///< precondition
+  std::vector<AtomId> add;               ///< unconditional add effects
+  std::vector<AtomId> del;               ///< unconditional delete effects
+  std::vector<ConditionalEffect> cond;   ///< conditional effects
+  double cost = 1.0;                     ///< non-negative cost (1 unless the task uses :action-costs)
+};
+
+/// The grounded task; immutable after `finalize()`.
+class Task {
+ public:
+  std::string domain_name;       ///< PDDL domain name
+  std::string problem_name;      ///< PDDL problem name
+  std::vector<Atom> atoms;       ///< ground atoms (AtomId indexes this)
+  std::vector<Action> actions;   ///< ground actions (ActionId indexes this)
+  State init;                    ///< initial state over `atoms.size()` atoms (resized by finalize if smaller)
+  Condition goal;                ///< goal condition
+  bool has_costs = false;        ///< the task uses :action-costs (costs are then not all 1)
+
+  /// Validate ids and costs, sort/unique all conditions and effects, fold unconditional "when"s into
+  /// the action, and build the successor generator and name index. Throws `plankton::InputError`
+  /// (id `plankton.symbolic.task.*`, the field names the offending entry) on misuse. Idempotent.
+  void finalize() {
+    const auto n = atoms.size();
+    if (init.size() > n)
+      fail("init_size", "init", "initial state has " + std::to_string(init.size()) + " atoms, task has " +
+                                    std::to_string(n));
+    if (init.size() < n) {
+      State s(n);
+      for (std::size_t i = 0; i < init.size(); ++i) s.assign(i, init.test(i));
+      init = std::move(s);
+    }
+    auto check = [&](std::vector<AtomId>& ids, const std::string& field) {
+      for (AtomId a : ids)
+        if (a >= n) fail("atom_id", field, "atom id " + std::to_string(a) + " out of range (" + std::to_string(n) + " atoms)");
+      std::sort(ids.begin(), ids.end());
+      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    };
+    auto check_cond = [&](Condition& c, const std::string& field) {
+      check(c.pos, field + ".pos");
+      check(c.neg, field + ".neg");
+    };
+    check_cond(goal, "goal");
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      Action& a = actions[i];
+      const std::string f = "actions[" + std::to_string(i) + "]";
+      if (!(a.cost >= 0.0) || !std::isfinite(a.cost))
+        fail("cost", f + ".cost", "action cost must be finite and non-negative, got " + std::to_string(a.cost));
+      check_cond(a.pre, f + ".pre");
+      check(a.add, f + ".add");
+      check(a.del, f + ".del");
+      std::vector<ConditionalEffect> kept;
+      for (std::size_t k = 0; k < a.cond.size(); ++k) {
+        ConditionalEffect& e = a.cond[k];
+        const std::string fe = f + ".cond[" + std::to_string(k) + "]";
+        check_cond(e.condition, fe + ".condition");
+        check(e.add, fe + ".add");
+        check(e.del, fe + ".del");
+        if (e.add.empty() && e.del.empty()) continue;
+        if (e.condition.empty()) {  // an unconditional "when": same as a plain effect
+          a.add.insert(a.add.end(), e.add.begin(), e.add.end());
+          a.del.insert(a.del.end(), e.del.begin(), e.del.end());
+          continue;
+        }
+        kept.push_back(std::move(e));
+      }
+      a.cond = std::move(kept);
+      check(a.add, f + ".add");
+      check(a.del, f + ".del");
+    }
+    std::vector<std::vector<SuccessorGenerator::Literal>> pres(actions.size());
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      for (AtomId p : actions[i].pre.pos) pres[i].push_back(p << 1);
+      for (AtomId p : actions[i].pre.neg) pres[i].push_back((p << 1) | 1U);
+    }
+    generator_ = SuccessorGenerator(std::move(pres));
+    atom_index_.clear();
+    for (std::size_t i = 0; i < n; ++i) atom_index_.emplace(atom_name(static_cast<AtomId>(i)), static_cast<AtomId>(i));
+    action_index_.clear();
+    for (std::size_t i = 0; i < actions.size(); ++i)
+      action_index_.emplace(action_name(static_cast<ActionId>(i)), static_cast<ActionId>(i));
+    finalized_ = true;
+  }
+
+  /// True once `finalize()` succeeded.
+  [[nodiscard]] bool finalized() const noexcept { return finalized_; }
+  /// Number of atoms.
+  [[nodiscard]] std::size_t num_atoms() const noexcept { return atoms.size(); }
+  /// Number of actions.
+  [[nodiscard]] std::size_t num_actions() const noexcept { return actions.size(); }
+
+  /// Append the actions applicable in `s` to `out` (cleared first), via the decision tree.
+  void applicable(const State& s, std::vector<ActionId>& out) const noexcept {
+    PLANKTON_ASSERT(finalized_, "Task::applicable before finalize()");
+    out.clear();
+    generator_.applicable(s, out);
+  }
+  /// True iff action `a`'s precondition holds in `s`.
+  [[nodiscard]] bool is_applicable(ActionId a, const State& s) const noexcept { return actions[a].pre.holds(s); }
+
+  /// Successor of `s` under action `a` into `out` (must not alias `s`); `a` is assumed applicable.
+  void apply_into(ActionId a, const State& s, State& out) const noexcept {
+    const Action& act = actions[a];
+    out = s;
+    for (AtomId d : act.del) out.reset(d);
+    for (const auto& e : act.cond)
+      if (e.condition.holds(s))
+        for (AtomId d : e.del) out.reset(d);
+    for (AtomId p : act.add) out.set(p);
+    for (const auto& e : act.cond)
+      if (e.condition.holds(s))
+        for (AtomId p : e.add) out.set(p);
+  }
+  /// Successor of `s` under action `a` (assumed applicable).
+  [[nodiscard]] State apply(ActionId a, const State& s) const {
+    State out;
+    apply_into(a, s, out);
+    return out;
+  }
+  /// True iff the goal holds in `s`.
+  [[nodiscard]] bool is_goal(const State& s) const noexcept { return goal.holds(s); }
+
+  /// `(on a b)`.
+  [[nodiscard]] std::string atom_name(AtomId a) const {
+    return paren(atoms[a].predicate, atoms[a].args);
+  }
+  /// `(pick-up a)`.
+  [[nodiscard]] std::string action_name(ActionId a) const {
+    return paren(actions[a].name, actions[a].args);
+  }
+  /// Atom id for a name such as `(on a b)` (after finalize), or nullopt.
+  [[nodiscard]] std::optional<AtomId> find_atom(std::string_view name) const {
+    auto it = atom_index_.find(std::string(name));
+    if (it == atom_index_.end()) return std::nullopt;
+    return it->second;
+  }
+  /// Action id for a name such as `(pick-up a)` (after finalize), or nullopt.
+  [[nodiscard]] std::optional<ActionId> find_action(std::string_view name) const {
+    auto it = action_index_.find(std::string(name));
+    if (it == action_index_.end()) return std::nullopt;
+    return it->second;
+  }
+  /// Sum of the action costs of `plan`.
+  [[nodiscard]] double plan_cost(const Plan& plan) const noexcept {
+    double c = 0;
+    for (ActionId a : plan) c += actions[a].cost;
+    return c;
+  }
+  /// True iff some action has conditional effects.
+  [[nodiscard]] bool has_conditional_effects() const noexcept {
+    return std::any_of(actions.begin(), actions.end(), [](const Action& a) { return !a.cond.empty(); });
+  }
+  /// The successor generator (for statistics).
+  [[nodiscard]] const SuccessorGenerator& successor_generator() const noexcept { return generator_; }
+
+ private:
+  static std::string paren(const std::string& head, const std::vector<std::string>& args) {
+    std::string s = "(" + head;
+    for (const auto& x : args) s += " " + x;
+    return s + ")";
+  }
+  [[noreturn]] static void fail(const std::string& what, const std::string& field, const std::string& msg) {
+    plankton::detail::throw_input_error("plankton.symbolic.task." + what, SourceLocation{"<task>", 0, 0, field}, msg);
+  }
+
+  SuccessorGenerator generator_;
+  std::unordered_map<std::string, AtomId> atom_index_;
+  std::unordered_map<std::string, ActionId> action_index_;
+  bool finalized_ = false;
+};
+
+}  // namespace plankton::symbolic
+// #include <plankton/symbolic/state_registry.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/state_registry.hpp
+/// Per-search store of packed states with duplicate detection (open addressing on `State::hash`).
+
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::symbolic {
+
+/// Dense id of a state inside one `StateRegistry`.
+using StateId = std::uint32_t;
+
+/// Interns states: each distinct state gets the next dense id; states are stored as packed words.
+class StateRegistry {
+ public:
+  /// Registry for states over `num_atoms` atoms.
+  explicit StateRegistry(std::size_t num_atoms)
+      : atoms_(num_atoms), words_(State::words_for(num_atoms)), table_(1024, empty) {}
+
+  /// Id of `s`, inserting it if new; `.second` is true iff it was new.
+  std::pair<StateId, bool> insert(const State& s) {
+    if ((size_ + 1) * 2 > table_.size()) grow();
+    const auto w = s.words();
+    const std::uint64_t h = State::hash_words(w);
+    std::size_t i = static_cast<std::size_t>(h) & (table_.size() - 1);
+    while (table_[i] != empty) {
+      if (equal(table_[i], w)) return {table_[i], false};
+      i = (i + 1) & (table_.size() - 1);
+    }
+    const auto id = static_cast<StateId>(size_++);
+    pool_.insert(pool_.end(), w.begin(), w.end());
+    table_[i] = id;
+    return {id, true};
+  }
+  /// Copy state `id` into `out` (resized as needed).
+  void get(StateId id, State& out) const {
+    if (out.size() != atoms_) out = State(atoms_);
+    out.assign_words(words(id));
+  }
+  /// State `id` as a new object.
+  [[nodiscard]] State get(StateId id) const {
+    State s(atoms_);
+    s.assign_words(words(id));
+    return s;
+  }
+  /// Number of registered states.
+  [[nodiscard]] std::size_t size() const noexcept { return size_; }
+  /// Approximate memory use in bytes.
+  [[nodiscard]] std::size_t bytes() const noexcept { return pool_.capacity() * 8 + table_.capacity() * 4; }
+
+ private:
+  static constexpr StateId empty = 0xffffffffU;
+  [[nodiscard]] std::span<const State::word_type> words(StateId id) const noexcept {
+    return {pool_.data() + static_cast<std::size_t>(id) * words_, words_};
+  }
+  [[nodiscard]] bool equal(StateId id, std::span<const State::word_type> w) const noexcept {
+    const auto* p = pool_.data() + static_cast<std::size_t>(id) * words_;
+    for (std::size_t k = 0; k < words_; ++k)
+      if (p[k] != w[k]) return false;
+    return true;
+  }
+  void grow() {
+    std::vector<StateId> t(table_.size() * 2, empty);
+    for (StateId id = 0; id < size_; ++id) {
+      std::size_t i = static_cast<std::size_t>(State::hash_words(words(id))) & (t.size() - 1);
+      while (t[i] != empty) i = (i + 1) & (t.size() - 1);
+      t[i] = id;
+    }
+    table_ = std::move(t);
+  }
+
+  std::size_t atoms_, words_;
+  std::size_t size_ = 0;
+  std::vector<State::word_type> pool_;
+  std::vector<StateId> table_;
+};
+
+}  // namespace plankton::symbolic
+// #include <plankton/symbolic/heuristic.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/heuristic.hpp
+/// Delete-relaxation heuristics: h_max, h_add (Bonet & Geffner 2001), h_FF with helpful actions
+/// (Hoffmann & Nebel 2001), goal count and blind.
+///
+/// All relaxed heuristics work on a `RelaxedTask`: every action becomes one relaxed operator (its positive
+/// precondition, its unconditional adds, its cost) and each conditional effect becomes one more relaxed
+/// operator whose precondition is the action's precondition plus the effect condition (as in FF).
+/// Negative preconditions and delete effects are ignored, so a relaxed heuristic is infinite only when the
+/// positive goals are unreachable even in the relaxation: such states are proven dead ends.
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <span>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::symbolic {
+
+/// Heuristic functions offered by `Heuristic`.
+enum class HeuristicKind : std::uint8_t {
+  ff,         ///< FF relaxed-plan heuristic with helpful actions (Hoffmann & Nebel 2001)
+  add,        ///< additive heuristic h_add (Bonet & Geffner 2001, eq. 5), cost-sensitive
+  max,        ///< max heuristic h_max (Bonet & Geffner 2001), admissible, cost-sensitive
+  goalcount,  ///< number of unsatisfied goal literals
+  blind,      ///< 0 at goal states, else the cheapest action cost (admissible)
+};
+
+/// Stable lowercase name ("ff", "add", ...).
+[[nodiscard]] constexpr std::string_view to_string(HeuristicKind k) noexcept {
+  switch (k) {
+    case HeuristicKind::ff: return "ff";
+    case HeuristicKind::add: return "add";
+    case HeuristicKind::max: return "max";
+    case HeuristicKind::goalcount: return "goalcount";
+    case HeuristicKind::blind: return "blind";
+  }
+  return "unknown";
+}
+
+/// Value of a dead end (relaxed goal unreachable).
+inline constexpr double infinite_h = std::numeric_limits<double>::infinity();
+
+/// The delete relaxation of a task as flat arrays (immutable, shareable).
+class RelaxedTask {
+ public:
+  /// Build the relaxed operators and the precondition/achiever indices of `task` (finalized).
+  explicit RelaxedTask(const Task& task) : num_atoms_(task.num_atoms()), num_actions_(task.num_actions()) {
+    auto add_op = [&](ActionId a, std::vector<AtomId> pre, const std::vector<AtomId>& add, double cost) {
+      if (add.empty()) return;
+      std::sort(pre.begin(), pre.end());
+      pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
+      pre_begin_.push_back(static_cast<std::uint32_t>(pre_.size()));
+      pre_.insert(pre_.end(), pre.begin(), pre.end());
+      add_begin_.push_back(static_cast<std::uint32_t>(add_.size()));
+      add_.insert(add_.end(), add.begin(), add.end());
+      cost_.push_back(cost);
+      action_.push_back(a);
+    };
+    for (ActionId a = 0; a < task.num_actions(); ++a) {
+      const Action& act = task.actions[a];
+      add_op(a, act.pre.pos, act.add, act.cost);
+      for (const auto& e : act.cond) {
+        std::vector<AtomId> pre = act.pre.pos;
+        pre.insert(pre.end(), e.condition.pos.begin(), e.condition.pos.end());
+        add_op(a, std::move(pre), e.add, act.cost);
+      }
+    }
+    pre_begin_.push_back(static_cast<std::uint32_t>(pre_.size()));
+    add_begin_.push_back(static_cast<std::uint32_t>(add_.size()));
+    const std::size_t nops = cost_.size();
+    // CSR indices: operators by precondition atom and by added atom
+    std::vector<std::uint32_t> npre(num_atoms_ + 1, 0), nach(num_atoms_ + 1, 0);
+    for (std::size_t o = 0; o < nops; ++o) {
+      for (auto p : pre(o)) ++npre[p + 1];
+      for (auto q : add(o)) ++nach[q + 1];
+      if (pre(o).empty()) no_pre_.push_back(static_cast<std::uint32_t>(o));
+    }
+    for (std::size_t i = 0; i < num_atoms_; ++i) {
+      npre[i + 1] += npre[i];
+      nach[i + 1] += nach[i];
+    }
+    pre_of_begin_ = npre;
+    ach_begin_ = nach;
+    pre_of_.resize(npre.back());
+    ach_.resize(nach.back());
+    for (std::size_t o = 0; o < nops; ++o) {
+      for (auto p : pre(o)) pre_of_[npre[p]++] = static_cast<std::uint32_t>(o);
+      for (auto q : add(o)) ach_[nach[q]++] = static_cast<std::uint32_t>(o);
+    }
+    goal_ = task.goal.pos;
+    min_cost_ = infinite_h;
+    for (const auto& a : task.actions) min_cost_ = std::min(min_cost_, a.cost);
+    if (task.actions.empty()) min_cost_ = 0;
+  }
+
+  /// Number of relaxed operators.
+  [[nodiscard]] std::size_t num_ops() const noexcept { return cost_.size(); }
+  /// Number of atoms of the task.
+  [[nodiscard]] std::size_t num_atoms() const noexcept { return num_atoms_; }
+  /// Number of actions of the task.
+  [[nodiscard]] std::size_t num_actions() const noexcept { return num_actions_; }
+  /// Positive precondition of operator `o`.
+  [[nodiscard]] std::span<const AtomId> pre(std::size_t o) const noexcept {
+    return {pre_.data() + pre_begin_[o], pre_begin_[o + 1] - pre_begin_[o]};
+  }
+  /// Add effects of operator `o`.
+  [[nodiscard]] std::span<const AtomId> add(std::size_t o) const noexcept {
+    return {add_.data() + add_begin_[o], add_begin_[o + 1] - add_begin_[o]};
+  }
+  /// Cost of operator `o` (the cost of its action).
+  [[nodiscard]] double cost(std::size_t o) const noexcept { return cost_[o]; }
+  /// Action that operator `o` comes from.
+  [[nodiscard]] ActionId action(std::size_t o) const noexcept { return action_[o]; }
+  /// Operators with atom `p` in their precondition.
+  [[nodiscard]] std::span<const std::uint32_t> pre_of(AtomId p) const noexcept {
+    return {pre_of_.data() + pre_of_begin_[p], pre_of_begin_[p + 1] - pre_of_begin_[p]};
+  }
+  /// Operators adding atom `p`.
+  [[nodiscard]] std::span<const std::uint32_t> achievers(AtomId p) const noexcept {
+    return {ach_.data() + ach_begin_[p], ach_begin_[p + 1] - ach_begin_[p]};
+  }
+  /// Operators with an empty precondition.
+  [[nodiscard]] const std::vector<std::uint32_t>& no_pre() const noexcept { return no_pre_; }
+  /// Positive goal atoms.
+  [[nodiscard]] const std::vector<AtomId>& goal() const noexcept { return goal_; }
+  /// Cheapest action cost (0 without actions).
+  [[nodiscard]] double min_cost() const noexcept { return min_cost_; }
+
+ private:
+  std::size_t num_atoms_, num_actions_;
+  std::vector<std::uint32_t> pre_begin_, add_begin_;
+  std::vector<AtomId> pre_, add_;
+  std::vector<double> cost_;
+  std::vector<ActionId> action_;
+  std::vector<std::uint32_t> pre_of_begin_, pre_of_, ach_begin_, ach_, no_pre_;
+  std::vector<AtomId> goal_;
+  double min_cost_ = 0;
+};
+
+/// A heuristic evaluator: the shared relaxed task plus this evaluator's scratch (one per search).
+class Heuristic {
+ public:
+  /// Evaluator of kind `kind` for `task` (finalized); builds its own relaxed task.
+  Heuristic(const Task& task, HeuristicKind kind)
+      : Heuristic(task, kind, std::make_shared<const RelaxedTask>(task)) {}
+  /// Evaluator sharing an existing relaxed task of the same `task`.
+  Heuristic(const Task& task, HeuristicKind kind, std::shared_ptr<const RelaxedTask> relaxed)
+      : task_(&task), kind_(kind), rt_(std::move(relaxed)) {
+    atom_cost_.resize(rt_->num_atoms());
+    op_unsat_.resize(rt_->num_ops());
+    op_acc_.resize(rt_->num_ops());
+    atom_level_.resize(rt_->num_atoms());
+    op_level_.resize(rt_->num_ops());
+    is_goal_.assign(rt_->num_atoms(), 0);
+    action_mark_.assign(rt_->num_actions(), 0);
+    for (AtomId g : rt_->goal()) is_goal_[g] = 1;
+  }
+
+  /// The kind of this evaluator.
+  [[nodiscard]] HeuristicKind kind() const noexcept { return kind_; }
+  /// True iff `evaluate` can return preferred operators (helpful actions): only h_FF.
+  [[nodiscard]] bool provides_preferred() const noexcept { return kind_ == HeuristicKind::ff; }
+  /// True iff the heuristic never overestimates the optimal cost (h_max, blind).
+  [[nodiscard]] bool admissible() const noexcept { return kind_ == HeuristicKind::max || kind_ == HeuristicKind::blind; }
+  /// The shared relaxed task.
+  [[nodiscard]] const std::shared_ptr<const RelaxedTask>& relaxed_task() const noexcept { return rt_; }
+
+  /// h(s); `infinite_h` for a proven dead end. If `preferred` is given and the heuristic is h_FF, it receives
+  /// the helpful actions (sorted action ids; not all need be applicable: searches intersect them).
+  [[nodiscard]] double evaluate(const State& s, std::vector<ActionId>* preferred = nullptr) noexcept {
+    if (preferred) preferred->clear();
+    switch (kind_) {
+      case HeuristicKind::ff: return ff(s, preferred);
+      case HeuristicKind::add: return dijkstra<true>(s);
+      case HeuristicKind::max: return dijkstra<false>(s);
+      case HeuristicKind::goalcount: {
+        double n = 0;
+        for (AtomId g : task_->goal.pos) n += s.test(g) ? 0 : 1;
+        for (AtomId g : task_->goal.neg) n += s.test(g) ? 1 : 0;
+        return n;
+      }
+      case HeuristicKind::blind: return task_->is_goal(s) ? 0.0 : rt_->min_cost();
+    }
+    return 0;
+  }
+
+  /// The relaxed plan of the last h_FF evaluation (action ids, in the order extracted, each once).
+  [[nodiscard]] const std::vector<ActionId>& last_relaxed_plan() const noexcept { return relaxed_plan_; }
+
+ private:
+  // Generalised Dijkstra over atoms (Bonet & Geffner 2001; Keyder & Geffner 2008): the cost of an operator is
+  // the sum (h_add) or max (h_max) of its precondition costs; an atom costs min over achievers of op + cost(op).
+  template <bool Additive>
+  double dijkstra(const State& s) noexcept {
+    std::fill(atom_cost_.begin(), atom_cost_.end(), infinite_h);
+    for (std::size_t o = 0; o < rt_->num_ops(); ++o) {
+      op_unsat_[o] = static_cast<std::uint32_t>(rt_->pre(o).size());
+      op_acc_[o] = 0;
+    }
+    heap_ = {};
+    std::size_t goals_left = rt_->goal().size();
+    for (AtomId p : s.atoms()) {
+      atom_cost_[p] = 0;
+      heap_.push({0.0, p});
+    }
+    auto fire = [&](std::uint32_t o) {
+      const double v = op_acc_[o] + rt_->cost(o);
+      for (AtomId q : rt_->add(o))
+        if (v < atom_cost_[q]) {
+          atom_cost_[q] = v;
+          heap_.push({v, q});
+        }
+    };
+    for (std::uint32_t o : rt_->no_pre()) fire(o);
+    double h = 0;
+    while (!heap_.empty() && goals_left > 0) {
+      const auto [c, p] = heap_.top();
+      heap_.pop();
+      if (c > atom_cost_[p]) continue;
+      if (is_goal_[p] == 1) {
+        --goals_left;
+        h = Additive ? h + c : std::max(h, c);
+        is_goal_[p] = 2;  // counted
+      }
+      for (std::uint32_t o : rt_->pre_of(p)) {
+        op_acc_[o] = Additive ? op_acc_[o] + c : std::max(op_acc_[o], c);
+        if (--op_unsat_[o] == 0) fire(o);
+      }
+    }
+    for (AtomId g : rt_->goal()) is_goal_[g] = 1;
+    return goals_left > 0 ? infinite_h : h;
+  }
+
+  // h_FF (Hoffmann & Nebel 2001, sec. 4): layered relaxed planning graph built with precondition counters,
+  // then backward relaxed-plan extraction choosing at each goal's first layer the achiever of minimal
+  // difficulty (sum of precondition levels), and helpful actions = applicable achievers of layer-1 goals.
+  double ff(const State& s, std::vector<ActionId>* preferred) noexcept {
+    constexpr std::uint32_t inf = std::numeric_limits<std::uint32_t>::max();
+    std::fill(atom_level_.begin(), atom_level_.end(), inf);
+    std::fill(op_level_.begin(), op_level_.end(), inf);
+    for (std::size_t o = 0; o < rt_->num_ops(); ++o) op_unsat_[o] = static_cast<std::uint32_t>(rt_->pre(o).size());
+    layer_.clear();
+    for (AtomId p : s.atoms()) {
+      atom_level_[p] = 0;
+      layer_.push_back(p);
+    }
+    std::size_t goals_left = 0;
+    for (AtomId g : rt_->goal()) goals_left += atom_level_[g] == 0 ? 0 : 1;
+    ready_.assign(rt_->no_pre().begin(), rt_->no_pre().end());
+    std::uint32_t level = 0;
+    while (goals_left > 0) {
+      for (AtomId p : layer_)
+        for (std::uint32_t o : rt_->pre_of(p))
+          if (--op_unsat_[o] == 0) ready_.push_back(o);
+      if (ready_.empty()) return infinite_h;
+      next_.clear();
+      for (std::uint32_t o : ready_) {
+        op_level_[o] = level;
+        for (AtomId q : rt_->add(o))
+          if (atom_level_[q] == inf) {
+            atom_level_[q] = level + 1;
+            next_.push_back(q);
+            if (is_goal_[q]) --goals_left;
+          }
+      }
+      ready_.clear();
+      if (next_.empty()) return infinite_h;
+      std::swap(layer_, next_);
+      ++level;
+    }
+    // relaxed plan extraction, top layer first
+    const std::uint32_t top = level;
+    goals_by_layer_.resize(top + 1);
+    for (auto& g : goals_by_layer_) g.clear();
+    ++stamp_;
+    if (stamp_ == 0) {
+      std::fill(action_mark_.begin(), action_mark_.end(), 0);
+      stamp_ = 1;
+    }
+    // FF's marking: a subgoal lives in G_{level}; an operator chosen at layer i-1 marks its adds true at times
+    // i-1 and i. Processing layers top-down, "true at time t" <=> the smallest mark time so far is <= t.
+    atom_mark_.assign(rt_->num_atoms(), 0);   // 1: already in its goal layer
+    mark_lo_.assign(rt_->num_atoms(), inf);   // smallest time at which the atom is marked true
+    for (AtomId g : rt_->goal())
+      if (atom_level_[g] > 0) {
+        atom_mark_[g] = 1;
+        goals_by_layer_[atom_level_[g]].push_back(g);
+      }
+    relaxed_plan_.clear();
+    double h = 0;
+    for (std::uint32_t i = top; i >= 1; --i) {
+      for (std::size_t k = 0; k < goals_by_layer_[i].size(); ++k) {
+        const AtomId g = goals_by_layer_[i][k];
+        if (mark_lo_[g] <= i) continue;  // achieved at time i by an operator already chosen
+        std::uint32_t best = inf;
+        std::uint64_t best_diff = std::numeric_limits<std::uint64_t>::max();
+        for (std::uint32_t o : rt_->achievers(g)) {
+          if (op_level_[o] != i - 1) continue;
+          std::uint64_t diff = 0;
+          for (AtomId p : rt_->pre(o)) diff += atom_level_[p];
+          if (diff < best_diff) {
+            best_diff = diff;
+            best = o;
+          }
+        }
+        PLANKTON_ASSERT(best != inf, "h_FF: goal at layer i has no achiever at layer i-1");
+        for (AtomId p : rt_->pre(best))
+          if (atom_level_[p] > 0 && !atom_mark_[p] && mark_lo_[p] > i - 1) {
+            atom_mark_[p] = 1;
+            goals_by_layer_[atom_level_[p]].push_back(p);
+          }
+        for (AtomId q : rt_->add(best)) mark_lo_[q] = std::min(mark_lo_[q], i - 1);
+        const ActionId a = rt_->action(best);
+        if (action_mark_[a] != stamp_) {
+          action_mark_[a] = stamp_;
+          relaxed_plan_.push_back(a);
+          h += task_->has_costs ? task_->actions[a].cost : 1.0;
+        }
+      }
+    }
+    if (preferred && top >= 1) {
+      ++stamp_;
+      if (stamp_ == 0) {
+        std::fill(action_mark_.begin(), action_mark_.end(), 0);
+        stamp_ = 1;
+      }
+      for (AtomId g : goals_by_layer_[1])
+        for (std::uint32_t o : rt_->achievers(g))
+          if (op_level_[o] == 0 && action_mark_[rt_->action(o)] != stamp_) {
+            action_mark_[rt_->action(o)] = stamp_;
+            preferred->push_back(rt_->action(o));
+          }
+      std::sort(preferred->begin(), preferred->end());
+    }
+    return h;
+  }
+
+  using Entry = std::pair<double, AtomId>;
+  const Task* task_;
+  HeuristicKind kind_;
+  std::shared_ptr<const RelaxedTask> rt_;
+  std::vector<double> atom_cost_, op_acc_;
+  std::vector<std::uint32_t> op_unsat_, atom_level_, op_level_, layer_, next_, ready_, mark_lo_;
+  std::vector<std::uint8_t> is_goal_, atom_mark_;
+  std::vector<std::uint32_t> action_mark_;
+  std::uint32_t stamp_ = 0;
+  std::vector<std::vector<AtomId>> goals_by_layer_;
+  std::vector<ActionId> relaxed_plan_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
+};
+
+}  // namespace plankton::symbolic
+// #include <plankton/symbolic/search.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/search.hpp
+/// Forward state-space searches over a finalized `Task`: FF's strategy (enforced hill-climbing with helpful
+/// actions, then complete best-first search), greedy best-first search with preferred operators (dual queue,
+/// deferred evaluation, as in Fast Downward / LAMA), weighted A* and A*.
+///
+/// Every search takes a `plankton::Budget` (time, expansions, cancellation) and returns a `SearchResult`
+/// with the plan and statistics. Results are deterministic: ties are broken first-in-first-out and
+/// successors are generated in the successor generator's fixed order.
+
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <queue>
+#include <string_view>
+#include <unordered_set>
+#include <vector>
+
+
+namespace plankton::symbolic {
+
+/// Search algorithms.
+enum class SearchKind : std::uint8_t {
+  ff,      ///< FF's strategy: EHC with helpful actions, then GBFS with preferred operators if EHC fails
+  ehc,     ///< enforced hill-climbing with helpful actions only (incomplete)
+  gbfs,    ///< greedy best-first (dual queue + deferred evaluation when the heuristic has preferred operators)
+  wastar,  ///< weighted A*: f = g + w h, with reopening
+  astar,   ///< A*: f = g + h, with reopening (optimal with an admissible heuristic)
+};
+
+/// Stable lowercase name ("ff", "ehc", ...).
+[[nodiscard]] constexpr std::string_view to_string(SearchKind k) noexcept {
+  switch (k) {
+    case SearchKind::ff: return "ff";
+    case SearchKind::ehc: return "ehc";
+    case SearchKind::gbfs: return "gbfs";
+    case SearchKind::wastar: return "wastar";
+    case SearchKind::astar: return "astar";
+  }
+  return "unknown";
+}
+
+/// Settings of `plan()`; defaults are the planner's default configuration.
+struct SearchOptions {
+  SearchKind search = SearchKind::ff;            ///< algorithm
+  HeuristicKind heuristic = HeuristicKind::ff;   ///< heuristic
+  double weight = 5.0;                           ///< w of weighted A*
+  bool preferred_operators = true;               ///< use helpful actions when the heuristic provides them
+  int boost = 1000;                              ///< dual queue: preferred-queue boost on progress (Richter & Helmert 2009)
+  /// FF strategy: expansions allowed to EHC before switching to best-first search (FF itself has no limit).
+  std::uint64_t ehc_max_expansions = 2000;
+  Budget budget{};                               ///< time / expansion / cancellation budget
+};
+
+/// Counters and timings of a search.
+struct SearchStatistics {
+  std::uint64_t expanded = 0;       ///< states expanded
+  std::uint64_t generated = 0;      ///< successor states (or deferred entries) generated
+  std::uint64_t evaluated = 0;      ///< heuristic evaluations
+  std::uint64_t reopened = 0;       ///< states reopened with a cheaper path (A*, WA*)
+  std::uint64_t dead_ends = 0;      ///< states with infinite heuristic value
+  std::uint64_t registered = 0;     ///< distinct states stored
+  double initial_h = 0;             ///< heuristic value of the initial state
+  double search_s = 0;              ///< wall time of the whole search
+  double heuristic_s = 0;           ///< part of search_s spent evaluating the heuristic
+  double ehc_s = 0;                 ///< part of search_s spent in enforced hill-climbing (ff, ehc)
+  bool ehc_failed = false;          ///< FF strategy: EHC failed and best-first search took over
+};
+
+/// Outcome of `plan()`.
+struct SearchResult {
+  Status status = Status::failed;   ///< solved / unsolvable / budget_exhausted / cancelled / failed (EHC dead end)
+  Plan plan;                        ///< the plan when solved
+  double cost = 0;                  ///< its cost (sum of action costs)
+  SearchStatistics stats;           ///< counters and timings
+};
+
+namespace detail {
+
+/// Per-search node data parallel to the registry ids.
+struct SearchSpace {
+  std::vector<StateId> parent;
+  std::vector<ActionId> action;
+  std::vector<double> g, h;
+  std::vector<std::uint8_t> closed;
+  static constexpr StateId none = 0xffffffffU;
+  void add(StateId p, ActionId a, double gv, double hv) {
+    parent.push_back(p);
+    action.push_back(a);
+    g.push_back(gv);
+    h.push_back(hv);
+    closed.push_back(0);
+  }
+  [[nodiscard]] Plan trace(StateId s) const {
+    Plan p;
+    while (parent[s] != none) {
+      p.push_back(action[s]);
+      s = parent[s];
+    }
+    std::reverse(p.begin(), p.end());
+    return p;
+  }
+};
+
+/// Iteration limit or time limit reached (the clock is read every call: an evaluation costs far more).
+inline bool out_of_budget(BudgetClock& clock, std::uint64_t expanded) noexcept {
+  return clock.exhausted(expanded) || clock.expired_now();
+}
+
+inline Status budget_status(const BudgetClock& clock) noexcept {
+  return clock.cancelled() ? Status::cancelled : Status::budget_exhausted;
+}
+
+/// Timed heuristic evaluation.
+inline double timed_eval(Heuristic& h, const State& s, std::vector<ActionId>* pref, SearchStatistics& st) noexcept {
+  Stopwatch w;
+  const double v = h.evaluate(s, pref);
+  st.heuristic_s += w.seconds();
+  ++st.evaluated;
+  if (v == infinite_h) ++st.dead_ends;
+  return v;
+}
+
+/// Eager best-first search: f = wg*g + wh*h (A*: 1,1; WA*: 1,w; GBFS: 0,1), ties on smaller h then FIFO.
+inline SearchResult eager_best_first(const Task& task, Heuristic& heur, double wg, double wh, bool reopen,
+                                     BudgetClock& clock) {
+  SearchResult r;
+  auto& st = r.stats;
+  StateRegistry reg(task.num_atoms());
+  SearchSpace sp;
+  struct Entry {
+    double f, h;
+    std::uint64_t seq;
+    StateId id;
+    double g;
+    bool operator>(const Entry& o) const noexcept {
+      if (f != o.f) return f > o.f;
+      if (h != o.h) return h > o.h;
+      return seq > o.seq;
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::uint64_t seq = 0;
+  const double h0 = timed_eval(heur, task.init, nullptr, st);
+  st.initial_h = h0;
+  if (h0 == infinite_h) {
+    r.status = Status::unsolvable;
+    return r;
+  }
+  reg.insert(task.init);
+  sp.add(SearchSpace::none, 0, 0.0, h0);
+  open.push({wh * h0, h0, seq++, 0, 0.0});
+  State s(task.num_atoms()), t(task.num_atoms());
+  std::vector<ActionId> app;
+  while (!open.empty()) {
+    if (out_of_budget(clock, st.expanded)) {
+      r.status = budget_status(clock);
+      st.registered = reg.size();
+      return r;
+    }
+    const Entry e = open.top();
+    open.pop();
+    if (sp.closed[e.id] || e.g > sp.g[e.id]) continue;
+    sp.closed[e.id] = 1;
+    reg.get(e.id, s);
+    if (task.is_goal(s)) {
+      r.status = Status::solved;
+      r.plan = sp.trace(e.id);
+      r.cost = task.plan_cost(r.plan);
+      st.registered = reg.size();
+      return r;
+    }
+    ++st.expanded;
+    task.applicable(s, app);
+    for (ActionId a : app) {
+      if (clock.expired_now()) break;  // per generated state: one evaluation can be slow on big tasks
+      task.apply_into(a, s, t);
+      ++st.generated;
+      const double g2 = sp.g[e.id] + task.actions[a].cost;
+      const auto [id, fresh] = reg.insert(t);
+      if (fresh) {
+        const double h = timed_eval(heur, t, nullptr, st);
+        sp.add(e.id, a, g2, h);
+        if (h == infinite_h) {
+          sp.closed[id] = 1;
+          continue;
+        }
+        open.push({wg * g2 + wh * h, h, seq++, id, g2});
+      } else if (reopen && g2 < sp.g[id] && sp.h[id] != infinite_h) {
+        if (sp.closed[id]) ++st.reopened;
+        sp.g[id] = g2;
+        sp.parent[id] = e.id;
+        sp.action[id] = a;
+        sp.closed[id] = 0;
+        open.push({wg * g2 + wh * sp.h[id], sp.h[id], seq++, id, g2});
+      }
+    }
+  }
+  r.status = Status::unsolvable;  // complete search exhausted the reachable (non-dead-end) space
+  st.registered = reg.size();
+  return r;
+}
+
+/// Greedy best-first search with deferred evaluation and a dual queue for preferred operators
+/// (Richter & Helmert 2009, "Preferred Operators and Deferred Evaluation in Satisficing Planning", ICAPS).
+/// Entries (parent, action) are keyed by h(parent); a state is evaluated when its entry is popped.
+inline SearchResult lazy_gbfs(const Task& task, Heuristic& heur, bool use_preferred, int boost, BudgetClock& clock) {
+  SearchResult r;
+  auto& st = r.stats;
+  StateRegistry reg(task.num_atoms());
+  SearchSpace sp;
+  struct Entry {
+    double key;
+    std::uint64_t seq;
+    StateId parent;
+    ActionId action;
+    bool operator>(const Entry& o) const noexcept { return key != o.key ? key > o.key : seq > o.seq; }
+  };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+  Queue regular, preferred;
+  std::uint64_t seq = 0;
+  std::vector<ActionId> pref, app;
+  State s(task.num_atoms()), t(task.num_atoms());
+  const bool want_pref = use_preferred && heur.provides_preferred();
+  double best_h = infinite_h;
+  int pref_priority = 0, reg_priority = 0;  // Fast Downward's alternation: pop from the queue with lower priority
+
+  auto expand = [&](StateId id, const State& state) {
+    const double h = timed_eval(heur, state, want_pref ? &pref : nullptr, st);
+    sp.h[id] = h;
+    if (id == 0) st.initial_h = h;
+    if (h == infinite_h) return;
+    if (h < best_h) {
+      best_h = h;
+      if (want_pref) pref_priority -= boost;
+    }
+    ++st.expanded;
+    task.applicable(state, app);
+    if (want_pref && !pref.empty()) {
+      // pref is sorted; the applicable list is in the generator's order: membership by binary search
+      for (ActionId a : app)
+        if (std::binary_search(pref.begin(), pref.end(), a)) preferred.push({h, seq++, id, a});
+    }
+    for (ActionId a : app) regular.push({h, seq++, id, a});
+    st.generated += app.size();
+  };
+
+  reg.insert(task.init);
+  sp.add(SearchSpace::none, 0, 0.0, 0.0);
+  if (task.is_goal(task.init)) {
+    r.status = Status::solved;
+    st.registered = 1;
+    return r;
+  }
+  expand(0, task.init);
+  if (sp.h[0] == infinite_h) {
+    r.status = Status::unsolvable;
+    st.registered = 1;
+    return r;
+  }
+  while (!regular.empty() || !preferred.empty()) {
+    if (out_of_budget(clock, st.expanded)) {
+      r.status = budget_status(clock);
+      st.registered = reg.size();
+      return r;
+    }
+    Queue* q;
+    if (preferred.empty()) {
+      q = &regular;
+    } else if (regular.empty()) {
+      q = &preferred;
+    } else {
+      q = pref_priority <= reg_priority ? &preferred : &regular;
+    }
+    (q == &preferred ? pref_priority : reg_priority) += 1;
+    const Entry e = q->top();
+    q->pop();
+    reg.get(e.parent, s);
+    task.apply_into(e.action, s, t);
+    const auto [id, fresh] = reg.insert(t);
+    if (!fresh) continue;
+    sp.add(e.parent, e.action, sp.g[e.parent] + task.actions[e.action].cost, 0.0);
+    if (task.is_goal(t)) {
+      r.status = Status::solved;
+      r.plan = sp.trace(id);
+      r.cost = task.plan_cost(r.plan);
+      st.registered = reg.size();
+      return r;
+    }
+    expand(id, t);
+  }
+  r.status = Status::unsolvable;
+  st.registered = reg.size();
+  return r;
+}
+
+/// Enforced hill-climbing (Hoffmann & Nebel 2001, sec. 5): from the current state, breadth-first search over
+/// helpful actions until a strictly better state is found, then commit to it. Fails (Status::failed) when
+/// a breadth-first phase exhausts its space (or after `max_expansions`, Status::failed as well).
+inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bool helpful_only,
+                                           std::uint64_t max_expansions, BudgetClock& clock) {
+  SearchResult r;
+  auto& st = r.stats;
+  StateRegistry reg(task.num_atoms());
+  SearchSpace sp;
+  State s(task.num_atoms()), t(task.num_atoms());
+  std::vector<ActionId> pref, app;
+  const bool use_pref = helpful_only && heur.provides_preferred();
+  reg.insert(task.init);
+  sp.add(SearchSpace::none, 0, 0.0, 0.0);
+  double h_cur = timed_eval(heur, task.init, use_pref ? &pref : nullptr, st);
+  st.initial_h = h_cur;
+  if (h_cur == infinite_h) {
+    r.status = Status::unsolvable;
+    st.registered = 1;
+    return r;
+  }
+  StateId cur = 0;
+  std::vector<ActionId> cur_pref = pref;
+  Plan plan;
+  struct Item {
+    StateId id;
+    std::vector<ActionId> pref;  // helpful actions of this state
+  };
+  while (true) {
+    reg.get(cur, s);
+    if (task.is_goal(s)) break;
+    // breadth-first phase from `cur`
+    std::deque<Item> queue;
+    std::unordered_set<StateId> seen{cur};
+    queue.push_back({cur, cur_pref});
+    sp.parent[cur] = SearchSpace::none;
+    bool improved = false;
+    while (!queue.empty() && !improved) {
+      if (out_of_budget(clock, st.expanded)) {
+        r.status = budget_status(clock);
+        st.registered = reg.size();
+        return r;
+      }
+      if (st.expanded >= max_expansions) {
+        r.status = Status::failed;
+        st.registered = reg.size();
+        return r;
+      }
+      Item it = std::move(queue.front());
+      queue.pop_front();
+      reg.get(it.id, s);
+      ++st.expanded;
+      task.applicable(s, app);
+      for (ActionId a : app) {
+        if (use_pref && !std::binary_search(it.pref.begin(), it.pref.end(), a)) continue;
+        if (clock.expired_now()) break;  // per generated state: one evaluation can be slow on big tasks
+        task.apply_into(a, s, t);
+        ++st.generated;
+        const auto [id, fresh] = reg.insert(t);
+        if (fresh) sp.add(it.id, a, 0.0, 0.0);
+        if (!seen.insert(id).second) continue;
+        sp.parent[id] = it.id;
+        sp.action[id] = a;
+        const double h = timed_eval(heur, t, use_pref ? &pref : nullptr, st);
+        if (h == infinite_h) continue;
+        if (h < h_cur || task.is_goal(t)) {
+          // commit: path cur -> id (parents were all set in this phase)
+          Plan seg;
+          for (StateId x = id; x != cur; x = sp.parent[x]) seg.push_back(sp.action[x]);
+          plan.insert(plan.end(), seg.rbegin(), seg.rend());
+          cur = id;
+          h_cur = h;
+          cur_pref = pref;
+          improved = true;
+          break;
+        }
+        queue.push_back({id, use_pref ? pref : std::vector<ActionId>{}});
+      }
+    }
+    if (!improved) {
+      r.status = clock.expired_now() ? budget_status(clock) : Status::failed;  // EHC is incomplete: no proof
+      st.registered = reg.size();
+      return r;
+    }
+  }
+  r.status = Status::solved;
+  r.plan = std::move(plan);
+  r.cost = task.plan_cost(r.plan);
+  st.registered = reg.size();
+  return r;
+}
+
+inline void accumulate(SearchStatistics& a, const SearchStatistics& b) noexcept {
+  a.expanded += b.expanded;
+  a.generated += b.generated;
+  a.evaluated += b.evaluated;
+  a.reopened += b.reopened;
+  a.dead_ends += b.dead_ends;
+  a.registered += b.registered;
+  a.heuristic_s += b.heuristic_s;
+}
+
+}  // namespace detail
+
+/// Solve `task` (finalized) with the configured search. Deterministic; never throws on a valid task.
+///
+/// Status: `solved` (plan and cost set), `unsolvable` (the relaxed goal is unreachable from the initial
+/// state, or a complete search exhausted every reachable non-dead-end state), `budget_exhausted` /
+/// `cancelled`, or `failed` (only the incomplete `ehc` search: it got stuck).
+[[nodiscard]] inline SearchResult plan(const Task& task, const SearchOptions& opt = {}) {
+  PLANKTON_ASSERT(task.finalized(), "symbolic::plan: task must be finalize()d");
+  Stopwatch total;
+  BudgetClock clock = opt.budget.start();
+  Heuristic heur(task, opt.heuristic);
+  SearchResult r;
+  switch (opt.search) {
+    case SearchKind::astar: r = detail::eager_best_first(task, heur, 1.0, 1.0, true, clock); break;
+    case SearchKind::wastar: r = detail::eager_best_first(task, heur, 1.0, opt.weight, true, clock); break;
+    case SearchKind::gbfs:
+      if (opt.preferred_operators && heur.provides_preferred())
+        r = detail::lazy_gbfs(task, heur, true, opt.boost, clock);
+      else
+        r = detail::eager_best_first(task, heur, 0.0, 1.0, false, clock);
+      break;
+    case SearchKind::ehc: {
+      r = detail::enforced_hill_climbing(task, heur, opt.preferred_operators, std::numeric_limits<std::uint64_t>::max(),
+                                         clock);
+      r.stats.ehc_s = total.seconds();
+      break;
+    }
+    case SearchKind::ff: {
+      r = detail::enforced_hill_climbing(task, heur, opt.preferred_operators, opt.ehc_max_expansions, clock);
+      r.stats.ehc_s = total.seconds();
+      if (r.status == Status::failed) {
+        SearchResult b = opt.preferred_operators && heur.provides_preferred()
+                             ? detail::lazy_gbfs(task, heur, true, opt.boost, clock)
+                             : detail::eager_best_first(task, heur, 0.0, 1.0, false, clock);
+        SearchStatistics st = r.stats;
+        detail::accumulate(st, b.stats);
+        st.ehc_failed = true;
+        b.stats = st;
+        r = std::move(b);
+      }
+      break;
+    }
+  }
+  r.stats.search_s = total.seconds();
+  return r;
+}
+
+}  // namespace plankton::symbolic
+// #include <plankton/symbolic/validate.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/validate.hpp
+/// Independent plan validator: re-applies a plan step by step with its own copy of the PDDL semantics
+/// (it shares no code with the searches or with `Task::apply`), and reports the first failing step and why.
+
+#include <cctype>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::symbolic {
+
+/// Outcome of `validate()`.
+struct ValidationResult {
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();  ///< "no failing step"
+  bool valid = false;              ///< every step applicable and the goal holds at the end
+  bool goal_reached = false;       ///< the goal holds in the final state (of the applicable prefix)
+  std::size_t failed_step = npos;  ///< 0-based index of the first inapplicable step, or npos
+  std::vector<AtomId> missing;     ///< failed step: positive preconditions that were false
+  std::vector<AtomId> violated;    ///< failed step: negative preconditions that were true
+  std::vector<AtomId> unmet_goals; ///< goal literals not satisfied at the end (positive or negative)
+  double cost = 0;                 ///< cost of the applicable prefix (the plan's cost when valid)
+  State final_state;               ///< state after the applicable prefix
+  std::string message;             ///< one-line human-readable verdict
+};
+
+namespace detail {
+/// Shortest round-trip-ish text of a cost (12 significant digits, no trailing zeros).
+inline std::string cost_text(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+}  // namespace detail
+
+/// Re-apply `plan` from `task.init` and check preconditions and the goal.
+[[nodiscard]] inline ValidationResult validate(const Task& task, const Plan& plan) {
+  ValidationResult r;
+  std::vector<bool> cur(task.num_atoms(), false);
+  for (std::size_t i = 0; i < task.num_atoms(); ++i) cur[i] = task.init.test(i);
+  auto holds = [&](const Condition& c) {
+    for (AtomId a : c.pos)
+      if (!cur[a]) return false;
+    for (AtomId a : c.neg)
+      if (cur[a]) return false;
+    return true;
+  };
+  for (std::size_t k = 0; k < plan.size() && r.failed_step == ValidationResult::npos; ++k) {
+    if (plan[k] >= task.num_actions()) {
+      r.failed_step = k;
+      r.message = "step " + std::to_string(k + 1) + ": action id " + std::to_string(plan[k]) + " does not exist";
+      break;
+    }
+    const Action& a = task.actions[plan[k]];
+    for (AtomId p : a.pre.pos)
+      if (!cur[p]) r.missing.push_back(p);
+    for (AtomId p : a.pre.neg)
+      if (cur[p]) r.violated.push_back(p);
+    if (!r.missing.empty() || !r.violated.empty()) {
+      r.failed_step = k;
+      r.message = "step " + std::to_string(k + 1) + " " + task.action_name(plan[k]) + " is not applicable:";
+      for (AtomId p : r.missing) r.message += " precondition " + task.atom_name(p) + " is false;";
+      for (AtomId p : r.violated) r.message += " precondition (not " + task.atom_name(p) + ") is violated;";
+      r.message.pop_back();
+      break;
+    }
+    // effects: conditions read the predecessor state; all deletes, then all adds
+    std::vector<AtomId> adds, dels;
+    adds.insert(adds.end(), a.add.begin(), a.add.end());
+    dels.insert(dels.end(), a.del.begin(), a.del.end());
+    for (const auto& e : a.cond)
+      if (holds(e.condition)) {
+        adds.insert(adds.end(), e.add.begin(), e.add.end());
+        dels.insert(dels.end(), e.del.begin(), e.del.end());
+      }
+    for (AtomId d : dels) cur[d] = false;
+    for (AtomId p : adds) cur[p] = true;
+    r.cost += a.cost;
+  }
+  for (AtomId g : task.goal.pos)
+    if (!cur[g]) r.unmet_goals.push_back(g);
+  for (AtomId g : task.goal.neg)
+    if (cur[g]) r.unmet_goals.push_back(g);
+  r.goal_reached = r.unmet_goals.empty();
+  r.valid = r.failed_step == ValidationResult::npos && r.goal_reached;
+  r.final_state = State(task.num_atoms());
+  for (std::size_t i = 0; i < cur.size(); ++i)
+    if (cur[i]) r.final_state.set(i);
+  if (r.failed_step == ValidationResult::npos) {
+    if (r.goal_reached) {
+      r.message = "plan valid: " + std::to_string(plan.size()) + " steps, cost " + detail::cost_text(r.cost);
+    } else {
+      r.message = "all " + std::to_string(plan.size()) + " steps applicable but the goal does not hold:";
+      for (AtomId g : r.unmet_goals) r.message += " " + task.atom_name(g);
+    }
+  }
+  return r;
+}
+
+/// Parse a plan in IPC form (one `(name arg ...)` per line; `;` comments and blank lines ignored; case-insensitive)
+/// into action ids. Throws `plankton::InputError` `plankton.symbolic.plan.unknown_action` (with line:col) when a
+/// step names no action of the task, `plankton.symbolic.plan.syntax` for a line that is not `( ... )`.
+[[nodiscard]] inline Plan parse_plan(const Task& task, std::string_view text, const std::string& file = "<plan>") {
+  Plan plan;
+  int line = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view l = text.substr(pos, end - pos);
+    ++line;
+    if (auto c = l.find(';'); c != std::string_view::npos) l = l.substr(0, c);
+    std::size_t b = 0;
+    while (b < l.size() && std::isspace(static_cast<unsigned char>(l[b]))) ++b;
+    std::size_t e = l.size();
+    while (e > b && std::isspace(static_cast<unsigned char>(l[e - 1]))) --e;
+    if (e > b) {
+      const std::string_view step = l.substr(b, e - b);
+      if (step.front() != '(' || step.back() != ')')
+        plankton::detail::throw_input_error("plankton.symbolic.plan.syntax", {file, line, static_cast<int>(b + 1), ""},
+                                  "expected '(action arg ...)'");
+      // normalise: lowercase, single spaces, no space after '(' or before ')'
+      std::string norm;
+      bool space = false;
+      for (char ch : step.substr(1, step.size() - 2)) {
+        if (std::isspace(static_cast<unsigned char>(ch))) {
+          space = !norm.empty();
+          continue;
+        }
+        if (space) norm += ' ';
+        space = false;
+        norm += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      }
+      auto id = task.find_action("(" + norm + ")");
+      if (!id)
+        plankton::detail::throw_input_error("plankton.symbolic.plan.unknown_action", {file, line, static_cast<int>(b + 1), ""},
+                                  "no ground action (" + norm + ") in the task");
+      plan.push_back(*id);
+    }
+    pos = end + 1;
+  }
+  return plan;
+}
+
+}  // namespace plankton::symbolic
+// #include <plankton/symbolic/pddl_writer.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/pddl_writer.hpp
+/// Write a grounded `Task` back as PDDL: a propositional domain (one parameterless action per ground
+/// action, every object a domain constant, the original predicates kept) plus a problem. FF and
+/// Fast Downward read it; atoms keep their names, so plans over it name the same atoms.
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+
+namespace plankton::symbolic {
+
+/// Domain and problem text produced by `write_pddl`.
+struct PddlText {
+  std::string domain;   ///< `(define (domain ...) ...)`
+  std::string problem;  ///< `(define (problem ...) ...)`
+  /// Name of the written schema of each action (ActionId indexes this), e.g. "pick-up_a".
+  std::vector<std::string> action_names;
+  /// Written form of each atom (AtomId indexes this), e.g. "(on a b)"; differs from `Task::atom_name`
+  /// only where a predicate name had to be sanitised (e.g. the front end's "__goal-reached").
+  std::vector<std::string> atom_names;
+};
+
+namespace detail {
+/// A PDDL name: letters, digits, '-' and '_', starting with a letter (other characters become '_').
+inline std::string pddl_name(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  if (o.empty() || !std::isalpha(static_cast<unsigned char>(o[0]))) o = "a" + o;
+  return o;
+}
+inline std::string pddl_atom_text(const Atom& a) {
+  std::string s(1, '(');
+  s.append(pddl_name(a.predicate));
+  for (const auto& x : a.args) {
+    s.push_back(' ');
+    s.append(x);
+  }
+  s.push_back(')');
+  return s;
+}
+inline std::string pddl_atom(const Task& t, AtomId a) { return pddl_atom_text(t.atoms[a]); }
+inline std::string pddl_number(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  if (v == std::floor(v) && std::abs(v) < 1e15) {
+    os << static_cast<long long>(v);
+  } else {
+    os << v;
+  }
+  return os.str();
+}
+inline void pddl_condition(std::ostream& os, const Task& t, const Condition& c) {
+  os << "(and";
+  for (AtomId a : c.pos) os << " " << pddl_atom(t, a);
+  for (AtomId a : c.neg) os << " (not " << pddl_atom(t, a) << ")";
+  os << ")";
+}
+inline void pddl_effects(std::ostream& os, const Task& t, const std::vector<AtomId>& add,
+                         const std::vector<AtomId>& del) {
+  for (AtomId a : add) os << " " << pddl_atom(t, a);
+  for (AtomId a : del) os << " (not " << pddl_atom(t, a) << ")";
+}
+}  // namespace detail
+
+/// Write `task` (finalized) as a propositional PDDL domain + problem. Atoms keep their predicate and object
+/// names where they are valid PDDL names (letter first; others are sanitised, see `PddlText::atom_names`);
+/// action schema names are the ground names joined by '_' (sanitised, made unique).
+/// Requirements are derived from the task: `:strips`, plus `:negative-preconditions`, `:conditional-effects`
+/// and `:action-costs` (costs are `(increase (total-cost) c)` with metric `minimize (total-cost)`) when used
+/// (costs are written when `has_costs` is set or any action cost differs from 1).
+[[nodiscard]] inline PddlText write_pddl(const Task& task) {
+  PddlText out;
+  const std::string dname = task.domain_name.empty() ? "plankton-task" : task.domain_name;
+  const std::string pname = task.problem_name.empty() ? "plankton-problem" : task.problem_name;
+  bool neg = !task.goal.neg.empty(), cond = false;
+  // costs are written when the task uses them or when some cost is not 1 (e.g. a zero-cost compiled action)
+  const bool costs = task.has_costs || std::any_of(task.actions.begin(), task.actions.end(),
+                                                   [](const Action& a) { return a.cost != 1.0; });
+  std::map<std::string, std::size_t> arity;
+  std::set<std::string> objects;
+  for (const auto& a : task.atoms) {
+    arity.emplace(detail::pddl_name(a.predicate), a.args.size());
+    out.atom_names.push_back(detail::pddl_atom_text(a));
+    objects.insert(a.args.begin(), a.args.end());
+  }
+  for (const auto& a : task.actions) {
+    neg = neg || !a.pre.neg.empty();
+    cond = cond || !a.cond.empty();
+    for (const auto& e : a.cond) neg = neg || !e.condition.neg.empty();
+  }
+  // action schema names: name_arg1_arg2, made unique with a numeric suffix when needed
+  std::unordered_set<std::string> used;
+  for (const auto& a : task.actions) {
+    std::string n = a.name;
+    for (const auto& x : a.args) n += "_" + x;
+    n = detail::pddl_name(n);
+    std::string u = n;
+    for (int k = 2; !used.insert(u).second; ++k) u = n + "_" + std::to_string(k);
+    out.action_names.push_back(u);
+  }
+  std::ostringstream d;
+  d << "; grounded by plankton from domain " << dname << ", problem " << pname << "\n";
+  d << "(define (domain " << dname << "-grounded)\n  (:requirements :strips";
+  if (neg) d << " :negative-preconditions";
+  if (cond) d << " :conditional-effects";
+  if (costs) d << " :action-costs";
+  d << ")\n";
+  if (!objects.empty()) {
+    d << "  (:constants";
+    for (const auto& o : objects) d << " " << o;
+    d << ")\n";
+  }
+  d << "  (:predicates";
+  for (const auto& [p, n] : arity) {
+    d << "\n    (" << p;
+    for (std::size_t i = 0; i < n; ++i) d << " ?x" << i;
+    d << ")";
+  }
+  d << ")\n";
+  if (costs) d << "  (:functions (total-cost) - number)\n";
+  for (ActionId i = 0; i < task.num_actions(); ++i) {
+    const Action& a = task.actions[i];
+    d << "  (:action " << out.action_names[i] << "\n    :parameters ()\n    :precondition ";
+    detail::pddl_condition(d, task, a.pre);
+    d << "\n    :effect (and";
+    detail::pddl_effects(d, task, a.add, a.del);
+    for (const auto& e : a.cond) {
+      d << "\n      (when ";
+      detail::pddl_condition(d, task, e.condition);
+      d << " (and";
+      detail::pddl_effects(d, task, e.add, e.del);
+      d << "))";
+    }
+    if (costs) d << " (increase (total-cost) " << detail::pddl_number(a.cost) << ")";
+    d << "))\n";
+  }
+  d << ")\n";
+  std::ostringstream p;
+  p << "(define (problem " << pname << ")\n  (:domain " << dname << "-grounded)\n  (:init";
+  for (std::size_t i = 0; i < task.num_atoms(); ++i)
+    if (task.init.test(i)) p << "\n    " << out.atom_names[i];
+  if (costs) p << "\n    (= (total-cost) 0)";
+  p << ")\n  (:goal ";
+  detail::pddl_condition(p, task, task.goal);
+  p << ")";
+  if (costs) p << "\n  (:metric minimize (total-cost))";
+  p << ")\n";
+  out.domain = d.str();
+  out.problem = p.str();
+  return out;
+}
+
+}  // namespace plankton::symbolic
 // #include <plankton/pddl.hpp>
 // SPDX-License-Identifier: MIT
 /// @file pddl.hpp
-/// Umbrella header of the pddl module.
+/// Umbrella header of the pddl module: lexer, parser, AST, ADL normalisation, grounding, loading, writer.
 
+// #include <plankton/pddl/ast.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/ast.hpp
+/// The lifted PDDL abstract syntax tree: plain structs, easy to build in code and to print (`writer.hpp`).
+///
+/// Every node carries the `SourceLocation` of its first token (default-constructed for nodes built in code).
+/// Names are lower-case; variables keep their `?`. Conjunction/disjunction with no operands mean true/false.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::pddl {
+
+/// A declared name with its type(s): several types mean `(either t1 t2 ...)`, none means `object`.
+struct TypedName {
+  std::string name;                ///< object/constant/type/variable name (variables include '?')
+  std::vector<std::string> types;  ///< declared type(s); empty = `object`
+  SourceLocation loc;              ///< where the name appears
+};
+
+/// An argument of an atom: a variable (`?x`) or an object/constant name.
+struct Term {
+  std::string name;    ///< `?x` or `block-a`
+  SourceLocation loc;  ///< where the term appears
+  /// True for variables (`?x`).
+  [[nodiscard]] bool is_variable() const noexcept { return !name.empty() && name[0] == '?'; }
+};
+
+/// A predicate applied to terms; the predicate `=` is equality.
+struct AtomicFormula {
+  std::string predicate;   ///< predicate name (or "=")
+  std::vector<Term> args;  ///< arguments
+  SourceLocation loc;      ///< the '(' of the atom
+};
+
+/// Kind of a goal/precondition formula node.
+enum class FormulaKind : unsigned char {
+  atom,    ///< an atomic formula
+  conj,    ///< `(and ...)`; no children = true
+  disj,    ///< `(or ...)`; no children = false
+  neg,     ///< `(not F)`
+  imply,   ///< `(imply A B)`
+  exists,  ///< `(exists (vars) F)`
+  forall,  ///< `(forall (vars) F)`
+};
+
+/// A goal description (precondition, goal, effect condition).
+struct Formula {
+  FormulaKind kind = FormulaKind::conj;  ///< node kind (default: empty conjunction = true)
+  AtomicFormula atom;                    ///< kind == atom
+  std::vector<Formula> children;         ///< operands (neg: 1, imply: 2, quantifiers: 1 body)
+  std::vector<TypedName> vars;           ///< quantified variables
+  SourceLocation loc;                    ///< the '(' of the node
+
+  /// `(pred args...)`; names starting with '?' are variables.
+  [[nodiscard]] static Formula make_atom(std::string pred, const std::vector<std::string>& args) {
+    Formula f;
+    f.kind = FormulaKind::atom;
+    f.atom.predicate = std::move(pred);
+    for (const auto& a : args) f.atom.args.push_back(Term{a, {}});
+    return f;
+  }
+  /// `(and fs...)`.
+  [[nodiscard]] static Formula make_and(std::vector<Formula> fs) { return make(FormulaKind::conj, std::move(fs)); }
+  /// `(or fs...)`.
+  [[nodiscard]] static Formula make_or(std::vector<Formula> fs) { return make(FormulaKind::disj, std::move(fs)); }
+  /// `(not f)`.
+  [[nodiscard]] static Formula make_not(Formula f) { return make(FormulaKind::neg, {std::move(f)}); }
+  /// `(imply a b)`.
+  [[nodiscard]] static Formula make_imply(Formula a, Formula b) {
+    return make(FormulaKind::imply, {std::move(a), std::move(b)});
+  }
+  /// `(exists (vars) body)` or `(forall (vars) body)` (`universal` selects forall).
+  [[nodiscard]] static Formula make_quantified(bool universal, std::vector<TypedName> vars, Formula body) {
+    Formula f = make(universal ? FormulaKind::forall : FormulaKind::exists, {std::move(body)});
+    f.vars = std::move(vars);
+    return f;
+  }
+  /// Node of `kind` with `children`.
+  [[nodiscard]] static Formula make(FormulaKind kind, std::vector<Formula> children) {
+    Formula f;
+    f.kind = kind;
+    f.children = std::move(children);
+    return f;
+  }
+};
+
+/// The amount of `(increase (total-cost) X)`: a number or a static function term `(f args)`.
+struct CostExpr {
+  bool is_constant = true;  ///< true: `value`; false: `function`
+  double value = 0.0;       ///< constant amount
+  AtomicFormula function;   ///< `(road-length ?a ?b)` (predicate = function name)
+  SourceLocation loc;       ///< where the amount appears
+};
+
+/// Kind of an effect node.
+enum class EffectKind : unsigned char {
+  add,       ///< positive literal
+  del,       ///< `(not atom)`
+  conj,      ///< `(and ...)`
+  forall,    ///< `(forall (vars) E)`
+  when,      ///< `(when C E)`
+  increase,  ///< `(increase (total-cost) X)`
+};
+
+/// An action effect.
+struct Effect {
+  EffectKind kind = EffectKind::conj;  ///< node kind (default: empty conjunction = no effect)
+  AtomicFormula atom;                  ///< add/del
+  std::vector<Effect> children;        ///< conj: operands; forall/when: 1 body
+  std::vector<TypedName> vars;         ///< forall variables
+  Formula condition;                   ///< when: the condition
+  CostExpr amount;                     ///< increase: the amount
+  SourceLocation loc;                  ///< the '(' of the node
+
+  /// Add effect `(pred args...)`.
+  [[nodiscard]] static Effect make_add(std::string pred, const std::vector<std::string>& args) {
+    Effect e;
+    e.kind = EffectKind::add;
+    e.atom = Formula::make_atom(std::move(pred), args).atom;
+    return e;
+  }
+  /// Delete effect `(not (pred args...))`.
+  [[nodiscard]] static Effect make_del(std::string pred, const std::vector<std::string>& args) {
+    Effect e = make_add(std::move(pred), args);
+    e.kind = EffectKind::del;
+    return e;
+  }
+  /// `(and es...)`.
+  [[nodiscard]] static Effect make_and(std::vector<Effect> es) {
+    Effect e;
+    e.children = std::move(es);
+    return e;
+  }
+  /// `(when cond body)`.
+  [[nodiscard]] static Effect make_when(Formula cond, Effect body) {
+    Effect e;
+    e.kind = EffectKind::when;
+    e.condition = std::move(cond);
+    e.children.push_back(std::move(body));
+    return e;
+  }
+  /// `(forall (vars) body)`.
+  [[nodiscard]] static Effect make_forall(std::vector<TypedName> vars, Effect body) {
+    Effect e;
+    e.kind = EffectKind::forall;
+    e.vars = std::move(vars);
+    e.children.push_back(std::move(body));
+    return e;
+  }
+  /// `(increase (total-cost) value)`.
+  [[nodiscard]] static Effect make_cost(double value) {
+    Effect e;
+    e.kind = EffectKind::increase;
+    e.amount.value = value;
+    return e;
+  }
+};
+
+/// A requirement flag as written (`:strips`).
+struct Requirement {
+  std::string name;    ///< with the leading ':'
+  SourceLocation loc;  ///< where it appears
+};
+
+/// `(pred ?x - t ...)` in `:predicates`.
+struct PredicateDecl {
+  std::string name;               ///< predicate name
+  std::vector<TypedName> params;  ///< typed parameters
+  SourceLocation loc;             ///< the '(' of the declaration
+};
+
+/// `(f ?x - t ...)` in `:functions` (only `total-cost` and static cost functions are supported).
+struct FunctionDecl {
+  std::string name;               ///< function name
+  std::vector<TypedName> params;  ///< typed parameters
+  SourceLocation loc;             ///< the '(' of the declaration
+};
+
+/// `(:action ...)`.
+struct ActionDecl {
+  std::string name;               ///< action name
+  std::vector<TypedName> params;  ///< `:parameters`
+  Formula precondition;           ///< `:precondition` (empty conjunction if absent)
+  Effect effect;                  ///< `:effect` (empty conjunction if absent)
+  SourceLocation loc;             ///< the '(' of the action
+};
+
+/// A PDDL domain.
+struct Domain {
+  std::string name;                        ///< `(domain NAME)`
+  std::vector<Requirement> requirements;   ///< `:requirements`
+  std::vector<TypedName> types;            ///< `:types`: each type with its parent(s); empty = object
+  std::vector<TypedName> constants;        ///< `:constants`
+  std::vector<PredicateDecl> predicates;   ///< `:predicates`
+  std::vector<FunctionDecl> functions;     ///< `:functions`
+  std::vector<ActionDecl> actions;         ///< actions in file order
+  SourceLocation loc;                      ///< the '(' of `define`
+  std::string file;                        ///< file name given to the parser
+
+  /// Predicate declaration by name, or nullptr.
+  [[nodiscard]] const PredicateDecl* find_predicate(const std::string& n) const noexcept {
+    for (const auto& p : predicates)
+      if (p.name == n) return &p;
+    return nullptr;
+  }
+  /// Function declaration by name, or nullptr.
+  [[nodiscard]] const FunctionDecl* find_function(const std::string& n) const noexcept {
+    for (const auto& f : functions)
+      if (f.name == n) return &f;
+    return nullptr;
+  }
+  /// True if the requirement (with ':') is declared.
+  [[nodiscard]] bool has_requirement(const std::string& r) const noexcept {
+    for (const auto& q : requirements)
+      if (q.name == r) return true;
+    return false;
+  }
+};
+
+/// `(= (f objs...) value)` in `:init`.
+struct FunctionValue {
+  AtomicFormula function;  ///< the function term (ground)
+  double value = 0.0;      ///< its value
+  SourceLocation loc;      ///< the '(' of the `=`
+};
+
+/// A PDDL problem.
+struct Problem {
+  std::string name;                      ///< `(problem NAME)`
+  std::string domain_name;               ///< `(:domain NAME)`
+  SourceLocation domain_loc;             ///< where the domain name appears
+  std::vector<Requirement> requirements; ///< `:requirements` (rare in problems)
+  std::vector<TypedName> objects;        ///< `:objects` (plus objects inferred when tolerated)
+  std::vector<AtomicFormula> init;       ///< ground atoms true initially
+  std::vector<FunctionValue> init_values;///< function values (`total-cost`, static cost functions)
+  Formula goal;                          ///< `:goal`
+  bool minimize_total_cost = false;      ///< `(:metric minimize (total-cost))`
+  SourceLocation loc;                    ///< the '(' of `define`
+  std::string file;                      ///< file name given to the parser
+};
+
+}  // namespace plankton::pddl
+// #include <plankton/pddl/diagnostics.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/diagnostics.hpp
+/// Options, warnings and the tolerant/strict switch shared by every stage of the PDDL front end.
+///
+/// Real-world PDDL files contain quirks that FF accepts (undeclared requirements, problems redeclaring domain
+/// constants, objects used but never declared, ...). By default each quirk is accepted and reported as a
+/// `Warning` naming its location; with `Options::strict` the same id is thrown as a `plankton::InputError`.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::pddl {
+
+/// Front-end options.
+struct Options {
+  bool strict = false;  ///< turn every tolerated quirk into an error (the CLI's `--strict`)
+};
+
+/// A tolerated quirk: where it is, a stable id (`plankton.pddl.<what>`) and a message.
+struct Warning {
+  SourceLocation location;  ///< the offending token
+  std::string id;           ///< stable id, the same one `strict` mode throws
+  std::string message;      ///< human-readable explanation
+};
+
+/// `file:line:col: warning[id]: message`, the form compilers use.
+[[nodiscard]] inline std::string to_string(const Warning& w) {
+  return w.location.to_string() + ": warning[" + w.id + "]: " + w.message;
+}
+
+/// Collects warnings, or throws them as errors in strict mode.
+class Diagnostics {
+ public:
+  /// Diagnostics appending to `out` (which must outlive this object).
+  Diagnostics(const Options& options, std::vector<Warning>& out) : options_(options), out_(&out) {}
+  /// Report a tolerated quirk: a warning by default, an `InputError` with the same id when strict.
+  void quirk(const std::string& id, const SourceLocation& loc, const std::string& message) {
+    if (options_.strict) plankton::detail::throw_input_error(id, loc, message + " (rejected by --strict)");
+    out_->push_back(Warning{loc, id, message});
+  }
+  /// The options in force.
+  [[nodiscard]] const Options& options() const noexcept { return options_; }
+
+ private:
+  Options options_;
+  std::vector<Warning>* out_;
+};
+
+namespace detail {
+/// Throw an `InputError` with id `plankton.pddl.<what>`.
+[[noreturn]] [[gnu::cold]] inline void fail(const std::string& what, const SourceLocation& loc, const std::string& message) {
+  plankton::detail::throw_input_error("plankton.pddl." + what, loc, message);
+}
+/// Throw an `UnsupportedError` with id `plankton.pddl.unsupported.<what>`.
+[[noreturn]] [[gnu::cold]] inline void unsupported(const std::string& what, const SourceLocation& loc,
+                                                   const std::string& message) {
+  throw UnsupportedError("plankton.pddl.unsupported." + what, loc, message);
+}
+}  // namespace detail
+
+}  // namespace plankton::pddl
+// #include <plankton/pddl/ground.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/ground.hpp
+/// Reachability-based grounding of a `NormalTask` into a `symbolic::Task`.
+///
+/// 1. Relaxed reachability (delete relaxation, negative literals ignored) as a semi-naive Datalog fixpoint
+///    over the lifted schemas, in the spirit of Fast Downward's translator (Helmert 2009, AIJ 173, section 5)
+///    and FF's grounding (Hoffmann & Nebel 2001): every atom is popped from a queue once; for
+///    each body literal it unifies with, the remaining literals are joined against the atoms popped so far,
+///    choosing at every step the most constrained literal: the one with the fewest candidates in a
+///    per-(argument, object) index over its bound arguments (ties: static predicates first). Parameters that
+///    no positive literal constrains are enumerated over their type last. Equalities and static negative
+///    literals are checked as soon as their arguments are bound.
+/// 2. Only action instances found by the fixpoint are instantiated; static predicates (in no effect) are
+///    evaluated and removed, negative literals over unreachable atoms dropped (always true), conditional
+///    effects whose condition is unreachable dropped, and actions needing the absence of an atom that holds
+///    initially and is never deleted are removed. Unreachable atoms are never created (the goal may name an
+///    unreachable atom: it is kept so that the planner can prove unsolvability).
+
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+// #include <plankton/pddl/normalize.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/normalize.hpp
+/// ADL compilation on the lifted level, the way FF does it (Hoffmann & Nebel 2001, JAIR 14, and
+/// FF's preprocessing; also Gazen & Knoblock 1997): `imply` rewritten, negation normal form, quantifiers in
+/// conditions expanded over the typed objects (forall -> conjunction, exists -> disjunction), equalities
+/// between constants folded, conditions brought into disjunctive normal form; each disjunct of a
+/// precondition becomes its own action schema and each disjunct of an effect condition its own conditional
+/// effect. Universally quantified effects keep their variables (they are enumerated over the typed objects
+/// during grounding, which is the same expansion without materialising unreachable instances).
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+
+namespace plankton::pddl {
+
+/// The objects of a problem (domain constants first) and which objects belong to which type.
+struct ObjectTable {
+  std::vector<std::string> names;                                   ///< object id -> name
+  std::unordered_map<std::string, std::uint32_t> ids;               ///< name -> object id
+  std::unordered_map<std::string, std::vector<std::uint32_t>> members;  ///< type -> sorted object ids
+
+  /// Sorted ids of the objects of any of `types` (empty = all objects).
+  [[nodiscard]] std::vector<std::uint32_t> of_types(const std::vector<std::string>& types) const {
+    if (types.empty()) return of_type("object");
+    std::vector<std::uint32_t> out;
+    for (const auto& t : types) {
+      const auto& m = of_type(t);
+      out.insert(out.end(), m.begin(), m.end());
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  /// Sorted ids of the objects of `type` (and its subtypes).
+  [[nodiscard]] const std::vector<std::uint32_t>& of_type(const std::string& type) const {
+    static const std::vector<std::uint32_t> none;
+    auto it = members.find(type);
+    return it == members.end() ? none : it->second;
+  }
+};
+
+/// Build the object table: type hierarchy closure (cycles are `plankton.pddl.cyclic_types`), constants and
+/// objects with their (possibly several) declared types.
+[[nodiscard]] inline ObjectTable make_object_table(const Domain& d, const Problem& p) {
+  std::unordered_map<std::string, std::vector<std::string>> parents;
+  std::unordered_map<std::string, SourceLocation> where;
+  for (const auto& t : d.types) {
+    auto& ps = parents[t.name];
+    for (const auto& q : t.types) ps.push_back(q);
+    where.emplace(t.name, t.loc);
+  }
+  // Ancestors of each type (including itself and object), with cycle detection.
+  std::unordered_map<std::string, std::vector<std::string>> anc;
+  std::function<const std::vector<std::string>&(const std::string&, int)> ancestors =
+      [&](const std::string& t, int depth) -> const std::vector<std::string>& {
+    auto it = anc.find(t);
+    if (it != anc.end()) return it->second;
+    if (depth > int(parents.size()) + 1)
+      detail::fail("cyclic_types", where.count(t) ? where[t] : d.loc, "type '" + t + "' is its own ancestor");
+    std::vector<std::string> out{t, "object"};
+    auto pit = parents.find(t);
+    if (pit != parents.end())
+      for (const auto& q : pit->second) {
+        const auto& qa = ancestors(q, depth + 1);
+        out.insert(out.end(), qa.begin(), qa.end());
+      }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return anc[t] = std::move(out);
+  };
+  ObjectTable ot;
+  auto add = [&](const TypedName& o) {
+    auto [it, fresh] = ot.ids.emplace(o.name, std::uint32_t(ot.names.size()));
+    if (fresh) ot.names.push_back(o.name);
+    const std::uint32_t id = it->second;
+    std::vector<std::string> tys = o.types;
+    if (tys.empty()) tys.push_back("object");
+    for (const auto& t : tys)
+      for (const auto& a : ancestors(t, 0)) ot.members[a].push_back(id);
+  };
+  for (const auto& c : d.constants) add(c);
+  for (const auto& o : p.objects) add(o);
+  for (auto& [t, m] : ot.members) {
+    std::sort(m.begin(), m.end());
+    m.erase(std::unique(m.begin(), m.end()), m.end());
+  }
+  for (const auto& t : d.types) ancestors(t.name, 0);  // detect cycles even for unused types
+  return ot;
+}
+
+/// Lifted term: a variable of the schema or an object.
+struct LTerm {
+  bool is_var = false;     ///< variable (index into the schema's variables) or object id
+  std::uint32_t id = 0;    ///< variable index or object id
+  /// Equality.
+  friend bool operator==(const LTerm& a, const LTerm& b) noexcept { return a.is_var == b.is_var && a.id == b.id; }
+  /// Order (for canonical conditions).
+  friend bool operator<(const LTerm& a, const LTerm& b) noexcept {
+    return a.is_var != b.is_var ? a.is_var < b.is_var : a.id < b.id;
+  }
+};
+
+/// Predicate id used for equality atoms.
+inline constexpr std::uint32_t equality_predicate = 0xffffffffu;
+
+/// Lifted atom `pred(args)`; `pred == equality_predicate` for `=`.
+struct LAtom {
+  std::uint32_t pred = 0;     ///< index into `NormalTask::predicates`
+  std::vector<LTerm> args;    ///< arguments
+  /// Equality.
+  friend bool operator==(const LAtom& a, const LAtom& b) noexcept { return a.pred == b.pred && a.args == b.args; }
+  /// Order.
+  friend bool operator<(const LAtom& a, const LAtom& b) noexcept {
+    return a.pred != b.pred ? a.pred < b.pred : a.args < b.args;
+  }
+};
+
+/// Lifted literal.
+struct LLiteral {
+  LAtom atom;            ///< the atom
+  bool negated = false;  ///< `(not atom)`
+  /// Equality.
+  friend bool operator==(const LLiteral& a, const LLiteral& b) noexcept {
+    return a.negated == b.negated && a.atom == b.atom;
+  }
+  /// Order.
+  friend bool operator<(const LLiteral& a, const LLiteral& b) noexcept {
+    return a.atom == b.atom ? a.negated < b.negated : a.atom < b.atom;
+  }
+};
+
+/// A lifted (conditional, possibly universally quantified) effect: for every binding of `vars` satisfying
+/// `condition` (a conjunction), add `add` and delete `del`.
+struct LEffect {
+  std::vector<std::uint32_t> vars;    ///< the schema variables this effect quantifies
+  std::vector<LLiteral> condition;    ///< conjunction (sorted, unique)
+  std::vector<LAtom> add;             ///< add effects
+  std::vector<LAtom> del;             ///< delete effects
+};
+
+/// A normalised action schema: a conjunctive precondition (one DNF disjunct of the original).
+struct LAction {
+  std::string name;                                ///< PDDL action name
+  std::uint32_t num_params = 0;                    ///< variables [0, num_params) are the action's parameters
+  std::vector<std::vector<std::uint32_t>> domains; ///< per variable: sorted object ids allowed by its type
+  std::vector<std::string> var_names;              ///< per variable: its PDDL name (for messages)
+  std::vector<LLiteral> pre;                       ///< conjunction (sorted, unique)
+  std::vector<LEffect> effects;                    ///< effects (unconditional ones have no vars/condition)
+  double cost_constant = 0.0;                      ///< constant part of the cost
+  std::vector<std::pair<std::uint32_t, std::vector<LTerm>>> cost_terms;  ///< static function terms summed in
+  SourceLocation loc;                              ///< the action in the domain file
+};
+
+/// The ADL-free lifted task.
+struct NormalTask {
+  std::string domain_name, problem_name;             ///< names
+  ObjectTable objects;                               ///< objects and types
+  std::vector<std::string> predicates;               ///< predicate id -> name
+  std::vector<std::uint32_t> arity;                  ///< predicate id -> arity
+  std::vector<bool> fluent;                          ///< predicate id -> appears in some effect
+  std::vector<std::string> functions;                ///< function id -> name
+  std::vector<LAction> actions;                      ///< one per precondition disjunct
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> init;  ///< ground initial atoms
+  std::map<std::pair<std::uint32_t, std::vector<std::uint32_t>>, double> function_values;  ///< static costs
+  std::vector<std::vector<LLiteral>> goal;           ///< DNF of the goal (ground literals)
+  bool has_costs = false;                            ///< :action-costs in use
+  std::size_t schemas = 0;                           ///< number of PDDL actions
+};
+
+/// Upper bound on the number of disjuncts/expanded nodes of one condition (`plankton.pddl.too_large`).
+inline constexpr std::size_t max_dnf_size = 200000;
+
+namespace detail {
+
+/// Negation-normal-form condition with constants folded.
+struct NF {
+  enum Kind : unsigned char { lit, conj, disj, top, bottom } kind = top;  ///< node kind
+  LLiteral literal;       ///< kind == lit
+  std::vector<NF> ch;     ///< operands
+};
+
+/// Compiles AST conditions/effects of one schema into lifted literals.
+struct Compiler {
+  const NormalTask& nt;
+  std::unordered_map<std::string, std::uint32_t> pred_ids, fun_ids;
+  std::size_t budget = 0;  ///< expanded nodes so far (blow-up guard)
+
+  explicit Compiler(const NormalTask& t) : nt(t) {
+    for (std::uint32_t i = 0; i < t.predicates.size(); ++i) pred_ids.emplace(t.predicates[i], i);
+    for (std::uint32_t i = 0; i < t.functions.size(); ++i) fun_ids.emplace(t.functions[i], i);
+  }
+
+  using Env = std::vector<std::pair<std::string, LTerm>>;  ///< variable name -> term (innermost last)
+
+  static LTerm lookup(const Env& env, const std::string& n) {
+    for (auto it = env.rbegin(); it != env.rend(); ++it)
+      if (it->first == n) return it->second;
+    return LTerm{};  // unreachable: the parser checked scopes
+  }
+
+  LTerm term(const Term& t, const Env& env) const {
+    if (t.is_variable()) return lookup(env, t.name);
+    return LTerm{false, nt.objects.ids.at(t.name)};
+  }
+
+  LAtom atom(const AtomicFormula& a, const Env& env) const {
+    LAtom out;
+    out.pred = a.predicate == "=" ? equality_predicate : pred_ids.at(a.predicate);
+    for (const auto& t : a.args) out.args.push_back(term(t, env));
+    return out;
+  }
+
+  void tick(const SourceLocation& loc) {
+    if (++budget > max_dnf_size)
+      fail("too_large", loc, "condition expands to more than " + std::to_string(max_dnf_size) + " nodes");
+  }
+
+  static NF make(NF::Kind k) {
+    NF n;
+    n.kind = k;
+    return n;
+  }
+
+  /// Add `c` to a conjunction/disjunction node, folding constants.
+  static void push(NF& into, NF c) {
+    const bool is_and = into.kind == NF::conj;
+    if (c.kind == (is_and ? NF::top : NF::bottom)) return;
+    if (into.kind == NF::top || into.kind == NF::bottom) return;  // already decided
+    if (c.kind == (is_and ? NF::bottom : NF::top)) {
+      into = make(c.kind);
+      return;
+    }
+    if (c.kind == into.kind) {
+      for (auto& x : c.ch) into.ch.push_back(std::move(x));
+    } else {
+      into.ch.push_back(std::move(c));
+    }
+  }
+  static NF finish(NF n) {
+    if (n.kind == NF::conj && n.ch.empty()) return make(NF::top);
+    if (n.kind == NF::disj && n.ch.empty()) return make(NF::bottom);
+    if ((n.kind == NF::conj || n.kind == NF::disj) && n.ch.size() == 1) return std::move(n.ch[0]);
+    return n;
+  }
+
+  /// NNF of `f` (negated if `neg`), quantifiers expanded over typed objects.
+  NF nnf(const Formula& f, Env& env, bool neg) {
+    tick(f.loc);
+    switch (f.kind) {
+      case FormulaKind::atom: {
+        LAtom a = atom(f.atom, env);
+        if (a.pred == equality_predicate && !a.args[0].is_var && !a.args[1].is_var)
+          return make(((a.args[0] == a.args[1]) != neg) ? NF::top : NF::bottom);
+        if (a.pred == equality_predicate && a.args[0] == a.args[1]) return make(neg ? NF::bottom : NF::top);
+        NF n = make(NF::lit);
+        n.literal = LLiteral{std::move(a), neg};
+        return n;
+      }
+      case FormulaKind::neg: return nnf(f.children[0], env, !neg);
+      case FormulaKind::conj:
+      case FormulaKind::disj: {
+        NF n = make(((f.kind == FormulaKind::conj) != neg) ? NF::conj : NF::disj);
+        for (const auto& c : f.children) push(n, nnf(c, env, neg));
+        return finish(std::move(n));
+      }
+      case FormulaKind::imply: {  // A -> B  ==  (not A) or B
+        NF n = make(neg ? NF::conj : NF::disj);
+        push(n, nnf(f.children[0], env, !neg));
+        push(n, nnf(f.children[1], env, neg));
+        return finish(std::move(n));
+      }
+      case FormulaKind::exists:
+      case FormulaKind::forall: {
+        const bool universal = (f.kind == FormulaKind::forall) != neg;
+        NF n = make(universal ? NF::conj : NF::disj);
+        std::vector<std::vector<std::uint32_t>> doms;
+        for (const auto& v : f.vars) doms.push_back(nt.objects.of_types(v.types));
+        const auto mark = env.size();
+        for (const auto& v : f.vars) env.emplace_back(v.name, LTerm{});
+        std::function<void(std::size_t)> rec = [&](std::size_t i) {
+          if (n.kind != NF::conj && n.kind != NF::disj) return;
+          if (i == doms.size()) {
+            push(n, nnf(f.children[0], env, neg));
+            return;
+          }
+          for (std::uint32_t o : doms[i]) {
+            env[mark + i].second = LTerm{false, o};
+            rec(i + 1);
+          }
+        };
+        rec(0);
+        env.resize(mark);
+        return finish(std::move(n));
+      }
+    }
+    return make(NF::top);
+  }
+
+  /// DNF of an NNF: list of conjunctions (sorted, unique, contradiction-free).
+  std::vector<std::vector<LLiteral>> dnf(const NF& n, const SourceLocation& loc) {
+    std::vector<std::vector<LLiteral>> out;
+    switch (n.kind) {
+      case NF::top: out.emplace_back(); break;
+      case NF::bottom: break;
+      case NF::lit: out.push_back({n.literal}); break;
+      case NF::disj:
+        for (const auto& c : n.ch) {
+          auto d = dnf(c, loc);
+          for (auto& x : d) out.push_back(std::move(x));
+          if (out.size() > max_dnf_size) fail("too_large", loc, "disjunctive normal form too large");
+        }
+        break;
+      case NF::conj: {
+        out.emplace_back();
+        for (const auto& c : n.ch) {
+          auto d = dnf(c, loc);
+          std::vector<std::vector<LLiteral>> next;
+          if (out.size() * d.size() > max_dnf_size) fail("too_large", loc, "disjunctive normal form too large");
+          for (const auto& a : out)
+            for (const auto& b : d) {
+              auto m = a;
+              m.insert(m.end(), b.begin(), b.end());
+              next.push_back(std::move(m));
+            }
+          out = std::move(next);
+        }
+        break;
+      }
+    }
+    std::vector<std::vector<LLiteral>> kept;
+    for (auto& c : out) {
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+      bool contradiction = false;
+      for (std::size_t i = 1; i < c.size(); ++i)
+        if (c[i].atom == c[i - 1].atom) contradiction = true;  // same atom, both signs (sorted adjacent)
+      if (!contradiction) kept.push_back(std::move(c));
+    }
+    std::sort(kept.begin(), kept.end());
+    kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+    return kept;
+  }
+
+  /// One primitive effect under its quantified variables and accumulated conditions.
+  struct Unit {
+    std::vector<std::uint32_t> vars;
+    std::vector<const Formula*> conds;
+    std::vector<Env> cond_envs;
+    bool add = true;
+    LAtom atom;
+  };
+
+  /// Flatten an effect tree into units; new forall variables get fresh schema variable ids.
+  void flatten(const Effect& e, Env& env, std::vector<std::uint32_t>& vars, std::vector<const Formula*>& conds,
+               std::vector<Env>& cond_envs, LAction& act, std::vector<Unit>& out) {
+    tick(e.loc);
+    switch (e.kind) {
+      case EffectKind::conj:
+        for (const auto& c : e.children) flatten(c, env, vars, conds, cond_envs, act, out);
+        break;
+      case EffectKind::add:
+      case EffectKind::del: out.push_back(Unit{vars, conds, cond_envs, e.kind == EffectKind::add, atom(e.atom, env)}); break;
+      case EffectKind::forall: {
+        const auto mark = env.size();
+        const auto vmark = vars.size();
+        for (const auto& v : e.vars) {
+          const auto id = std::uint32_t(act.domains.size());
+          act.domains.push_back(nt.objects.of_types(v.types));
+          act.var_names.push_back(v.name);
+          env.emplace_back(v.name, LTerm{true, id});
+          vars.push_back(id);
+        }
+        flatten(e.children[0], env, vars, conds, cond_envs, act, out);
+        env.resize(mark);
+        vars.resize(vmark);
+        break;
+      }
+      case EffectKind::when:
+        conds.push_back(&e.condition);
+        cond_envs.push_back(env);
+        flatten(e.children[0], env, vars, conds, cond_envs, act, out);
+        conds.pop_back();
+        cond_envs.pop_back();
+        break;
+      case EffectKind::increase:
+        if (!conds.empty() || !vars.empty())
+          unsupported("conditional_cost", e.loc, "(increase (total-cost) ...) inside 'when' or 'forall' is not supported");
+        if (e.amount.is_constant) {
+          act.cost_constant += e.amount.value;
+        } else {
+          std::vector<LTerm> args;
+          for (const auto& t : e.amount.function.args) args.push_back(term(t, env));
+          act.cost_terms.emplace_back(fun_ids.at(e.amount.function.predicate), std::move(args));
+        }
+        break;
+    }
+  }
+};
+
+}  // namespace detail
+
+/// True if the effect contains `(increase (total-cost) ...)`.
+[[nodiscard]] inline bool has_increase(const Effect& e) noexcept {
+  if (e.kind == EffectKind::increase) return true;
+  for (const auto& c : e.children)
+    if (has_increase(c)) return true;
+  return false;
+}
+
+/// Compile a checked domain + problem into the ADL-free lifted task (see the file comment).
+[[nodiscard]] inline NormalTask normalize(const Domain& d, const Problem& p) {
+  NormalTask nt;
+  nt.domain_name = d.name;
+  nt.problem_name = p.name;
+  nt.objects = make_object_table(d, p);
+  for (const auto& pd : d.predicates) {
+    nt.predicates.push_back(pd.name);
+    nt.arity.push_back(std::uint32_t(pd.params.size()));
+  }
+  for (const auto& f : d.functions) nt.functions.push_back(f.name);
+  // Costs are used when the problem minimises total-cost or some action increases it; otherwise every action
+  // costs 1 (also when :action-costs is declared but unused).
+  nt.has_costs = p.minimize_total_cost;
+  detail::Compiler cc(nt);
+  for (const auto& a : d.actions) {
+    ++nt.schemas;
+    LAction base;
+    base.name = a.name;
+    base.loc = a.loc;
+    base.num_params = std::uint32_t(a.params.size());
+    detail::Compiler::Env env;
+    for (std::uint32_t i = 0; i < a.params.size(); ++i) {
+      base.domains.push_back(nt.objects.of_types(a.params[i].types));
+      base.var_names.push_back(a.params[i].name);
+      env.emplace_back(a.params[i].name, LTerm{true, i});
+    }
+    // Effects first (they may add variables), then the precondition DNF.
+    std::vector<detail::Compiler::Unit> units;
+    std::vector<std::uint32_t> vars;
+    std::vector<const Formula*> conds;
+    std::vector<detail::Compiler::Env> cond_envs;
+    cc.budget = 0;
+    cc.flatten(a.effect, env, vars, conds, cond_envs, base, units);
+    if (has_increase(a.effect)) nt.has_costs = true;
+    // Group units by (vars, condition disjunct).
+    std::map<std::pair<std::vector<std::uint32_t>, std::vector<LLiteral>>, std::size_t> group;
+    for (auto& u : units) {
+      detail::NF c = detail::Compiler::make(detail::NF::conj);
+      for (std::size_t k = 0; k < u.conds.size(); ++k) detail::Compiler::push(c, cc.nnf(*u.conds[k], u.cond_envs[k], false));
+      c = detail::Compiler::finish(std::move(c));
+      for (auto& conj : cc.dnf(c, a.loc)) {
+        auto key = std::make_pair(u.vars, conj);
+        auto [it, fresh] = group.emplace(key, base.effects.size());
+        if (fresh) base.effects.push_back(LEffect{u.vars, conj, {}, {}});
+        (u.add ? base.effects[it->second].add : base.effects[it->second].del).push_back(u.atom);
+      }
+    }
+    cc.budget = 0;
+    detail::NF pre = cc.nnf(a.precondition, env, false);
+    for (auto& conj : cc.dnf(pre, a.precondition.loc.line ? a.precondition.loc : a.loc)) {
+      LAction act = base;
+      act.pre = std::move(conj);
+      nt.actions.push_back(std::move(act));
+    }
+  }
+  nt.fluent.assign(nt.predicates.size(), false);
+  for (const auto& a : nt.actions)
+    for (const auto& e : a.effects) {
+      for (const auto& x : e.add) nt.fluent[x.pred] = true;
+      for (const auto& x : e.del) nt.fluent[x.pred] = true;
+    }
+  for (const auto& a : p.init) {
+    std::vector<std::uint32_t> args;
+    for (const auto& t : a.args) args.push_back(nt.objects.ids.at(t.name));
+    nt.init.emplace_back(cc.pred_ids.at(a.predicate), std::move(args));
+  }
+  for (const auto& fv : p.init_values) {
+    if (fv.function.predicate == "total-cost") continue;
+    std::vector<std::uint32_t> args;
+    for (const auto& t : fv.function.args) args.push_back(nt.objects.ids.at(t.name));
+    if (fv.value < 0) detail::fail("bad_cost", fv.loc, "cost function values must be non-negative");
+    nt.function_values[{cc.fun_ids.at(fv.function.predicate), std::move(args)}] = fv.value;
+  }
+  detail::Compiler::Env genv;
+  cc.budget = 0;
+  nt.goal = cc.dnf(cc.nnf(p.goal, genv, false), p.goal.loc.line ? p.goal.loc : p.loc);
+  return nt;
+}
+
+}  // namespace plankton::pddl
+
+namespace plankton::pddl {
+
+/// Grounding counters.
+struct GroundingStats {
+  std::size_t atoms = 0;    ///< atoms of the grounded task (fluent, relaxed-reachable)
+  std::size_t actions = 0;  ///< ground actions
+  double parse_s = 0;       ///< seconds spent parsing and checking
+  double ground_s = 0;      ///< seconds spent normalising and grounding
+};
+
+namespace detail {
+
+/// FNV-style hash of a vector of ids.
+struct IdsHash {
+  std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept {
+    std::uint64_t h = 1469598103934665603ull ^ v.size();
+    for (auto x : v) h = (h ^ x) * 1099511628211ull, h ^= h >> 29;
+    return std::size_t(h);
+  }
+};
+
+/// Ground atoms popped so far, per predicate, with a per-(argument, object) index.
+struct Relation {
+  std::uint32_t arity = 0;
+  std::vector<std::uint32_t> flat;                       ///< tuples, `arity` ids each
+  std::vector<std::vector<std::vector<std::uint32_t>>> index;  ///< [pos][object] -> tuple numbers
+  [[nodiscard]] std::size_t size() const noexcept { return arity ? flat.size() / arity : flat.size(); }
+};
+
+/// A reachability rule: if `body` holds (under the constraints) for a binding of `vars`, `head` is reachable.
+struct Rule {
+  std::uint32_t action = 0;               ///< schema
+  int effect = -1;                        ///< -1: the action's own rule (records an instance)
+  std::vector<const LAtom*> body;         ///< positive literals
+  std::vector<const LLiteral*> checks;    ///< equalities and static negative literals
+  std::vector<std::uint32_t> vars;        ///< variables to bind
+  std::vector<const LAtom*> head;         ///< atoms made reachable
+};
+
+/// The grounding engine.
+class Grounder {
+ public:
+  explicit Grounder(const NormalTask& nt) : nt_(nt) {
+    rel_.resize(nt.predicates.size());
+    for (std::size_t p = 0; p < rel_.size(); ++p) {
+      rel_[p].arity = nt.arity[p];
+      rel_[p].index.assign(nt.arity[p], std::vector<std::vector<std::uint32_t>>(nt.objects.names.size()));
+    }
+    for (const auto& a : nt.actions) {
+      std::vector<std::vector<char>> m;
+      for (const auto& d : a.domains) {
+        std::vector<char> bits(nt.objects.names.size(), 0);
+        for (auto o : d) bits[o] = 1;
+        m.push_back(std::move(bits));
+      }
+      member_.push_back(std::move(m));
+    }
+  }
+
+  /// Run the fixpoint and build the task.
+  symbolic::Task run() {
+    build_rules();
+    for (const auto& [p, args] : nt_.init) enqueue(p, args);
+    std::vector<std::int64_t> bind;
+    for (std::size_t r = 0; r < rules_.size(); ++r)
+      if (rules_[r].body.empty()) {
+        bind.assign(nt_.actions[rules_[r].action].domains.size(), -1);
+        std::vector<char> used;
+        join(rules_[r], bind, used, 0, [&] { fire(rules_[r], bind); });
+      }
+    while (head_ < atoms_.size()) {
+      const std::uint32_t id = std::uint32_t(head_++);
+      pop(id);
+      const std::uint32_t p = atoms_[id].first;
+      const std::vector<std::uint32_t> args = atoms_[id].second;  // copy: fire() may grow atoms_
+      for (const auto& [r, lit] : triggers_[p]) {
+        const Rule& rule = rules_[r];
+        bind.assign(nt_.actions[rule.action].domains.size(), -1);
+        if (!unify(rule.action, *rule.body[lit], args, bind)) continue;
+        if (!checks_ok(rule, bind)) continue;
+        std::vector<char> used(rule.body.size(), 0);
+        used[lit] = 1;
+        join(rule, bind, used, rule.body.size() - 1, [&] { fire(rule, bind); });
+      }
+    }
+    return instantiate();
+  }
+
+ private:
+  using Key = std::vector<std::uint32_t>;  // pred, args...
+
+  const NormalTask& nt_;
+  std::vector<Relation> rel_;
+  std::vector<std::vector<std::vector<char>>> member_;  // [action][var][object]
+  std::vector<Rule> rules_;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> triggers_;  // pred -> (rule, body literal)
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> atoms_;  // all seen atoms (queue order)
+  std::unordered_map<Key, std::uint32_t, IdsHash> seen_;
+  std::size_t head_ = 0;
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> instances_;  // (action, params)
+  std::unordered_set<Key, IdsHash> instance_set_;
+  mutable Key scratch_;
+  std::vector<std::uint32_t> schema_of_;  // normalised action -> index of its PDDL action name
+
+  [[nodiscard]] bool is_static(std::uint32_t pred) const noexcept {
+    return pred != equality_predicate && !nt_.fluent[pred];
+  }
+
+  void build_rules() {
+    triggers_.assign(nt_.predicates.size(), {});
+    std::unordered_map<std::string, std::uint32_t> names;
+    for (const auto& a : nt_.actions) schema_of_.push_back(names.emplace(a.name, std::uint32_t(names.size())).first->second);
+    for (std::uint32_t a = 0; a < nt_.actions.size(); ++a) {
+      const LAction& act = nt_.actions[a];
+      Rule base;
+      base.action = a;
+      for (std::uint32_t v = 0; v < act.num_params; ++v) base.vars.push_back(v);
+      for (const auto& l : act.pre) {
+        if (!l.negated && l.atom.pred != equality_predicate) base.body.push_back(&l.atom);
+        else if (l.atom.pred == equality_predicate || is_static(l.atom.pred)) base.checks.push_back(&l);
+      }
+      Rule own = base;
+      own.effect = -1;
+      for (const auto& e : act.effects)
+        if (e.vars.empty() && e.condition.empty())
+          for (const auto& x : e.add) own.head.push_back(&x);
+      rules_.push_back(std::move(own));
+      for (std::size_t k = 0; k < act.effects.size(); ++k) {
+        const LEffect& e = act.effects[k];
+        if ((e.vars.empty() && e.condition.empty()) || e.add.empty()) continue;
+        Rule r = base;
+        r.effect = int(k);
+        for (auto v : e.vars) r.vars.push_back(v);
+        for (const auto& l : e.condition) {
+          if (!l.negated && l.atom.pred != equality_predicate) r.body.push_back(&l.atom);
+          else if (l.atom.pred == equality_predicate || is_static(l.atom.pred)) r.checks.push_back(&l);
+        }
+        for (const auto& x : e.add) r.head.push_back(&x);
+        rules_.push_back(std::move(r));
+      }
+    }
+    for (std::uint32_t r = 0; r < rules_.size(); ++r)
+      for (std::uint32_t i = 0; i < rules_[r].body.size(); ++i) triggers_[rules_[r].body[i]->pred].emplace_back(r, i);
+  }
+
+  std::uint32_t enqueue(std::uint32_t pred, const std::vector<std::uint32_t>& args) {
+    Key k;
+    k.reserve(args.size() + 1);
+    k.push_back(pred);
+    k.insert(k.end(), args.begin(), args.end());
+    auto [it, fresh] = seen_.emplace(std::move(k), std::uint32_t(atoms_.size()));
+    if (fresh) atoms_.emplace_back(pred, args);
+    return it->second;
+  }
+
+  [[nodiscard]] const std::uint32_t* find(std::uint32_t pred, const std::vector<std::uint32_t>& args) const {
+    scratch_.clear();
+    scratch_.push_back(pred);
+    scratch_.insert(scratch_.end(), args.begin(), args.end());
+    auto it = seen_.find(scratch_);
+    return it == seen_.end() ? nullptr : &it->second;
+  }
+  /// `find` for a bound lifted atom, without allocating.
+  [[nodiscard]] const std::uint32_t* find(const LAtom& a, const std::vector<std::int64_t>& bind) const {
+    scratch_.clear();
+    scratch_.push_back(a.pred);
+    for (const auto& t : a.args) scratch_.push_back(value(t, bind));
+    auto it = seen_.find(scratch_);
+    return it == seen_.end() ? nullptr : &it->second;
+  }
+
+  void pop(std::uint32_t id) {
+    const auto& [p, args] = atoms_[id];
+    Relation& r = rel_[p];
+    const auto t = std::uint32_t(r.size());
+    if (r.arity == 0) {
+      r.flat.push_back(0);
+      return;
+    }
+    for (std::uint32_t i = 0; i < r.arity; ++i) {
+      r.flat.push_back(args[i]);
+      r.index[i][args[i]].push_back(t);
+    }
+  }
+
+  /// Bind `lit`'s variables to `args`; false on a clash or a type violation. Newly bound variables are
+  /// appended to `trail` (also on failure) so that the caller can undo them.
+  bool unify(std::uint32_t action, const LAtom& lit, const std::uint32_t* args, std::vector<std::int64_t>& bind,
+             std::vector<std::uint32_t>& trail) const {
+    for (std::size_t i = 0; i < lit.args.size(); ++i) {
+      const LTerm& t = lit.args[i];
+      if (!t.is_var) {
+        if (t.id != args[i]) return false;
+      } else if (bind[t.id] < 0) {
+        if (!member_[action][t.id][args[i]]) return false;
+        bind[t.id] = args[i];
+        trail.push_back(t.id);
+      } else if (bind[t.id] != std::int64_t(args[i])) {
+        return false;
+      }
+    }
+    return true;
+  }
+  bool unify(std::uint32_t action, const LAtom& lit, const std::vector<std::uint32_t>& args,
+             std::vector<std::int64_t>& bind) const {
+    std::vector<std::uint32_t> trail;
+    return unify(action, lit, args.data(), bind, trail);
+  }
+
+  static bool bound(const LAtom& a, const std::vector<std::int64_t>& bind) noexcept {
+    for (const auto& t : a.args)
+      if (t.is_var && bind[t.id] < 0) return false;
+    return true;
+  }
+  static std::uint32_t value(const LTerm& t, const std::vector<std::int64_t>& bind) noexcept {
+    return t.is_var ? std::uint32_t(bind[t.id]) : t.id;
+  }
+  std::vector<std::uint32_t> ground_args(const LAtom& a, const std::vector<std::int64_t>& bind) const {
+    std::vector<std::uint32_t> out;
+    out.reserve(a.args.size());
+    for (const auto& t : a.args) out.push_back(value(t, bind));
+    return out;
+  }
+
+  /// Evaluate a fully bound equality / static literal.
+  bool check(const LLiteral& l, const std::vector<std::int64_t>& bind) const {
+    if (l.atom.pred == equality_predicate)
+      return (value(l.atom.args[0], bind) == value(l.atom.args[1], bind)) != l.negated;
+    return (find(l.atom, bind) != nullptr) != l.negated;
+  }
+  bool checks_ok(const Rule& r, const std::vector<std::int64_t>& bind) const {
+    for (const LLiteral* l : r.checks)
+      if (bound(l->atom, bind) && !check(*l, bind)) return false;
+    return true;
+  }
+
+  /// Join the unused body literals against the popped atoms; then enumerate unbound vars; then `f()`.
+  template <class F>
+  void join(const Rule& r, std::vector<std::int64_t>& bind, std::vector<char>& used, std::size_t remaining, F&& f) {
+    if (remaining == 0) {
+      enumerate(r, bind, 0, f);
+      return;
+    }
+    // Pick the most constrained literal: most bound arguments, static first, smallest candidate list.
+    std::size_t best = r.body.size(), best_cand = SIZE_MAX;
+    int best_pos = -1;
+    for (std::size_t i = 0; i < r.body.size(); ++i) {
+      if (used[i]) continue;
+      const LAtom& a = *r.body[i];
+      const Relation& R = rel_[a.pred];
+      std::size_t cand = R.size();
+      int pos = -1;
+      for (std::size_t k = 0; k < a.args.size(); ++k) {
+        const LTerm& t = a.args[k];
+        if (t.is_var && bind[t.id] < 0) continue;
+        const std::size_t n = R.index[k][value(t, bind)].size();
+        if (n < cand) cand = n, pos = int(k);
+      }
+      if (cand == 0) return;  // no candidate: the join is empty
+      if (cand < best_cand || (cand == best_cand && is_static(a.pred) && !is_static(r.body[best]->pred)))
+        best = i, best_cand = cand, best_pos = pos;
+    }
+    const LAtom& a = *r.body[best];
+    const Relation& R = rel_[a.pred];
+    used[best] = 1;
+    std::vector<std::uint32_t> trail;
+    trail.reserve(a.args.size());
+    auto visit = [&](std::uint32_t t) {
+      trail.clear();
+      const std::uint32_t* args = R.arity ? &R.flat[std::size_t(t) * R.arity] : nullptr;
+      if (unify(r.action, a, args, bind, trail) && checks_ok(r, bind)) join(r, bind, used, remaining - 1, f);
+      for (auto v : trail) bind[v] = -1;
+    };
+    if (best_pos >= 0) {
+      const auto& list = R.index[std::size_t(best_pos)][value(a.args[std::size_t(best_pos)], bind)];
+      const std::size_t n = list.size();  // atoms popped later are not part of this join
+      for (std::size_t i = 0; i < n; ++i) visit(list[i]);
+    } else {
+      const std::size_t n = R.size();
+      for (std::size_t t = 0; t < n; ++t) visit(std::uint32_t(t));
+    }
+    used[best] = 0;
+  }
+
+  /// Enumerate still-unbound rule variables over their types (checking constraints), then `f()`.
+  template <class F>
+  void enumerate(const Rule& r, std::vector<std::int64_t>& bind, std::size_t i, F&& f) {
+    while (i < r.vars.size() && bind[r.vars[i]] >= 0) ++i;
+    if (i == r.vars.size()) {
+      f();
+      return;
+    }
+    const auto v = r.vars[i];
+    for (auto o : nt_.actions[r.action].domains[v]) {
+      bind[v] = o;
+      if (checks_ok(r, bind)) enumerate(r, bind, i + 1, f);
+    }
+    bind[v] = -1;
+  }
+
+  void fire(const Rule& r, const std::vector<std::int64_t>& bind) {
+    if (r.effect < 0) {
+      Key k;
+      k.reserve(nt_.actions[r.action].num_params + 1);
+      k.push_back(r.action);
+      for (std::uint32_t v = 0; v < nt_.actions[r.action].num_params; ++v) k.push_back(std::uint32_t(bind[v]));
+      if (instance_set_.insert(k).second)
+        instances_.emplace_back(r.action, std::vector<std::uint32_t>(k.begin() + 1, k.end()));
+    }
+    for (const LAtom* h : r.head)
+      if (find(*h, bind) == nullptr) enqueue(h->pred, ground_args(*h, bind));
+  }
+
+  // --- instantiation --------------------------------------------------------------------------------
+
+  std::vector<std::int64_t> task_id_;  // seen atom -> task atom id (-1: static or not yet)
+  symbolic::Task task_;
+
+  std::int64_t atom_id(std::uint32_t pred, const std::vector<std::uint32_t>& args, bool create) {
+    const std::uint32_t* s = find(pred, args);
+    std::uint32_t seen_id;
+    if (s == nullptr) {
+      if (!create) return -1;
+      seen_id = enqueue(pred, args);
+    } else {
+      seen_id = *s;
+    }
+    if (task_id_.size() <= seen_id) task_id_.resize(atoms_.size(), -1);
+    if (task_id_[seen_id] < 0) {
+      task_id_[seen_id] = std::int64_t(task_.atoms.size());
+      symbolic::Atom at;
+      at.predicate = nt_.predicates[pred];
+      for (auto o : args) at.args.push_back(nt_.objects.names[o]);
+      task_.atoms.push_back(std::move(at));
+    }
+    return task_id_[seen_id];
+  }
+
+  /// Task atom id of a bound lifted atom that was reached (-1 if it was not), without allocating.
+  std::int64_t reached_id(const LAtom& a, const std::vector<std::int64_t>& bind) {
+    const std::uint32_t* s = find(a, bind);
+    if (s == nullptr) return -1;
+    if (*s < task_id_.size() && task_id_[*s] >= 0) return task_id_[*s];
+    return atom_id(a.pred, ground_args(a, bind), false);
+  }
+
+  /// Ground a conjunction of literals under `bind`: false if it can never hold.
+  bool ground_condition(const std::vector<LLiteral>& lits, const std::vector<std::int64_t>& bind,
+                        symbolic::Condition& out) {
+    for (const auto& l : lits) {
+      if (l.atom.pred == equality_predicate || is_static(l.atom.pred)) {
+        if (!check(l, bind)) return false;
+        continue;
+      }
+      const std::int64_t id = reached_id(l.atom, bind);
+      if (id < 0) {
+        if (!l.negated) return false;  // unreachable atom: never true
+        continue;                      // its negation always holds
+      }
+      (l.negated ? out.neg : out.pos).push_back(symbolic::AtomId(id));
+    }
+    return true;
+  }
+
+  void add_effect(const LEffect& e, const std::vector<std::int64_t>& bind, symbolic::Action& act) {
+    symbolic::ConditionalEffect ce;
+    if (!ground_condition(e.condition, bind, ce.condition)) return;
+    for (const auto& x : e.add) {
+      std::int64_t id = reached_id(x, bind);
+      if (id < 0) id = atom_id(x.pred, ground_args(x, bind), true);  // not expected: adds of fired rules are reached
+      ce.add.push_back(symbolic::AtomId(id));
+    }
+    for (const auto& x : e.del) {
+      const auto id = reached_id(x, bind);
+      if (id >= 0) ce.del.push_back(symbolic::AtomId(id));
+    }
+    if (ce.add.empty() && ce.del.empty()) return;
+    if (ce.condition.empty()) {
+      act.add.insert(act.add.end(), ce.add.begin(), ce.add.end());
+      act.del.insert(act.del.end(), ce.del.begin(), ce.del.end());
+    } else {
+      act.cond.push_back(std::move(ce));
+    }
+  }
+
+  static void sort_unique(std::vector<symbolic::AtomId>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  static bool intersects(const std::vector<symbolic::AtomId>& a, const std::vector<symbolic::AtomId>& b) {
+    for (auto x : a)
+      if (std::binary_search(b.begin(), b.end(), x)) return true;
+    return false;
+  }
+
+  symbolic::Task instantiate() {
+    task_.domain_name = nt_.domain_name;
+    task_.problem_name = nt_.problem_name;
+    task_.has_costs = nt_.has_costs;
+    task_id_.assign(atoms_.size(), -1);
+    // Initial state: fluent init atoms.
+    std::vector<symbolic::AtomId> init;
+    for (const auto& [p, args] : nt_.init)
+      if (!is_static(p)) init.push_back(symbolic::AtomId(atom_id(p, args, false)));
+    std::vector<symbolic::Action>& actions = task_.actions;
+    actions.reserve(instances_.size());
+    std::vector<std::uint32_t> instance_of;  // action -> (name, args) class for duplicate detection
+    std::unordered_map<Key, std::uint32_t, IdsHash> classes;
+    for (const auto& [a, params] : instances_) {
+      const LAction& la = nt_.actions[a];
+      std::vector<std::int64_t> bind(la.domains.size(), -1);
+      for (std::size_t i = 0; i < params.size(); ++i) bind[i] = params[i];
+      symbolic::Action act;
+      act.name = la.name;
+      for (auto o : params) act.args.push_back(nt_.objects.names[o]);
+      if (!ground_condition(la.pre, bind, act.pre)) continue;
+      sort_unique(act.pre.pos);
+      sort_unique(act.pre.neg);
+      if (intersects(act.pre.pos, act.pre.neg)) continue;
+      for (const auto& e : la.effects) {
+        if (e.vars.empty()) {
+          add_effect(e, bind, act);
+          continue;
+        }
+        // Enumerate the effect's variables: join its positive condition against the reachable atoms.
+        Rule r;
+        r.action = a;
+        r.vars = e.vars;
+        std::vector<char> used;
+        for (const auto& l : e.condition) {
+          if (!l.negated && l.atom.pred != equality_predicate) r.body.push_back(&l.atom);
+          else if (l.atom.pred == equality_predicate || is_static(l.atom.pred)) r.checks.push_back(&l);
+        }
+        used.assign(r.body.size(), 0);
+        join(r, bind, used, r.body.size(), [&] { add_effect(e, bind, act); });
+      }
+      if (nt_.has_costs) {
+        double c = la.cost_constant;
+        for (const auto& [f, terms] : la.cost_terms) {
+          std::vector<std::uint32_t> args;
+          for (const auto& t : terms) args.push_back(value(t, bind));
+          auto it = nt_.function_values.find({f, args});
+          if (it == nt_.function_values.end()) {
+            std::string n = "(" + nt_.functions[f];
+            for (auto o : args) n += " " + nt_.objects.names[o];
+            fail("missing_function_value", la.loc, "no value for " + n + ") in :init (needed by the cost of '" + la.name + "')");
+          }
+          c += it->second;
+        }
+        act.cost = c;
+      }
+      // Simplify conditional effects against the precondition.
+      std::vector<symbolic::ConditionalEffect> kept;
+      for (auto& ce : act.cond) {
+        sort_unique(ce.condition.pos);
+        sort_unique(ce.condition.neg);
+        if (intersects(ce.condition.pos, act.pre.neg) || intersects(ce.condition.neg, act.pre.pos) ||
+            intersects(ce.condition.pos, ce.condition.neg))
+          continue;  // can never fire
+        std::erase_if(ce.condition.pos, [&](auto x) { return std::binary_search(act.pre.pos.begin(), act.pre.pos.end(), x); });
+        std::erase_if(ce.condition.neg, [&](auto x) { return std::binary_search(act.pre.neg.begin(), act.pre.neg.end(), x); });
+        if (ce.condition.empty()) {
+          act.add.insert(act.add.end(), ce.add.begin(), ce.add.end());
+          act.del.insert(act.del.end(), ce.del.begin(), ce.del.end());
+        } else {
+          kept.push_back(std::move(ce));
+        }
+      }
+      act.cond = std::move(kept);
+      sort_unique(act.add);
+      sort_unique(act.del);
+      Key cls(params);
+      cls.push_back(schema_of_[a]);
+      instance_of.push_back(classes.emplace(std::move(cls), std::uint32_t(classes.size())).first->second);
+      actions.push_back(std::move(act));
+    }
+    // Atoms that hold initially and are never deleted hold forever: negative literals on them are false.
+    const std::size_t n = task_.atoms.size();
+    std::vector<char> deleted(n, 0), initial(n, 0);
+    for (auto x : init) initial[x] = 1;
+    for (const auto& a : actions) {
+      for (auto x : a.del) deleted[x] = 1;
+      for (const auto& ce : a.cond)
+        for (auto x : ce.del) deleted[x] = 1;
+    }
+    auto forever = [&](symbolic::AtomId x) { return x < n && initial[x] && !deleted[x]; };
+    // Drop those actions and exact duplicates (e.g. from overlapping disjuncts), keeping the order.
+    std::unordered_set<Key, IdsHash> dedupe;
+    std::size_t out = 0;
+    Key key;
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      symbolic::Action& a = actions[i];
+      if (std::any_of(a.pre.neg.begin(), a.pre.neg.end(), forever)) continue;
+      std::erase_if(a.cond, [&](const symbolic::ConditionalEffect& ce) {
+        return std::any_of(ce.condition.neg.begin(), ce.condition.neg.end(), forever);
+      });
+      key.clear();
+      auto put = [&](const std::vector<symbolic::AtomId>& v) {
+        key.push_back(0xffffffffu);
+        key.insert(key.end(), v.begin(), v.end());
+      };
+      key.push_back(instance_of[i]);
+      put(a.pre.pos), put(a.pre.neg), put(a.add), put(a.del);
+      for (const auto& ce : a.cond) put(ce.condition.pos), put(ce.condition.neg), put(ce.add), put(ce.del);
+      if (!dedupe.insert(key).second) continue;
+      if (out != i) actions[out] = std::move(a);
+      ++out;
+    }
+    actions.resize(out);
+    // Goal (DNF with several disjuncts: an artificial goal atom reached by one zero-cost action per disjunct).
+    std::vector<symbolic::Condition> disjuncts;
+    std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> unreachable;  // of the first disjunct
+    for (const auto& conj : nt_.goal) {
+      symbolic::Condition c;
+      bool possible = true;
+      for (const auto& l : conj) {
+        if (l.atom.pred == equality_predicate) continue;  // folded by normalize (ground)
+        const auto args = ground_args(l.atom, {});
+        const bool seen = find(l.atom.pred, args) != nullptr;
+        if (is_static(l.atom.pred)) {
+          if (seen == !l.negated) continue;  // statically satisfied
+          possible = false;
+          if (!l.negated && disjuncts.empty()) unreachable.emplace_back(l.atom.pred, args);
+          continue;
+        }
+        if (!seen) {
+          if (l.negated) continue;  // negation of an unreachable atom always holds
+          possible = false;
+          if (disjuncts.empty()) unreachable.emplace_back(l.atom.pred, args);
+          continue;
+        }
+        (l.negated ? c.neg : c.pos).push_back(symbolic::AtomId(atom_id(l.atom.pred, args, false)));
+      }
+      if (possible) disjuncts.push_back(std::move(c));
+    }
+    if (disjuncts.empty() && !unreachable.empty()) {
+      // Unsolvable: keep the unreachable atoms of the first disjunct so that the planner can prove it.
+      symbolic::Condition c;
+      for (const auto& [p, args] : unreachable) c.pos.push_back(symbolic::AtomId(atom_id(p, args, true)));
+      disjuncts.push_back(std::move(c));
+    }
+    if (disjuncts.size() == 1) {
+      task_.goal = std::move(disjuncts[0]);
+    } else {
+      // Zero disjuncts: the goal is false; an atom nothing adds makes that explicit.
+      const auto g = symbolic::AtomId(task_.atoms.size());
+      task_.atoms.push_back(symbolic::Atom{"__goal-reached", {}});
+      for (auto& c : disjuncts) {
+        symbolic::Action a;
+        a.name = "__reach-goal";
+        a.pre = std::move(c);
+        a.add.push_back(g);
+        a.cost = 0.0;
+        task_.actions.push_back(std::move(a));
+      }
+      task_.goal.pos.push_back(g);
+    }
+    task_.init = symbolic::State(task_.atoms.size());
+    for (auto x : init) task_.init.set(x);
+    task_.finalize();
+    return std::move(task_);
+  }
+};
+
+}  // namespace detail
+
+/// Ground a normalised task (reachability-based; see the file comment). The result is finalized.
+[[nodiscard]] inline symbolic::Task ground(const NormalTask& nt) {
+  detail::Grounder g(nt);
+  return g.run();
+}
+
+}  // namespace plankton::pddl
+// #include <plankton/pddl/lexer.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/lexer.hpp
+/// PDDL tokens and the lexer: case-insensitive (names are lower-cased), `;` comments, exact `file:line:col`.
+///
+/// Token classes: `(`, `)`, names (`on-table`, `=`, `-`, `<=`), variables (`?x`), keywords (`:action`) and
+/// numbers (`-?[0-9]+(.[0-9]+)?`). Anything else (`"`, `{`, `,`, control characters, non-ASCII bytes, a bare
+/// `?` or `:`, a token that starts like a number but is not one) is an `InputError` at its first character.
+
+#include <cctype>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::pddl {
+
+/// What a token is.
+enum class TokenKind : unsigned char {
+  lparen,    ///< `(`
+  rparen,    ///< `)`
+  name,      ///< a name or operator (`on-table`, `-`, `=`, `>=`), lower-cased
+  variable,  ///< `?x` (text includes the `?`), lower-cased
+  keyword,   ///< `:action` (text includes the `:`), lower-cased
+  number,    ///< a decimal number
+};
+
+/// Stable lowercase name of a token kind ("name", "variable", ...), for messages.
+[[nodiscard]] constexpr const char* to_string(TokenKind k) noexcept {
+  switch (k) {
+    case TokenKind::lparen: return "'('";
+    case TokenKind::rparen: return "')'";
+    case TokenKind::name: return "name";
+    case TokenKind::variable: return "variable";
+    case TokenKind::keyword: return "keyword";
+    case TokenKind::number: return "number";
+  }
+  return "token";
+}
+
+/// One token with its exact location.
+struct Token {
+  TokenKind kind = TokenKind::name;  ///< token class
+  std::string text;                  ///< lower-cased text (numbers verbatim)
+  SourceLocation loc;                ///< file, 1-based line and column of the first character
+  double number = 0.0;               ///< value when kind == number
+};
+
+namespace detail {
+/// Characters that may appear inside a name/variable/keyword/number token.
+[[nodiscard]] constexpr bool is_token_char(unsigned char c) noexcept {
+  if (c >= 'a' && c <= 'z') return true;
+  if (c >= 'A' && c <= 'Z') return true;
+  if (c >= '0' && c <= '9') return true;
+  switch (c) {
+    case '-': case '_': case '.': case '?': case ':': case '=': case '<': case '>': case '+': case '*':
+    case '/': case '!': case '@': case '#': case '$': case '%': case '&': case '^': case '~': case '\'':
+      return true;
+    default: return false;
+  }
+}
+/// True for `-?[0-9]+(.[0-9]+)?`.
+[[nodiscard]] inline bool parse_number(std::string_view s, double& out) noexcept {
+  std::size_t i = 0;
+  bool neg = false;
+  if (i < s.size() && s[i] == '-') neg = true, ++i;
+  const std::size_t d0 = i;
+  double v = 0;
+  while (i < s.size() && s[i] >= '0' && s[i] <= '9') v = v * 10 + (s[i++] - '0');
+  if (i == d0) return false;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    const std::size_t f0 = i;
+    double scale = 0.1;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') v += scale * (s[i++] - '0'), scale *= 0.1;
+    if (i == f0) return false;
+  }
+  if (i != s.size()) return false;
+  out = neg ? -v : v;
+  return true;
+}
+}  // namespace detail
+
+/// Split PDDL text into tokens. Throws `InputError` (`plankton.pddl.parse.bad_character`,
+/// `plankton.pddl.parse.bad_number`, `plankton.pddl.parse.bad_name`) at the offending character.
+[[nodiscard]] inline std::vector<Token> tokenize(std::string_view text, const std::string& file = "<string>") {
+  std::vector<Token> out;
+  int line = 1, col = 1;
+  std::size_t i = 0;
+  const auto here = [&] { return SourceLocation{file, line, col, {}}; };
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++line, col = 1, ++i;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+      ++col, ++i;
+      continue;
+    }
+    if (c == ';') {
+      while (i < text.size() && text[i] != '\n') ++i;
+      continue;
+    }
+    if (c == '(' || c == ')') {
+      out.push_back(Token{c == '(' ? TokenKind::lparen : TokenKind::rparen, std::string(1, char(c)), here(), 0.0});
+      ++col, ++i;
+      continue;
+    }
+    if (!detail::is_token_char(c)) {
+      std::string shown = (c >= 32 && c < 127) ? std::string("'") + char(c) + "'" : "byte " + std::to_string(int(c));
+      pddl::detail::fail("parse.bad_character", here(), "unexpected character " + shown);
+    }
+    const SourceLocation loc = here();
+    std::size_t j = i;
+    while (j < text.size() && detail::is_token_char(static_cast<unsigned char>(text[j]))) ++j;
+    std::string raw(text.substr(i, j - i));
+    col += int(j - i);
+    i = j;
+    Token t;
+    t.loc = loc;
+    const bool starts_numeric = (raw[0] >= '0' && raw[0] <= '9') ||
+                                (raw.size() > 1 && raw[0] == '-' && raw[1] >= '0' && raw[1] <= '9') ||
+                                (raw[0] == '.' && raw.size() > 1);
+    if (starts_numeric) {
+      if (!detail::parse_number(raw, t.number)) pddl::detail::fail("parse.bad_number", loc, "malformed number '" + raw + "'");
+      t.kind = TokenKind::number;
+      t.text = raw;
+      out.push_back(std::move(t));
+      continue;
+    }
+    for (auto& ch : raw) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    if (raw[0] == '?' || raw[0] == ':') {
+      const bool ok = raw.size() > 1 && std::isalpha(static_cast<unsigned char>(raw[1]));
+      if (!ok)
+        pddl::detail::fail("parse.bad_name", loc,
+                           std::string(raw[0] == '?' ? "variable" : "keyword") + " '" + raw +
+                               "' must continue with a letter");
+      t.kind = raw[0] == '?' ? TokenKind::variable : TokenKind::keyword;
+    } else {
+      t.kind = TokenKind::name;
+    }
+    t.text = std::move(raw);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace plankton::pddl
+// #include <plankton/pddl/load.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/load.hpp
+/// One call from PDDL text/files to a finalized `symbolic::Task`: parse, check, normalise, ground.
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+// #include <plankton/pddl/parser.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/parser.hpp
+/// PDDL domain and problem parser with semantic checks (types, predicates, arities, variables, objects).
+///
+/// `parse_domain` / `parse_problem` turn text into the lifted AST (`ast.hpp`) and check it: every error is a
+/// `plankton::InputError` with a stable id `plankton.pddl.<what>` at the offending token. Tolerated quirks
+/// (see `diagnostics.hpp`) are repaired in the returned AST and reported as warnings:
+/// - `plankton.pddl.undeclared_requirement`: a construct is used whose requirement is not declared (first use
+///   of each requirement is reported);
+/// - `plankton.pddl.redeclared_constant`: a problem object redeclares a domain constant (dropped from objects
+///   unless it adds a type);
+/// - `plankton.pddl.undefined_object`: `:init`/`:goal` uses an undeclared object (added to objects with the
+///   type inferred from the predicate signature);
+/// - `plankton.pddl.duplicate_parameter`: a predicate declaration repeats a parameter name;
+/// - `plankton.pddl.negative_init`: `(not ...)` in `:init` (ignored: the initial state is closed-world).
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+// #include <plankton/pddl/sexpr.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/sexpr.hpp
+/// S-expressions: the token stream grouped into nested lists, with balanced-paren and depth checks.
+
+#include <string>
+#include <vector>
+
+
+namespace plankton::pddl {
+
+/// An atom (one token) or a list `( items... )`; `tok` is the token or the list's '('.
+struct SExpr {
+  Token tok;                 ///< the atom, or the '(' of a list
+  std::vector<SExpr> items;  ///< list elements
+  SourceLocation close;      ///< the ')' of a list
+  /// True for lists.
+  [[nodiscard]] bool is_list() const noexcept { return tok.kind == TokenKind::lparen; }
+  /// True for an atom of kind `k` (and text `t` if given).
+  [[nodiscard]] bool is(TokenKind k, const char* t = nullptr) const noexcept {
+    return tok.kind == k && (t == nullptr || tok.text == t);
+  }
+  /// The location of the node's first token.
+  [[nodiscard]] const SourceLocation& loc() const noexcept { return tok.loc; }
+};
+
+/// Maximum list nesting accepted (deeper input is `plankton.pddl.parse.too_deep`).
+inline constexpr std::size_t max_sexpr_depth = 256;
+
+/// Group tokens into top-level s-expressions. Throws `plankton.pddl.parse.unbalanced_paren` at an unmatched
+/// ')' or at the innermost '(' that is never closed, and `plankton.pddl.parse.too_deep` past
+/// `max_sexpr_depth` levels.
+[[nodiscard]] inline std::vector<SExpr> read_sexprs(const std::vector<Token>& tokens) {
+  std::vector<SExpr> top;
+  std::vector<SExpr> stack;  // open lists
+  for (const Token& t : tokens) {
+    if (t.kind == TokenKind::lparen) {
+      if (stack.size() >= max_sexpr_depth)
+        detail::fail("parse.too_deep", t.loc, "lists nested deeper than " + std::to_string(max_sexpr_depth));
+      stack.push_back(SExpr{t, {}, {}});
+    } else if (t.kind == TokenKind::rparen) {
+      if (stack.empty()) detail::fail("parse.unbalanced_paren", t.loc, "')' without a matching '('");
+      SExpr done = std::move(stack.back());
+      stack.pop_back();
+      done.close = t.loc;
+      (stack.empty() ? top : stack.back().items).push_back(std::move(done));
+    } else {
+      (stack.empty() ? top : stack.back().items).push_back(SExpr{t, {}, {}});
+    }
+  }
+  if (!stack.empty())
+    detail::fail("parse.unbalanced_paren", stack.back().tok.loc, "'(' is never closed");
+  return top;
+}
+
+}  // namespace plankton::pddl
+
+namespace plankton::pddl {
+
+namespace detail {
+
+/// Requirement flags as a small bit set.
+enum Req : unsigned {
+  r_strips = 1u << 0, r_typing = 1u << 1, r_neg = 1u << 2, r_disj = 1u << 3, r_eq = 1u << 4, r_exists = 1u << 5,
+  r_forall = 1u << 6, r_cond = 1u << 7, r_costs = 1u << 8,
+};
+
+/// Requirement name (with ':') for a single flag, for messages.
+inline const char* req_name(unsigned r) noexcept {
+  switch (r) {
+    case r_typing: return ":typing";
+    case r_neg: return ":negative-preconditions";
+    case r_disj: return ":disjunctive-preconditions";
+    case r_eq: return ":equality";
+    case r_exists: return ":existential-preconditions";
+    case r_forall: return ":universal-preconditions";
+    case r_cond: return ":conditional-effects";
+    case r_costs: return ":action-costs";
+    default: return ":strips";
+  }
+}
+
+/// Flags of a requirement name; throws for unknown (`bad_requirement`) and unsupported ones.
+inline unsigned requirement_flags(const std::string& n, const SourceLocation& loc) {
+  if (n == ":strips") return r_strips;
+  if (n == ":typing") return r_typing;
+  if (n == ":negative-preconditions") return r_neg;
+  if (n == ":disjunctive-preconditions") return r_disj;
+  if (n == ":equality") return r_eq;
+  if (n == ":existential-preconditions") return r_exists;
+  if (n == ":universal-preconditions") return r_forall;
+  if (n == ":quantified-preconditions") return r_exists | r_forall;
+  if (n == ":conditional-effects") return r_cond;
+  if (n == ":action-costs") return r_costs;
+  if (n == ":adl") return r_strips | r_typing | r_neg | r_disj | r_eq | r_exists | r_forall | r_cond;
+  if (n == ":fluents" || n == ":numeric-fluents" || n == ":object-fluents")
+    unsupported("numeric_fluent", loc, "requirement " + n + " (numeric fluents other than total-cost) is not supported");
+  if (n == ":durative-actions" || n == ":duration-inequalities" || n == ":continuous-effects")
+    unsupported("durative_action", loc, "requirement " + n + " (temporal planning) is not supported");
+  if (n == ":timed-initial-literals") unsupported("timed_initial_literals", loc, "requirement " + n + " is not supported");
+  if (n == ":derived-predicates") unsupported("derived_predicate", loc, "requirement " + n + " (axioms) is not supported");
+  if (n == ":preferences" || n == ":constraints") unsupported("requirement", loc, "requirement " + n + " is not supported");
+  fail("bad_requirement", loc, "unknown requirement '" + n + "'");
+}
+
+/// Flags of already-validated requirements.
+inline unsigned requirement_flags(const std::vector<Requirement>& rs) {
+  unsigned f = 0;
+  for (const auto& r : rs) f |= requirement_flags(r.name, r.loc);
+  return f;
+}
+
+/// Parse a `(:requirements ...)` section into `out`; returns its flags.
+inline unsigned parse_requirements(const SExpr& sec, std::vector<Requirement>& out) {
+  unsigned flags = 0;
+  for (std::size_t i = 1; i < sec.items.size(); ++i) {
+    const SExpr& r = sec.items[i];
+    if (!r.is(TokenKind::keyword)) fail("bad_requirement", r.loc(), "expected a requirement like :strips");
+    flags |= requirement_flags(r.tok.text, r.loc());
+    out.push_back(Requirement{r.tok.text, r.loc()});
+  }
+  return flags;
+}
+
+/// Short description of a node for messages.
+inline std::string describe(const SExpr& e) {
+  if (e.is_list()) return "a list";
+  return std::string(to_string(e.tok.kind)) + " '" + e.tok.text + "'";
+}
+
+/// A name expected at `e`.
+inline const std::string& expect_name(const SExpr& e, const char* what) {
+  if (!e.is(TokenKind::name))
+    fail("parse.expected_name", e.loc(), std::string("expected ") + what + ", found " + describe(e));
+  return e.tok.text;
+}
+
+/// A list expected at `e`.
+inline const SExpr& expect_list(const SExpr& e, const char* what) {
+  if (!e.is_list()) fail("parse.expected_list", e.loc(), std::string("expected ") + what + ", found " + describe(e));
+  return e;
+}
+
+/// Shared state of the domain/problem checkers.
+struct Checker {
+  /// Checker reporting through `d`.
+  explicit Checker(Diagnostics& d) : diag(d) {}
+  Diagnostics& diag;  ///< warnings/strict errors
+  unsigned reqs = 0;         ///< declared requirement flags
+  unsigned warned = 0;       ///< flags already reported as undeclared
+  const Domain* domain = nullptr;  ///< set while checking a problem / actions
+  std::unordered_set<std::string> types{"object"};  ///< declared types
+  std::unordered_set<std::string> constants;         ///< domain constants
+  std::unordered_map<std::string, std::size_t> objects;  ///< problem objects -> index in problem.objects
+  Problem* problem = nullptr;  ///< non-null while checking a problem
+  std::unordered_set<std::string> inferred;  ///< objects added by type inference
+
+  /// A construct needing requirement `r` is used at `loc`.
+  void require(unsigned r, const SourceLocation& loc, const std::string& construct) {
+    if ((reqs & r) || (warned & r)) return;
+    warned |= r;
+    diag.quirk("plankton.pddl.undeclared_requirement", loc,
+               construct + " used but requirement " + req_name(r) + " is not declared");
+  }
+
+  /// Typed list of names or variables (`vars`): `a b - t c - (either u v) d`.
+  std::vector<TypedName> typed_list(const std::vector<SExpr>& items, std::size_t begin, bool vars,
+                                    bool declaring_types = false) {
+    std::vector<TypedName> out;
+    std::size_t pending = 0;
+    for (std::size_t i = begin; i < items.size(); ++i) {
+      const SExpr& e = items[i];
+      if (e.is(TokenKind::name, "-")) {
+        require(r_typing, e.loc(), "typing ('-')");
+        if (pending == 0) fail("parse.expected_name", e.loc(), "'-' must follow the names it types");
+        if (i + 1 >= items.size()) fail("parse.expected_type", e.loc(), "'-' must be followed by a type");
+        const SExpr& t = items[++i];
+        std::vector<std::string> tys;
+        if (t.is_list()) {
+          if (t.items.empty() || !t.items[0].is(TokenKind::name, "either"))
+            fail("parse.expected_type", t.loc(), "expected a type or (either ...)");
+          if (t.items.size() < 2) fail("parse.expected_type", t.loc(), "(either) needs at least one type");
+          for (std::size_t k = 1; k < t.items.size(); ++k) tys.push_back(check_type(t.items[k], declaring_types));
+        } else {
+          tys.push_back(check_type(t, declaring_types));
+        }
+        for (std::size_t k = out.size() - pending; k < out.size(); ++k) out[k].types = tys;
+        pending = 0;
+        continue;
+      }
+      if (vars) {
+        if (!e.is(TokenKind::variable))
+          fail("parse.expected_variable", e.loc(), "expected a variable like ?x, found " + describe(e));
+      } else {
+        expect_name(e, "a name");
+      }
+      out.push_back(TypedName{e.tok.text, {}, e.loc()});
+      ++pending;
+    }
+    return out;
+  }
+
+  /// A type name; must be declared unless we are declaring types.
+  std::string check_type(const SExpr& t, bool declaring) {
+    const std::string& n = expect_name(t, "a type name");
+    if (declaring) {
+      types.insert(n);
+    } else if (!types.count(n)) {
+      fail("unknown_type", t.loc(), "unknown type '" + n + "'");
+    }
+    return n;
+  }
+
+  /// Is `n` a known constant/object in the current context?
+  [[nodiscard]] bool known_object(const std::string& n) const {
+    return constants.count(n) || objects.count(n);
+  }
+
+  /// An undeclared object at `loc` used as argument `pos` of `pred` (nullptr: equality): tolerate by inferring.
+  void undeclared_object(const std::string& n, const SourceLocation& loc, const PredicateDecl* pred, std::size_t pos) {
+    if (problem == nullptr)
+      fail("undefined_object", loc, "constant '" + n + "' is not declared in :constants");
+    std::vector<std::string> tys;
+    if (pred != nullptr && pos < pred->params.size()) tys = pred->params[pos].types;
+    const std::string tyname = tys.empty() ? std::string("object") : tys.size() == 1 ? tys[0] : "(either ...)";
+    diag.quirk("plankton.pddl.undefined_object", loc,
+               "object '" + n + "' is not declared; assuming type " + tyname +
+                   (pred ? " from the signature of predicate '" + pred->name + "'" : std::string()));
+    objects.emplace(n, problem->objects.size());
+    inferred.insert(n);
+    problem->objects.push_back(TypedName{n, tys, loc});
+  }
+
+  /// Check terms of an atom against scope and known objects.
+  void check_terms(const AtomicFormula& a, const std::vector<std::string>& scope, const PredicateDecl* pred) {
+    for (std::size_t i = 0; i < a.args.size(); ++i) {
+      const Term& t = a.args[i];
+      if (t.is_variable()) {
+        if (std::find(scope.begin(), scope.end(), t.name) == scope.end())
+          fail("undefined_variable", t.loc, "variable '" + t.name + "' is not a parameter or quantified variable here");
+      } else if (!known_object(t.name)) {
+        undeclared_object(t.name, t.loc, pred, i);
+      } else if (inferred.count(t.name) && pred && i < pred->params.size()) {
+        // An inferred object used with another type: widen its inferred types.
+        auto& o = problem->objects[objects.at(t.name)];
+        for (const auto& ty : pred->params[i].types)
+          if (std::find(o.types.begin(), o.types.end(), ty) == o.types.end()) o.types.push_back(ty);
+      }
+    }
+  }
+
+  /// Parse terms of an atom list `(head t1 ... tn)` starting at item 1.
+  static std::vector<Term> terms(const SExpr& e, bool allow_vars) {
+    std::vector<Term> out;
+    for (std::size_t i = 1; i < e.items.size(); ++i) {
+      const SExpr& a = e.items[i];
+      if (a.is_list()) {
+        unsupported("numeric_fluent", a.loc(),
+                    "a function term as argument (numeric fluents other than total-cost) is not supported");
+      }
+      if (a.is(TokenKind::variable)) {
+        if (!allow_vars) fail("parse.unexpected_variable", a.loc(), "variable '" + a.tok.text + "' in a ground context");
+      } else if (!a.is(TokenKind::name)) {
+        fail("parse.expected_term", a.loc(), "expected a variable or object name, found " + describe(a));
+      }
+      out.push_back(Term{a.tok.text, a.loc()});
+    }
+    return out;
+  }
+
+  /// An atomic formula `(pred terms)` with predicate/arity checks (equality allowed when `allow_eq`).
+  AtomicFormula atom(const SExpr& e, const std::vector<std::string>& scope, bool allow_vars) {
+    const std::string& p = expect_name(e.items[0], "a predicate name");
+    AtomicFormula a;
+    a.predicate = p;
+    a.loc = e.loc();
+    a.args = terms(e, allow_vars);
+    const PredicateDecl* decl = nullptr;
+    if (p == "=") {
+      if (a.args.size() != 2) fail("arity_mismatch", e.items[0].loc(), "'=' takes exactly two arguments");
+    } else {
+      decl = domain->find_predicate(p);
+      if (decl == nullptr) {
+        if (domain->find_function(p))
+          unsupported("numeric_fluent", e.items[0].loc(), "function '" + p + "' used as a condition (numeric fluents are not supported)");
+        fail("undefined_predicate", e.items[0].loc(), "predicate '" + p + "' is not declared");
+      }
+      if (decl->params.size() != a.args.size())
+        fail("arity_mismatch", e.items[0].loc(),
+             "predicate '" + p + "' takes " + std::to_string(decl->params.size()) + " argument(s), " +
+                 std::to_string(a.args.size()) + " given");
+    }
+    check_terms(a, scope, decl);
+    return a;
+  }
+
+  /// A goal description (precondition, goal, effect condition).
+  Formula formula(const SExpr& e, std::vector<std::string>& scope) {
+    expect_list(e, "a formula in parentheses");
+    Formula f;
+    f.loc = e.loc();
+    if (e.items.empty()) return f;  // () = true
+    const SExpr& h = e.items[0];
+    if (h.is(TokenKind::keyword)) fail("unknown_keyword", h.loc(), "unexpected keyword '" + h.tok.text + "' in a formula");
+    const std::string& op = expect_name(h, "a predicate or connective");
+    const auto nargs = e.items.size() - 1;
+    if (op == "and" || op == "or") {
+      f.kind = op == "and" ? FormulaKind::conj : FormulaKind::disj;
+      if (op == "or") require(r_disj, h.loc(), "'or'");
+      for (std::size_t i = 1; i < e.items.size(); ++i) f.children.push_back(formula(e.items[i], scope));
+    } else if (op == "not") {
+      if (nargs != 1) fail("parse.bad_formula", h.loc(), "'not' takes exactly one formula");
+      f.kind = FormulaKind::neg;
+      f.children.push_back(formula(e.items[1], scope));
+      const Formula& c = f.children[0];
+      if (c.kind == FormulaKind::atom) {
+        if (c.atom.predicate != "=") require(r_neg, h.loc(), "negative literal 'not'");
+      } else {
+        require(r_disj, h.loc(), "negation of a compound formula");
+      }
+    } else if (op == "imply") {
+      if (nargs != 2) fail("parse.bad_formula", h.loc(), "'imply' takes exactly two formulas");
+      require(r_disj, h.loc(), "'imply'");
+      f.kind = FormulaKind::imply;
+      f.children.push_back(formula(e.items[1], scope));
+      f.children.push_back(formula(e.items[2], scope));
+    } else if (op == "exists" || op == "forall") {
+      if (nargs != 2) fail("parse.bad_formula", h.loc(), "'" + op + "' takes a variable list and a formula");
+      require(op == "exists" ? r_exists : r_forall, h.loc(), "'" + op + "'");
+      f.kind = op == "exists" ? FormulaKind::exists : FormulaKind::forall;
+      f.vars = typed_list(expect_list(e.items[1], "a variable list").items, 0, true);
+      const auto mark = scope.size();
+      for (const auto& v : f.vars) scope.push_back(v.name);
+      f.children.push_back(formula(e.items[2], scope));
+      scope.resize(mark);
+    } else if (op == "<" || op == ">" || op == "<=" || op == ">=") {
+      unsupported("numeric_fluent", h.loc(), "numeric comparison '" + op + "' is not supported");
+    } else {
+      if (op == "=") require(r_eq, h.loc(), "equality '='");
+      f.kind = FormulaKind::atom;
+      f.atom = atom(e, scope, true);
+    }
+    return f;
+  }
+
+  /// An action effect.
+  Effect effect(const SExpr& e, std::vector<std::string>& scope, bool& has_cost) {
+    expect_list(e, "an effect in parentheses");
+    Effect out;
+    out.loc = e.loc();
+    if (e.items.empty()) return out;
+    const SExpr& h = e.items[0];
+    if (h.is(TokenKind::keyword)) fail("unknown_keyword", h.loc(), "unexpected keyword '" + h.tok.text + "' in an effect");
+    const std::string& op = expect_name(h, "an effect");
+    const auto nargs = e.items.size() - 1;
+    if (op == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) out.children.push_back(effect(e.items[i], scope, has_cost));
+    } else if (op == "not") {
+      if (nargs != 1) fail("parse.bad_effect", h.loc(), "'not' takes exactly one atom");
+      const SExpr& a = expect_list(e.items[1], "an atom");
+      if (a.items.empty()) fail("parse.bad_effect", a.loc(), "empty atom");
+      if (a.items[0].is(TokenKind::name, "=")) fail("parse.bad_effect", a.loc(), "equality cannot be an effect");
+      out.kind = EffectKind::del;
+      out.atom = atom(a, scope, true);
+    } else if (op == "forall") {
+      if (nargs != 2) fail("parse.bad_effect", h.loc(), "'forall' takes a variable list and an effect");
+      require(r_cond, h.loc(), "universal effect 'forall'");
+      out.kind = EffectKind::forall;
+      out.vars = typed_list(expect_list(e.items[1], "a variable list").items, 0, true);
+      const auto mark = scope.size();
+      for (const auto& v : out.vars) scope.push_back(v.name);
+      out.children.push_back(effect(e.items[2], scope, has_cost));
+      scope.resize(mark);
+    } else if (op == "when") {
+      if (nargs != 2) fail("parse.bad_effect", h.loc(), "'when' takes a condition and an effect");
+      require(r_cond, h.loc(), "conditional effect 'when'");
+      out.kind = EffectKind::when;
+      out.condition = formula(e.items[1], scope);
+      out.children.push_back(effect(e.items[2], scope, has_cost));
+    } else if (op == "increase") {
+      if (nargs != 2) fail("parse.bad_effect", h.loc(), "'increase' takes a function and an amount");
+      const SExpr& target = e.items[1];
+      if (!target.is_list() || target.items.size() != 1 || !target.items[0].is(TokenKind::name, "total-cost"))
+        unsupported("numeric_fluent", target.loc(), "only (increase (total-cost) ...) is supported");
+      require(r_costs, h.loc(), "'increase (total-cost)'");
+      out.kind = EffectKind::increase;
+      out.amount = cost_expr(e.items[2], scope);
+      has_cost = true;
+    } else if (op == "decrease" || op == "assign" || op == "scale-up" || op == "scale-down") {
+      unsupported("numeric_fluent", h.loc(), "numeric effect '" + op + "' is not supported");
+    } else if (op == "=" || op == "or" || op == "exists" || op == "imply") {
+      fail("parse.bad_effect", h.loc(), "'" + op + "' cannot appear in an effect");
+    } else {
+      out.kind = EffectKind::add;
+      out.atom = atom(e, scope, true);
+    }
+    return out;
+  }
+
+  /// The amount of `(increase (total-cost) X)`.
+  CostExpr cost_expr(const SExpr& x, std::vector<std::string>& scope) {
+    CostExpr c;
+    c.loc = x.loc();
+    if (x.is(TokenKind::number)) {
+      if (x.tok.number < 0) fail("bad_cost", x.loc(), "action costs must be non-negative");
+      c.value = x.tok.number;
+      return c;
+    }
+    if (!x.is_list() || x.items.empty())
+      fail("bad_cost", x.loc(), "expected a number or a function term as the cost, found " + describe(x));
+    const std::string& fname = expect_name(x.items[0], "a function name");
+    const FunctionDecl* f = domain->find_function(fname);
+    if (f == nullptr || fname == "total-cost") {
+      if (fname == "+" || fname == "-" || fname == "*" || fname == "/")
+        unsupported("numeric_fluent", x.items[0].loc(), "arithmetic in costs is not supported");
+      fail("undefined_function", x.items[0].loc(), "function '" + fname + "' is not declared");
+    }
+    c.is_constant = false;
+    c.function.predicate = fname;
+    c.function.loc = x.loc();
+    c.function.args = terms(x, true);
+    if (c.function.args.size() != f->params.size())
+      fail("arity_mismatch", x.items[0].loc(),
+           "function '" + fname + "' takes " + std::to_string(f->params.size()) + " argument(s), " +
+               std::to_string(c.function.args.size()) + " given");
+    for (const auto& t : c.function.args) {
+      if (t.is_variable() ? std::find(scope.begin(), scope.end(), t.name) == scope.end() : !known_object(t.name))
+        fail(t.is_variable() ? "undefined_variable" : "undefined_object", t.loc, "'" + t.name + "' is not declared");
+    }
+    return c;
+  }
+};
+
+/// Tokenize + group; checks for empty input and stray tokens; returns the single top-level list.
+inline SExpr read_single(std::string_view text, const std::string& file, const char* what) {
+  auto tokens = tokenize(text, file);
+  if (tokens.empty()) fail("parse.empty_file", SourceLocation{file, 1, 1, {}}, std::string("empty ") + what + " file");
+  auto top = read_sexprs(tokens);
+  if (!top[0].is_list()) fail("parse.expected_define", top[0].loc(), std::string("expected (define (") + what + " ...) ...)");
+  if (top.size() > 1) fail("parse.trailing_tokens", top[1].loc(), std::string("unexpected text after the end of the ") + what);
+  const SExpr& d = top[0];
+  if (d.items.empty() || !d.items[0].is(TokenKind::name, "define"))
+    fail("parse.expected_define", d.items.empty() ? d.loc() : d.items[0].loc(),
+         std::string("expected (define (") + what + " NAME) ...)");
+  return std::move(top[0]);
+}
+
+/// `(domain NAME)` / `(problem NAME)` header.
+inline std::string read_header(const SExpr& d, const char* what) {
+  if (d.items.size() < 2 || !d.items[1].is_list() || d.items[1].items.size() != 2)
+    fail("parse.expected_header", d.items.size() < 2 ? d.close : d.items[1].loc(),
+         std::string("expected (") + what + " NAME) after 'define'");
+  const SExpr& h = d.items[1];
+  if (!h.items[0].is(TokenKind::name, what)) {
+    const bool other = h.items[0].is(TokenKind::name, what == std::string("domain") ? "problem" : "domain");
+    fail(other ? (what == std::string("domain") ? "parse.not_a_domain" : "parse.not_a_problem") : "parse.expected_header",
+         h.items[0].loc(), std::string("expected (") + what + " NAME), found " + describe(h.items[0]));
+  }
+  return expect_name(h.items[1], "a name");
+}
+
+}  // namespace detail
+
+/// Parse and check a domain. `file` names the text in locations. Warnings are appended to `warnings`.
+[[nodiscard]] inline Domain parse_domain(std::string_view text, std::vector<Warning>& warnings, const Options& options = {},
+                                         const std::string& file = "<domain>") {
+  using namespace detail;
+  const SExpr d = read_single(text, file, "domain");
+  Domain dom;
+  dom.file = file;
+  dom.loc = d.loc();
+  dom.name = read_header(d, "domain");
+  Diagnostics diag(options, warnings);
+  Checker ck(diag);
+  ck.domain = &dom;
+  // Sections may come in any order: validate keywords, then read requirements and types first, then
+  // constants, predicates and functions, then actions.
+  std::vector<const SExpr*> sec[6];  // requirements, types, constants, predicates, functions, actions
+  for (std::size_t i = 2; i < d.items.size(); ++i) {
+    const SExpr& s = expect_list(d.items[i], "a section like (:predicates ...)");
+    if (s.items.empty() || !s.items[0].is(TokenKind::keyword))
+      fail("parse.expected_section", s.loc(), "expected a section keyword like :predicates or :action");
+    const std::string& key = s.items[0].tok.text;
+    const auto& kl = s.items[0].loc();
+    if (key == ":requirements") sec[0].push_back(&s);
+    else if (key == ":types") sec[1].push_back(&s);
+    else if (key == ":constants") sec[2].push_back(&s);
+    else if (key == ":predicates") sec[3].push_back(&s);
+    else if (key == ":functions") sec[4].push_back(&s);
+    else if (key == ":action") sec[5].push_back(&s);
+    else if (key == ":durative-action") unsupported("durative_action", kl, "durative actions (temporal planning) are not supported");
+    else if (key == ":derived") unsupported("derived_predicate", kl, "derived predicates (axioms) are not supported");
+    else if (key == ":constraints") unsupported("constraints", kl, "state-trajectory constraints are not supported");
+    else fail("unknown_keyword", kl, "unknown domain section '" + key + "'");
+  }
+  for (const SExpr* s : sec[0]) ck.reqs |= parse_requirements(*s, dom.requirements);
+  for (const SExpr* s : sec[1]) {
+    for (auto& t : ck.typed_list(s->items, 1, false, true)) {
+      ck.types.insert(t.name);
+      if (t.name == "object") {
+        if (!t.types.empty()) fail("cyclic_types", t.loc, "the root type 'object' cannot have a parent");
+        continue;
+      }
+      dom.types.push_back(std::move(t));
+    }
+  }
+  for (const SExpr* s : sec[2]) {
+    for (auto& c : ck.typed_list(s->items, 1, false)) {
+      if (ck.constants.count(c.name)) {  // the same constant twice: merge its types
+        for (auto& old : dom.constants)
+          if (old.name == c.name)
+            for (auto& t : c.types)
+              if (std::find(old.types.begin(), old.types.end(), t) == old.types.end()) old.types.push_back(t);
+        continue;
+      }
+      ck.constants.insert(c.name);
+      dom.constants.push_back(std::move(c));
+    }
+  }
+  for (const SExpr* s : sec[3]) {
+    for (std::size_t k = 1; k < s->items.size(); ++k) {
+      const SExpr& p = expect_list(s->items[k], "a predicate declaration (name ?x ...)");
+      if (p.items.empty()) fail("parse.expected_name", p.loc(), "empty predicate declaration");
+      PredicateDecl pd;
+      pd.name = expect_name(p.items[0], "a predicate name");
+      pd.loc = p.loc();
+      if (pd.name == "=" || pd.name == "and" || pd.name == "or" || pd.name == "not" || pd.name == "-")
+        fail("parse.expected_name", p.items[0].loc(), "'" + pd.name + "' cannot be a predicate name");
+      if (dom.find_predicate(pd.name))
+        fail("duplicate_predicate", p.items[0].loc(), "predicate '" + pd.name + "' declared twice");
+      pd.params = ck.typed_list(p.items, 1, true);
+      for (std::size_t a = 0; a < pd.params.size(); ++a)
+        for (std::size_t b = 0; b < a; ++b)
+          if (pd.params[a].name == pd.params[b].name) {
+            diag.quirk("plankton.pddl.duplicate_parameter", pd.params[a].loc,
+                       "predicate '" + pd.name + "' repeats parameter name '" + pd.params[a].name + "'");
+            break;
+          }
+      dom.predicates.push_back(std::move(pd));
+    }
+  }
+  for (const SExpr* s : sec[4]) {
+    for (std::size_t k = 1; k < s->items.size(); ++k) {
+      const SExpr& p = s->items[k];
+      if (p.is(TokenKind::name, "-")) {
+        if (k + 1 >= s->items.size()) fail("parse.expected_type", p.loc(), "'-' must be followed by a type");
+        const SExpr& t = s->items[++k];
+        if (!t.is(TokenKind::name, "number"))
+          unsupported("numeric_fluent", t.loc(), "only numeric functions (- number) are supported");
+        continue;
+      }
+      expect_list(p, "a function declaration (name ?x ...)");
+      if (p.items.empty()) fail("parse.expected_name", p.loc(), "empty function declaration");
+      FunctionDecl fd;
+      fd.name = expect_name(p.items[0], "a function name");
+      fd.loc = p.loc();
+      if (dom.find_function(fd.name))
+        fail("duplicate_function", p.items[0].loc(), "function '" + fd.name + "' declared twice");
+      fd.params = ck.typed_list(p.items, 1, true);
+      dom.functions.push_back(std::move(fd));
+    }
+  }
+  for (const SExpr* sp : sec[5]) {
+    const SExpr& s = *sp;
+    ActionDecl a;
+    a.loc = s.loc();
+    if (s.items.size() < 2) fail("parse.expected_name", s.close, "expected an action name after :action");
+    a.name = expect_name(s.items[1], "an action name");
+    for (const auto& other : dom.actions)
+      if (other.name == a.name) fail("duplicate_action", s.items[1].loc(), "action '" + a.name + "' defined twice");
+    std::vector<std::string> scope;
+    bool has_pre = false, has_eff = false, has_params = false, has_cost = false;
+    for (std::size_t k = 2; k < s.items.size(); ++k) {
+      const SExpr& key = s.items[k];
+      if (!key.is(TokenKind::keyword))
+        fail("parse.expected_keyword", key.loc(), "expected :parameters, :precondition or :effect, found " + describe(key));
+      const std::string& kw = key.tok.text;
+      if (kw != ":parameters" && kw != ":precondition" && kw != ":effect")
+        fail("unknown_keyword", key.loc(), "unknown action keyword '" + kw + "'");
+      if (k + 1 >= s.items.size()) fail("parse.missing_value", key.loc(), "'" + kw + "' needs a value");
+      const SExpr& val = s.items[++k];
+      if (kw == ":parameters") {
+        if (has_params || has_pre || has_eff) fail("parse.misplaced_section", key.loc(), ":parameters must come first, once");
+        has_params = true;
+        a.params = ck.typed_list(expect_list(val, "a parameter list").items, 0, true);
+        for (std::size_t x = 0; x < a.params.size(); ++x) {
+          for (std::size_t y = 0; y < x; ++y)
+            if (a.params[x].name == a.params[y].name)
+              fail("duplicate_parameter", a.params[x].loc,
+                   "action '" + a.name + "' repeats parameter '" + a.params[x].name + "'");
+          scope.push_back(a.params[x].name);
+        }
+      } else if (kw == ":precondition") {
+        if (has_pre) fail("parse.misplaced_section", key.loc(), "duplicate :precondition");
+        has_pre = true;
+        a.precondition = ck.formula(val, scope);
+      } else {
+        if (has_eff) fail("parse.misplaced_section", key.loc(), "duplicate :effect");
+        has_eff = true;
+        a.effect = ck.effect(val, scope, has_cost);
+      }
+    }
+    dom.actions.push_back(std::move(a));
+  }
+  return dom;
+}
+
+/// Parse and check a problem against its domain. Warnings are appended to `warnings`.
+[[nodiscard]] inline Problem parse_problem(std::string_view text, const Domain& domain, std::vector<Warning>& warnings,
+                                           const Options& options = {}, const std::string& file = "<problem>") {
+  using namespace detail;
+  const SExpr d = read_single(text, file, "problem");
+  Problem prob;
+  prob.file = file;
+  prob.loc = d.loc();
+  prob.name = read_header(d, "problem");
+  Diagnostics diag(options, warnings);
+  Checker ck(diag);
+  ck.domain = &domain;
+  ck.problem = &prob;
+  ck.reqs = requirement_flags(domain.requirements);
+  for (const auto& t : domain.types) {
+    ck.types.insert(t.name);
+    for (const auto& p : t.types) ck.types.insert(p);
+  }
+  for (const auto& c : domain.constants) ck.constants.insert(c.name);
+  bool has_goal = false, has_domain = false;
+  const SExpr* goal = nullptr;
+  const SExpr* init = nullptr;
+  for (std::size_t i = 2; i < d.items.size(); ++i) {
+    const SExpr& s = expect_list(d.items[i], "a section like (:objects ...)");
+    if (s.items.empty() || !s.items[0].is(TokenKind::keyword))
+      fail("parse.expected_section", s.loc(), "expected a section keyword like :objects or :init");
+    const std::string& key = s.items[0].tok.text;
+    const auto& kl = s.items[0].loc();
+    if (key == ":domain") {
+      if (s.items.size() != 2) fail("parse.expected_name", kl, "expected (:domain NAME)");
+      prob.domain_name = expect_name(s.items[1], "a domain name");
+      prob.domain_loc = s.items[1].loc();
+      if (prob.domain_name != domain.name)
+        fail("domain_mismatch", s.items[1].loc(),
+             "problem is for domain '" + prob.domain_name + "' but the domain is '" + domain.name + "'");
+      has_domain = true;
+    } else if (key == ":requirements") {
+      ck.reqs |= parse_requirements(s, prob.requirements);
+    } else if (key == ":objects") {
+      for (auto& o : ck.typed_list(s.items, 1, false)) {
+        if (ck.constants.count(o.name)) {
+          const TypedName* c = nullptr;
+          for (const auto& x : domain.constants)
+            if (x.name == o.name) c = &x;
+          const bool same = o.types == c->types || (o.types.empty() && c->types.empty());
+          diag.quirk("plankton.pddl.redeclared_constant", o.loc,
+                     "object '" + o.name + "' redeclares a domain constant" +
+                         (same ? std::string(" (ignored)") : std::string(" with another type (types merged)")));
+          if (same) continue;
+        }
+        if (ck.objects.count(o.name)) fail("duplicate_object", o.loc, "object '" + o.name + "' declared twice");
+        ck.objects.emplace(o.name, prob.objects.size());
+        prob.objects.push_back(std::move(o));
+      }
+    } else if (key == ":init") {
+      if (init) fail("parse.misplaced_section", kl, "duplicate :init");
+      init = &s;
+    } else if (key == ":goal") {
+      if (has_goal) fail("parse.misplaced_section", kl, "duplicate :goal");
+      if (s.items.size() != 2) fail("parse.bad_formula", kl, "(:goal F) takes exactly one formula");
+      has_goal = true;
+      goal = &s.items[1];
+    } else if (key == ":metric") {
+      if (s.items.size() != 3 || !s.items[1].is(TokenKind::name, "minimize") || !s.items[2].is_list() ||
+          s.items[2].items.size() != 1 || !s.items[2].items[0].is(TokenKind::name, "total-cost"))
+        unsupported("metric", kl, "only (:metric minimize (total-cost)) is supported");
+      prob.minimize_total_cost = true;
+    } else if (key == ":constraints") {
+      unsupported("constraints", kl, "state-trajectory constraints are not supported");
+    } else {
+      fail("unknown_keyword", kl, "unknown problem section '" + key + "'");
+    }
+  }
+  if (!has_domain) fail("missing_domain", d.loc(), "problem has no (:domain NAME) section");
+  if (init) {
+    for (std::size_t k = 1; k < init->items.size(); ++k) {
+      const SExpr& a = expect_list(init->items[k], "an atom in :init");
+      if (a.items.empty()) fail("parse.expected_name", a.loc(), "empty atom in :init");
+      if (a.items[0].is(TokenKind::name, "=") && a.items.size() == 3 && a.items[1].is_list()) {
+        const SExpr& ft = a.items[1];
+        if (ft.items.empty()) fail("parse.expected_name", ft.loc(), "empty function term");
+        FunctionValue fv;
+        fv.loc = a.loc();
+        fv.function.predicate = expect_name(ft.items[0], "a function name");
+        fv.function.loc = ft.loc();
+        const FunctionDecl* f = domain.find_function(fv.function.predicate);
+        if (f == nullptr) fail("undefined_function", ft.items[0].loc(), "function '" + fv.function.predicate + "' is not declared");
+        fv.function.args = Checker::terms(ft, false);
+        if (fv.function.args.size() != f->params.size())
+          fail("arity_mismatch", ft.items[0].loc(), "function '" + f->name + "' takes " + std::to_string(f->params.size()) + " argument(s)");
+        for (std::size_t x = 0; x < fv.function.args.size(); ++x)
+          if (!ck.known_object(fv.function.args[x].name))
+            fail("undefined_object", fv.function.args[x].loc, "object '" + fv.function.args[x].name + "' is not declared");
+        if (!a.items[2].is(TokenKind::number)) fail("parse.bad_number", a.items[2].loc(), "expected a number, found " + describe(a.items[2]));
+        fv.value = a.items[2].tok.number;
+        prob.init_values.push_back(std::move(fv));
+        continue;
+      }
+      if (a.items[0].is(TokenKind::name, "not")) {
+        diag.quirk("plankton.pddl.negative_init", a.loc(), "negative literal in :init ignored (the initial state is closed-world)");
+        continue;
+      }
+      if (a.items[0].is(TokenKind::name, "=")) fail("parse.bad_init", a.loc(), "equality atoms cannot appear in :init");
+      std::vector<std::string> none;
+      prob.init.push_back(ck.atom(a, none, false));
+    }
+  }
+  if (!has_goal) fail("missing_goal", d.loc(), "problem has no (:goal ...) section");
+  std::vector<std::string> scope;
+  prob.goal = ck.formula(*goal, scope);
+  return prob;
+}
+
+}  // namespace plankton::pddl
+
+namespace plankton::pddl {
+
+/// Result of loading a domain + problem.
+struct LoadResult {
+  symbolic::Task task;            ///< the grounded, finalized task
+  std::vector<Warning> warnings;  ///< tolerated quirks (empty in strict mode)
+  GroundingStats stats;           ///< sizes and times
+};
+
+/// Parse, check, normalise and ground PDDL text. Throws `plankton::InputError` (ids `plankton.pddl.*`).
+[[nodiscard]] inline LoadResult load_strings(std::string_view domain, std::string_view problem, const Options& options = {},
+                                             std::string domain_name = "<domain>", std::string problem_name = "<problem>") {
+  LoadResult r;
+  Stopwatch sw;
+  const Domain d = parse_domain(domain, r.warnings, options, domain_name);
+  const Problem p = parse_problem(problem, d, r.warnings, options, problem_name);
+  r.stats.parse_s = sw.seconds();
+  sw.reset();
+  const NormalTask nt = normalize(d, p);
+  r.task = ground(nt);
+  r.stats.ground_s = sw.seconds();
+  r.stats.atoms = r.task.atoms.size();
+  r.stats.actions = r.task.actions.size();
+  return r;
+}
+
+/// Read a whole file; `plankton.pddl.io.cannot_open` if it cannot be read.
+[[nodiscard]] inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) detail::fail("io.cannot_open", SourceLocation{path, 0, 0, {}}, "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// `load_strings` on the contents of two files (locations name the paths as given).
+[[nodiscard]] inline LoadResult load_files(const std::string& domain_path, const std::string& problem_path,
+                                           const Options& options = {}) {
+  const std::string d = read_file(domain_path);
+  const std::string p = read_file(problem_path);
+  return load_strings(d, p, options, domain_path, problem_path);
+}
+
+}  // namespace plankton::pddl
+// #include <plankton/pddl/writer.hpp>
+// SPDX-License-Identifier: MIT
+/// @file pddl/writer.hpp
+/// Print the lifted AST back as PDDL text (`to_pddl(domain)`, `to_pddl(problem)`).
+///
+/// The output parses back to an equivalent AST (same grounded task). Requirements are written as stored in
+/// the AST; build domains in code with every requirement they use so that strict mode accepts the output.
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+
+namespace plankton::pddl {
+
+namespace detail {
+
+inline std::string number_to_pddl(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10f", v);
+  std::string s = buf;
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s += '0';
+  return s;
+}
+
+inline void typed(std::string& out, const std::vector<TypedName>& xs) {
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    if (i) out += ' ';
+    out += xs[i].name;
+    const bool last_of_group = i + 1 == xs.size() || xs[i + 1].types != xs[i].types;
+    if (last_of_group && !xs[i].types.empty()) {
+      out += " - ";
+      if (xs[i].types.size() == 1) {
+        out += xs[i].types[0];
+      } else {
+        out += "(either";
+        for (const auto& t : xs[i].types) out += ' ' + t;
+        out += ')';
+      }
+    }
+  }
+}
+
+inline void atom(std::string& out, const AtomicFormula& a) {
+  out += '(' + a.predicate;
+  for (const auto& t : a.args) out += ' ' + t.name;
+  out += ')';
+}
+
+inline void formula(std::string& out, const Formula& f) {
+  switch (f.kind) {
+    case FormulaKind::atom: atom(out, f.atom); return;
+    case FormulaKind::conj: out += "(and"; break;
+    case FormulaKind::disj: out += "(or"; break;
+    case FormulaKind::neg: out += "(not"; break;
+    case FormulaKind::imply: out += "(imply"; break;
+    case FormulaKind::exists:
+    case FormulaKind::forall:
+      out += f.kind == FormulaKind::exists ? "(exists (" : "(forall (";
+      typed(out, f.vars);
+      out += ')';
+      break;
+  }
+  for (const auto& c : f.children) {
+    out += ' ';
+    formula(out, c);
+  }
+  out += ')';
+}
+
+inline void effect(std::string& out, const Effect& e) {
+  switch (e.kind) {
+    case EffectKind::add: atom(out, e.atom); return;
+    case EffectKind::del:
+      out += "(not ";
+      atom(out, e.atom);
+      out += ')';
+      return;
+    case EffectKind::increase:
+      out += "(increase (total-cost) ";
+      if (e.amount.is_constant) out += number_to_pddl(e.amount.value);
+      else atom(out, e.amount.function);
+      out += ')';
+      return;
+    case EffectKind::conj: out += "(and"; break;
+    case EffectKind::forall:
+      out += "(forall (";
+      typed(out, e.vars);
+      out += ')';
+      break;
+    case EffectKind::when:
+      out += "(when ";
+      formula(out, e.condition);
+      break;
+  }
+  for (const auto& c : e.children) {
+    out += ' ';
+    effect(out, c);
+  }
+  out += ')';
+}
+
+inline void requirements(std::string& out, const std::vector<Requirement>& rs) {
+  if (rs.empty()) return;
+  out += "  (:requirements";
+  for (const auto& r : rs) out += ' ' + r.name;
+  out += ")\n";
+}
+
+}  // namespace detail
+
+namespace detail {
+inline void uses(const Formula& f, unsigned& r, bool under_not = false) {
+  switch (f.kind) {
+    case FormulaKind::atom:
+      if (f.atom.predicate == "=") r |= 1u << 4;
+      else if (under_not) r |= 1u << 2;
+      return;
+    case FormulaKind::neg:
+      if (f.children[0].kind != FormulaKind::atom) r |= 1u << 3;
+      uses(f.children[0], r, true);
+      return;
+    case FormulaKind::disj:
+    case FormulaKind::imply: r |= 1u << 3; break;
+    case FormulaKind::exists: r |= 1u << 5; break;
+    case FormulaKind::forall: r |= 1u << 6; break;
+    case FormulaKind::conj: break;
+  }
+  for (const auto& c : f.children) uses(c, r);
+}
+inline void uses(const Effect& e, unsigned& r) {
+  if (e.kind == EffectKind::when) {
+    r |= 1u << 7;
+    uses(e.condition, r);
+  }
+  if (e.kind == EffectKind::forall) r |= 1u << 7;
+  if (e.kind == EffectKind::increase) r |= 1u << 8;
+  for (const auto& c : e.children) uses(c, r);
+}
+inline bool typed(const std::vector<TypedName>& xs) {
+  for (const auto& x : xs)
+    if (!x.types.empty()) return true;
+  return false;
+}
+}  // namespace detail
+
+/// The requirements a domain (and optionally its problem) actually uses, in canonical order: set
+/// `domain.requirements` from this before writing a domain built in code, so that strict mode accepts it.
+[[nodiscard]] inline std::vector<Requirement> required_requirements(const Domain& d, const Problem* p = nullptr) {
+  unsigned r = 1u;  // :strips
+  bool typing = !d.types.empty() || detail::typed(d.constants);
+  for (const auto& x : d.predicates) typing |= detail::typed(x.params);
+  for (const auto& a : d.actions) {
+    typing |= detail::typed(a.params);
+    detail::uses(a.precondition, r);
+    detail::uses(a.effect, r);
+  }
+  if (p != nullptr) {
+    typing |= detail::typed(p->objects);
+    detail::uses(p->goal, r);
+    if (p->minimize_total_cost) r |= 1u << 8;
+  }
+  if (typing) r |= 1u << 1;
+  static const char* names[] = {":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+                                ":existential-preconditions", ":universal-preconditions", ":conditional-effects",
+                                ":action-costs"};
+  std::vector<Requirement> out;
+  for (unsigned i = 0; i < 9; ++i)
+    if (r & (1u << i)) out.push_back(Requirement{names[i], {}});
+  return out;
+}
+
+/// PDDL text of a domain.
+[[nodiscard]] inline std::string to_pddl(const Domain& d) {
+  std::string out = "(define (domain " + d.name + ")\n";
+  detail::requirements(out, d.requirements);
+  if (!d.types.empty()) {
+    out += "  (:types ";
+    detail::typed(out, d.types);
+    out += ")\n";
+  }
+  if (!d.constants.empty()) {
+    out += "  (:constants ";
+    detail::typed(out, d.constants);
+    out += ")\n";
+  }
+  out += "  (:predicates";
+  for (const auto& p : d.predicates) {
+    out += "\n    (" + p.name;
+    if (!p.params.empty()) out += ' ';
+    detail::typed(out, p.params);
+    out += ')';
+  }
+  out += ")\n";
+  if (!d.functions.empty()) {
+    out += "  (:functions";
+    for (const auto& f : d.functions) {
+      out += " (" + f.name;
+      if (!f.params.empty()) out += ' ';
+      detail::typed(out, f.params);
+      out += ") - number";
+    }
+    out += ")\n";
+  }
+  for (const auto& a : d.actions) {
+    out += "  (:action " + a.name + "\n    :parameters (";
+    detail::typed(out, a.params);
+    out += ")\n    :precondition ";
+    detail::formula(out, a.precondition);
+    out += "\n    :effect ";
+    detail::effect(out, a.effect);
+    out += ")\n";
+  }
+  out += ")\n";
+  return out;
+}
+
+/// PDDL text of a problem.
+[[nodiscard]] inline std::string to_pddl(const Problem& p) {
+  std::string out = "(define (problem " + p.name + ")\n  (:domain " + p.domain_name + ")\n";
+  detail::requirements(out, p.requirements);
+  if (!p.objects.empty()) {
+    out += "  (:objects ";
+    detail::typed(out, p.objects);
+    out += ")\n";
+  }
+  out += "  (:init";
+  for (const auto& a : p.init) {
+    out += "\n    ";
+    detail::atom(out, a);
+  }
+  for (const auto& v : p.init_values) {
+    out += "\n    (= ";
+    detail::atom(out, v.function);
+    out += ' ' + detail::number_to_pddl(v.value) + ')';
+  }
+  out += ")\n  (:goal ";
+  detail::formula(out, p.goal);
+  out += ")\n";
+  if (p.minimize_total_cost) out += "  (:metric minimize (total-cost))\n";
+  out += ")\n";
+  return out;
+}
+
+}  // namespace plankton::pddl
 // #include <plankton/kinematics.hpp>
 // SPDX-License-Identifier: MIT
 /// @file kinematics.hpp
-/// Umbrella header of the kinematics module.
+/// Umbrella header of the kinematics module: the Robot concept, SerialChain, the YuMi and Fetch models and IK.
 
+// #include <plankton/kinematics/fetch.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/fetch.hpp
+/// Fetch mobile manipulator with the base fixed: configuration = `torso_lift_joint` + the 7 arm joints.
+///
+/// Base frame `base_link`; TCP = `gripper_link` (the finger-pad centre, KINEMATICS.md §2.3). Joint data from
+/// `ZebraDevs/fetch_ros` @ `9c38de60` (derived numbers only: the description is CC BY-NC-SA 4.0), see
+/// detail/fetch_data.hpp. Position/velocity limits from the URDF; acceleration limits from
+/// `fetch_moveit_config/config/joint_limits.yaml` (BSD). The continuous joints `upperarm_roll_joint`,
+/// `forearm_roll_joint` and `wrist_roll_joint` get the planning range **[-pi, pi]** (`set_limits` widens it; the
+/// IK then also returns the 2 pi multiples inside the range). Head, wheels, bellows and fingers are frozen joints
+/// (defaults 0; `set_gripper`, `set_head`).
+
+#include <numbers>
+#include <string_view>
+
+// #include <plankton/kinematics/detail/fetch_data.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/detail/fetch_data.hpp
+/// Derived fetch model data, generated by `tools/gen_robot_data.py fetch` (do not edit by hand).
+///
+/// Joints: `ZebraDevs/fetch_ros fetch_description/robots/fetch.urdf` @ commit `9c38de60834e6e51e676a302337e9ca56436e94f`
+/// (origins, axes, limits, mimic tags; only the numbers, not the file). Allowed pairs: SRDF
+/// `fetch_moveit_config/config/fetch.srdf` `disable_collisions` @ the same commit. Collision fits: ../shared/robots/KINEMATICS.md
+/// section 3.2 (capsules/boxes fitted to the collision meshes).
+
+// #include <plankton/kinematics/detail/robot_data.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/detail/robot_data.hpp
+/// Plain-data rows for the compiled robot models (generated by tools/gen_robot_data.py) and their conversion
+/// into a `ChainSpec`.
+
+#include <span>
+#include <string>
+#include <string_view>
+
+// #include <plankton/kinematics/serial_chain.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/serial_chain.hpp
+/// `SerialChain<N>`: a robot model built from URDF-style joints (origin xyz + rpy, axis, type, limits).
+///
+/// The model is a kinematic tree (one frame per link) whose N actuated joints form the configuration; the
+/// TCP is fixed to one link. Joints that are movable but not in the configuration are *frozen*: they keep a
+/// value stored in the model (the other YuMi arm, gripper fingers, Fetch head), settable with `set_frozen`.
+/// Joints may mimic another joint (`value = multiplier * q_master + offset`).
+///
+/// FK follows the URDF convention `T_parent_child(q) = Trans(xyz) Rot(rpy) Motion(axis, q)` (REP-103). The
+/// fixed transforms are precomputed, links whose pose cannot change are cached at construction, rotations about
+/// the coordinate axes are applied as two column updates, and `fk` never allocates (the workspace owns the
+/// pose array), in the spirit of VAMP (Thomason et al., 2024) and Pinocchio (Carpentier et al., 2019). The TCP
+/// Jacobian is the geometric one: column i = [z_i x (p_tcp - p_i); z_i] for revolute, [z_i; 0] for prismatic
+/// joints (Siciliano et al., *Robotics*, 2009, eq. 3.30).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+// #include <plankton/kinematics/robot.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/robot.hpp
+/// The `Robot` concept every planner is templated over: an immutable kinematic model (DOF, joint names and
+/// limits, link list with collision shapes, allowed-collision pairs) plus a per-query `Workspace` that `fk`
+/// fills with the pose of every link. `assert_robot<R>()` checks the concept one requirement at a time so a
+/// model that misses something fails with a message naming it.
+
+#include <concepts>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+// #include <plankton/kinematics/shape.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/shape.hpp
+/// Collision primitives fixed in a link frame (box, capsule, sphere, cylinder) and the per-link description
+/// (`LinkInfo`) every robot model exposes to the collision layer.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::kinematics {
+
+/// Kind of a collision primitive.
+enum class ShapeType : std::uint8_t {
+  box,       ///< box with `half_extents`, centred on the shape frame
+  capsule,   ///< segment of `length` along local z (centred) swept by a sphere of `radius`
+  sphere,    ///< sphere of `radius` at the shape-frame origin
+  cylinder,  ///< cylinder of `radius` and height `length` along local z (centred)
+};
+
+/// Stable lowercase name of a shape type ("box", "capsule", ...).
+[[nodiscard]] constexpr std::string_view to_string(ShapeType t) noexcept {
+  switch (t) {
+    case ShapeType::box: return "box";
+    case ShapeType::capsule: return "capsule";
+    case ShapeType::sphere: return "sphere";
+    case ShapeType::cylinder: return "cylinder";
+  }
+  return "unknown";
+}
+
+/// A collision primitive fixed in a link frame.
+struct Shape {
+  ShapeType type = ShapeType::sphere;  ///< kind of primitive
+  Pose origin = Pose::Identity();      ///< shape frame in the link frame (capsule/cylinder axis = local z, centred)
+  Vec3 half_extents{0, 0, 0};          ///< box half sizes
+  double radius = 0;                   ///< capsule/cylinder/sphere radius
+  double length = 0;                   ///< capsule: distance between the cap centres; cylinder: height
+
+  /// Axis-aligned box from its min/max corners in the link frame.
+  [[nodiscard]] static Shape box_from_aabb(const Vec3& lo, const Vec3& hi) noexcept {
+    Shape s;
+    s.type = ShapeType::box;
+    s.origin = Pose::Identity();
+    s.origin.translation() = 0.5 * (lo + hi);
+    s.half_extents = 0.5 * (hi - lo);
+    return s;
+  }
+  /// Capsule through the cap centres `a`, `b` (link frame) with radius `r`; a sphere when a == b.
+  [[nodiscard]] static Shape capsule_from_segment(const Vec3& a, const Vec3& b, double r) noexcept {
+    Shape s;
+    s.radius = r;
+    s.origin = Pose::Identity();
+    s.origin.translation() = 0.5 * (a + b);
+    const Vec3 d = b - a;
+    s.length = d.norm();
+    if (s.length < 1e-12) {
+      s.type = ShapeType::sphere;
+      s.length = 0;
+      return s;
+    }
+    s.type = ShapeType::capsule;
+    s.origin.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d / s.length).toRotationMatrix();
+    return s;
+  }
+  /// Sphere of radius `r` centred at `c` (link frame).
+  [[nodiscard]] static Shape sphere_at(const Vec3& c, double r) noexcept {
+    Shape s;
+    s.type = ShapeType::sphere;
+    s.origin = Pose::Identity();
+    s.origin.translation() = c;
+    s.radius = r;
+    return s;
+  }
+  /// Cylinder of radius `r` and height `h` with its axis along `axis` through centre `c` (link frame).
+  [[nodiscard]] static Shape cylinder_at(const Vec3& c, const Vec3& axis, double r, double h) noexcept {
+    Shape s;
+    s.type = ShapeType::cylinder;
+    s.origin = Pose::Identity();
+    s.origin.translation() = c;
+    s.origin.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis.normalized()).toRotationMatrix();
+    s.radius = r;
+    s.length = h;
+    return s;
+  }
+};
+
+/// One link of a robot model: URDF name, parent link index (-1 for the base) and its collision shapes.
+struct LinkInfo {
+  std::string_view name;      ///< URDF link name (storage owned by the model, valid for its lifetime)
+  int parent = -1;            ///< index of the parent link, -1 for the root
+  std::vector<Shape> shapes;  ///< collision primitives in this link's frame (may be empty)
+};
+
+}  // namespace plankton::kinematics
+
+namespace plankton::kinematics {
+
+/// A robot model usable by the planners (see docs/kinematics.md for the semantics of each member).
+///
+/// - `R::dof`: compile-time DOF of `R::Config` (`Eigen::Dynamic` for runtime chains; then `r.num_dof()` gives it);
+/// - `R::Config`: `Eigen::Matrix<double, dof, 1>`; `R::Workspace`: per-query scratch (link poses);
+/// - `joint_names()`, `lower()`, `upper()`, `max_velocity()`, `max_acceleration()`: per configuration entry;
+/// - `link_count()`, `link(i)`: every link with its collision shapes; `fk(q, ws)` fills `ws.link_pose(i)`;
+/// - `tcp(q)`, `jacobian(q)` (6 x dof, rows linear then angular, base frame), `tcp_link()`, `tcp_offset()`;
+/// - `allowed_collision(i, j)`: SRDF `disable_collisions` pairs and adjacent links; `gripper_links()`.
+template <class R>
+concept Robot = requires(const R& r, const typename R::Config& q, typename R::Workspace& ws) {
+  { R::dof } -> std::convertible_to<int>;
+  typename R::Config;
+  typename R::Workspace;
+  { r.make_workspace() } -> std::same_as<typename R::Workspace>;
+  { r.joint_names() };
+  { r.lower() } -> std::convertible_to<typename R::Config>;
+  { r.upper() } -> std::convertible_to<typename R::Config>;
+  { r.max_velocity() } -> std::convertible_to<typename R::Config>;
+  { r.max_acceleration() } -> std::convertible_to<typename R::Config>;
+  { r.link_count() } -> std::convertible_to<int>;
+  { r.link(0) } -> std::convertible_to<const LinkInfo&>;
+  { r.fk(q, ws) } noexcept;
+  { ws.link_pose(0) } -> std::convertible_to<const Pose&>;
+  { r.tcp(q) } -> std::convertible_to<Pose>;
+  { r.jacobian(q) };
+  { r.allowed_collision(0, 1) } -> std::convertible_to<bool>;
+  { r.tcp_link() } -> std::convertible_to<int>;
+  { r.tcp_offset() } -> std::convertible_to<Pose>;
+  { r.gripper_links() };
+};
+
+/// Compile-time check with one readable message per missing requirement; returns true so it can be used in
+/// `static_assert(assert_robot<R>())` or just called.
+template <class R>
+constexpr bool assert_robot() {
+  static_assert(requires { { R::dof } -> std::convertible_to<int>; },
+                "plankton Robot: R::dof (static constexpr int: DOF of the configuration) is missing");
+  static_assert(requires { typename R::Config; }, "plankton Robot: R::Config (Eigen::Matrix<double, dof, 1>) is missing");
+  static_assert(requires { typename R::Workspace; }, "plankton Robot: R::Workspace (per-query link poses) is missing");
+  static_assert(requires(const R& r) { { r.make_workspace() } -> std::same_as<typename R::Workspace>; },
+                "plankton Robot: r.make_workspace() returning R::Workspace is missing");
+  static_assert(requires(const R& r) { r.joint_names(); }, "plankton Robot: r.joint_names() is missing");
+  static_assert(requires(const R& r) {
+    { r.lower() } -> std::convertible_to<typename R::Config>;
+    { r.upper() } -> std::convertible_to<typename R::Config>;
+  }, "plankton Robot: r.lower() / r.upper() (position limits as R::Config) are missing");
+  static_assert(requires(const R& r) {
+    { r.max_velocity() } -> std::convertible_to<typename R::Config>;
+    { r.max_acceleration() } -> std::convertible_to<typename R::Config>;
+  }, "plankton Robot: r.max_velocity() / r.max_acceleration() (as R::Config) are missing");
+  static_assert(requires(const R& r) {
+    { r.link_count() } -> std::convertible_to<int>;
+    { r.link(0) } -> std::convertible_to<const LinkInfo&>;
+  }, "plankton Robot: r.link_count() / r.link(i) -> const LinkInfo& are missing");
+  static_assert(requires(const R& r, const typename R::Config& q, typename R::Workspace& ws) { { r.fk(q, ws) } noexcept; },
+                "plankton Robot: r.fk(q, ws) must exist and be noexcept");
+  static_assert(requires(typename R::Workspace& ws) { { ws.link_pose(0) } -> std::convertible_to<const Pose&>; },
+                "plankton Robot: ws.link_pose(i) -> const Pose& is missing");
+  static_assert(requires(const R& r, const typename R::Config& q) {
+    { r.tcp(q) } -> std::convertible_to<Pose>;
+    r.jacobian(q);
+  }, "plankton Robot: r.tcp(q) -> Pose / r.jacobian(q) (6 x dof) are missing");
+  static_assert(requires(const R& r) { { r.allowed_collision(0, 1) } -> std::convertible_to<bool>; },
+                "plankton Robot: r.allowed_collision(i, j) -> bool is missing");
+  static_assert(requires(const R& r) {
+    { r.tcp_link() } -> std::convertible_to<int>;
+    { r.tcp_offset() } -> std::convertible_to<Pose>;
+    r.gripper_links();
+  }, "plankton Robot: r.tcp_link() / r.tcp_offset() / r.gripper_links() are missing");
+  static_assert(Robot<R>, "plankton Robot: R does not model plankton::kinematics::Robot");
+  return true;
+}
+
+/// Runtime DOF of a robot: `R::dof` when fixed, `r.num_dof()` for `Eigen::Dynamic` chains.
+template <class R>
+[[nodiscard]] int dof_of(const R& r) noexcept {
+  if constexpr (R::dof == Eigen::Dynamic) {
+    return r.num_dof();
+  } else {
+    (void)r;
+    return R::dof;
+  }
+}
+
+}  // namespace plankton::kinematics
+
+namespace plankton::kinematics {
+
+/// URDF joint types.
+enum class JointType : std::uint8_t {
+  fixed,       ///< no motion
+  revolute,    ///< rotation about `axis`, limited
+  continuous,  ///< rotation about `axis`, unlimited in the URDF (models give it a finite planning range)
+  prismatic,   ///< translation along `axis`
+};
+
+/// One URDF-style joint: the edge from `parent` link to `child` link.
+struct JointSpec {
+  std::string name;                  ///< joint name (URDF)
+  JointType type = JointType::fixed; ///< joint type
+  std::string parent;                ///< parent link name
+  std::string child;                 ///< child link name
+  Pose origin = Pose::Identity();    ///< `origin xyz rpy`: child joint frame in the parent link frame
+  Vec3 axis = Vec3::UnitZ();         ///< motion axis in the joint frame (normalised on construction)
+  double lower = 0;                  ///< lower position limit (rad or m)
+  double upper = 0;                  ///< upper position limit
+  double velocity = 0;               ///< velocity limit (rad/s or m/s)
+  double acceleration = 0;           ///< acceleration limit (not in URDF; from the model's documentation)
+  double value = 0;                  ///< value used when the joint is frozen (not in the configuration)
+  std::string mimic;                 ///< name of the joint this one mimics (empty: none)
+  double multiplier = 1;             ///< mimic multiplier
+  double offset = 0;                 ///< mimic offset
+};
+
+/// Shorthand for a URDF joint from `xyz`/`rpy` arrays (the "few lines" way to describe an arm).
+[[nodiscard]] inline JointSpec make_joint(std::string name, JointType type, std::string parent, std::string child,
+                                          const Vec3& xyz, const Vec3& rpy, const Vec3& axis = Vec3::UnitZ(),
+                                          double lower = 0, double upper = 0, double velocity = 0,
+                                          double acceleration = 0) {
+  JointSpec j;
+  j.name = std::move(name);
+  j.type = type;
+  j.parent = std::move(parent);
+  j.child = std::move(child);
+  j.origin = pose_from_xyz_rpy(xyz, rpy);
+  j.axis = axis;
+  j.lower = lower;
+  j.upper = upper;
+  j.velocity = velocity;
+  j.acceleration = acceleration;
+  return j;
+}
+
+/// Everything a `SerialChain` is built from.
+struct ChainSpec {
+  std::string base;                          ///< root link name (the base frame)
+  std::vector<JointSpec> joints;             ///< tree edges; every parent must appear before its children
+  std::vector<std::string> config;           ///< configuration joints in order; empty: every movable non-mimic joint
+  std::string tcp_link;                      ///< link the TCP is fixed to (empty: the last joint's child)
+  Pose tcp_offset = Pose::Identity();        ///< TCP in the `tcp_link` frame
+  std::vector<std::pair<std::string, Shape>> shapes;              ///< (link, collision primitive)
+  std::vector<std::pair<std::string, std::string>> allowed_pairs; ///< SRDF `disable_collisions` (link names)
+  std::vector<std::string> gripper_links;    ///< finger links (ignored against a held object)
+};
+
+/// Link poses of one FK query (base frame); allocate once with `make_workspace()`, reuse across queries.
+struct ChainWorkspace {
+  std::vector<Pose> poses;  ///< pose of every link, indexed like `link(i)`
+  /// Pose of link `i` in the base frame (valid after `fk`).
+  [[nodiscard]] const Pose& link_pose(int i) const noexcept { return poses[static_cast<std::size_t>(i)]; }
+};
+
+/// A kinematic tree with `N` configuration joints (Eigen::Dynamic for runtime chains), TCP and collision data.
+template <int N>
+class SerialChain {
+ public:
+  static constexpr int dof = N;                       ///< compile-time DOF (Eigen::Dynamic: see `num_dof()`)
+  using Config = Eigen::Matrix<double, N, 1>;         ///< configuration vector, URDF chain order
+  using Jacobian = Eigen::Matrix<double, 6, N>;       ///< 6 x dof, rows (linear, angular)
+  using Workspace = ChainWorkspace;                   ///< per-query link poses
+
+  /// Build from a spec; throws `InputError` (`plankton.kinematics.chain.*`) for inconsistent specs.
+  explicit SerialChain(const ChainSpec& spec) { build(spec); }
+
+  /// Runtime DOF (equals `N` unless dynamic).
+  [[nodiscard]] int num_dof() const noexcept { return static_cast<int>(qnames_.size()); }
+  /// A workspace sized for this model.
+  [[nodiscard]] Workspace make_workspace() const {
+    Workspace ws;
+    ws.poses.assign(frames_.size(), Pose::Identity());
+    return ws;
+  }
+  /// Configuration joint names (URDF), configuration order.
+  [[nodiscard]] std::span<const std::string_view> joint_names() const noexcept { return qnames_; }
+  /// Lower position limits.
+  [[nodiscard]] const Config& lower() const noexcept { return lower_; }
+  /// Upper position limits.
+  [[nodiscard]] const Config& upper() const noexcept { return upper_; }
+  /// Velocity limits.
+  [[nodiscard]] const Config& max_velocity() const noexcept { return vel_; }
+  /// Acceleration limits.
+  [[nodiscard]] const Config& max_acceleration() const noexcept { return acc_; }
+  /// Number of links (frames), the base is link 0.
+  [[nodiscard]] int link_count() const noexcept { return static_cast<int>(links_.size()); }
+  /// Link `i`: name, parent, shapes.
+  [[nodiscard]] const LinkInfo& link(int i) const noexcept { return links_[static_cast<std::size_t>(i)]; }
+  /// Index of the link called `name`, -1 if none.
+  [[nodiscard]] int link_index(std::string_view name) const noexcept {
+    for (std::size_t i = 0; i < links_.size(); ++i)
+      if (links_[i].name == name) return static_cast<int>(i);
+    return -1;
+  }
+  /// Configuration index of joint `name`, -1 if it is not a configuration joint.
+  [[nodiscard]] int joint_index(std::string_view name) const noexcept {
+    for (std::size_t i = 0; i < qnames_.size(); ++i)
+      if (qnames_[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+  /// Link the TCP is fixed to.
+  [[nodiscard]] int tcp_link() const noexcept { return tcp_link_; }
+  /// TCP in the `tcp_link()` frame.
+  [[nodiscard]] const Pose& tcp_offset() const noexcept { return tcp_offset_; }
+  /// Finger link indices.
+  [[nodiscard]] std::span<const int> gripper_links() const noexcept { return gripper_; }
+  /// True if links `a` and `b` need not be checked against each other (adjacent, SRDF-disabled, or a == b).
+  [[nodiscard]] bool allowed_collision(int a, int b) const noexcept {
+    const auto n = links_.size();
+    if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= n || static_cast<std::size_t>(b) >= n) return false;
+    return acm_[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)] != 0;
+  }
+
+  /// Set the value of a frozen (non-configuration) joint, e.g. a finger or the other arm; mimics follow.
+  /// Throws `InputError` `plankton.kinematics.chain.unknown_joint` if no frozen joint has that name.
+  void set_frozen(std::string_view joint, double value) {
+    bool found = false;
+    for (auto& f : frames_) {
+      if (f.joint_name == joint && f.qi < 0 && f.kind != Kind::fixed) {
+        f.offset = value;
+        found = true;
+      }
+    }
+    if (!found)
+      ::plankton::detail::throw_input_error("plankton.kinematics.chain.unknown_joint", {"<model>", 0, 0, std::string(joint)},
+                                "no frozen (non-configuration) joint named '" + std::string(joint) + "'");
+    for (auto& f : frames_)
+      if (f.mimic_frozen >= 0) f.offset = f.mimic_mult * frames_[static_cast<std::size_t>(f.mimic_frozen)].offset +
+                                          f.mimic_off;
+    update_constant_frames();
+  }
+  /// Current value of a frozen joint (NaN if none has that name).
+  [[nodiscard]] double frozen(std::string_view joint) const noexcept {
+    for (const auto& f : frames_)
+      if (f.joint_name == joint && f.qi < 0 && f.kind != Kind::fixed) return f.offset;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  /// Pose of every link in the base frame into `ws` (no allocation; `ws` from `make_workspace()`).
+  void fk(const Config& q, Workspace& ws) const noexcept {
+    const std::size_t n = frames_.size();
+    ws.poses[0] = Pose::Identity();
+    for (std::size_t k = 1; k < n; ++k) {
+      const Frame& f = frames_[k];
+      if (f.constant) {
+        ws.poses[k] = f.const_pose;
+      } else {
+        ws.poses[k] = ws.poses[static_cast<std::size_t>(f.parent)] * f.origin;
+        apply_motion(ws.poses[k], f, value_of(f, q));
+      }
+    }
+  }
+  /// Pose of the TCP-carrying link (computed along the TCP path only).
+  [[nodiscard]] Pose tcp_link_pose(const Config& q) const noexcept {
+    Pose T = Pose::Identity();
+    for (int k : tcp_path_) {
+      const Frame& f = frames_[static_cast<std::size_t>(k)];
+      T = T * f.origin;
+      apply_motion(T, f, value_of(f, q));
+    }
+    return T;
+  }
+  /// TCP pose in the base frame.
+  [[nodiscard]] Pose tcp(const Config& q) const noexcept { return tcp_link_pose(q) * tcp_offset_; }
+  /// Geometric TCP Jacobian (6 x dof; rows linear then angular; base frame).
+  [[nodiscard]] Jacobian jacobian(const Config& q) const noexcept {
+    Pose T;
+    Jacobian J(6, num_dof());
+    tcp_and_jacobian(q, T, J);
+    return J;
+  }
+  /// TCP pose and Jacobian in one pass (what the IK solvers use). `J` must be 6 x dof.
+  void tcp_and_jacobian(const Config& q, Pose& tcp_pose, Jacobian& J) const noexcept {
+    J.setZero();
+    Pose T = Pose::Identity();
+    // First pass: joint axes (stored in the angular rows) and joint origins (temporarily in the linear rows).
+    for (int k : tcp_path_) {
+      const Frame& f = frames_[static_cast<std::size_t>(k)];
+      T = T * f.origin;
+      if (f.qi >= 0) {
+        const Vec3 z = T.linear() * f.axis;
+        if (f.kind == Kind::prismatic) {
+          J.col(f.qi).template head<3>() += f.mimic_mult * z;
+        } else {
+          J.col(f.qi).template tail<3>() += f.mimic_mult * z;
+          // Moment of the axis about the base origin: p_tcp x z is added after the pass (linear = z x (p - o)).
+          J.col(f.qi).template head<3>() -= f.mimic_mult * z.cross(T.translation());
+        }
+      }
+      apply_motion(T, f, value_of(f, q));
+    }
+    tcp_pose = T * tcp_offset_;
+    const Vec3 p = tcp_pose.translation();
+    for (int i = 0; i < J.cols(); ++i) {
+      if (is_revolute_col_[static_cast<std::size_t>(i)])
+        J.col(i).template head<3>() += J.col(i).template tail<3>().cross(p);
+    }
+  }
+
+  /// True if every entry of `q` is within limits (widened by `tol`).
+  [[nodiscard]] bool within_limits(const Config& q, double tol = 1e-9) const noexcept {
+    for (int i = 0; i < num_dof(); ++i)
+      if (!(q[i] >= lower_[i] - tol && q[i] <= upper_[i] + tol)) return false;
+    return true;
+  }
+  /// Clamp `q` into the limits.
+  void clamp(Config& q) const noexcept {
+    for (int i = 0; i < num_dof(); ++i) q[i] = std::clamp(q[i], lower_[i], upper_[i]);
+  }
+  /// Uniform random configuration within limits.
+  [[nodiscard]] Config random_config(Rng& rng) const noexcept {
+    Config q(num_dof());
+    for (int i = 0; i < num_dof(); ++i) q[i] = rng.uniform(lower_[i], upper_[i]);
+    return q;
+  }
+  /// True if configuration entry `i` is a rotation (revolute/continuous).
+  [[nodiscard]] bool is_revolute(int i) const noexcept { return is_revolute_col_[static_cast<std::size_t>(i)] != 0; }
+  /// True if configuration entry `i` came from a URDF `continuous` joint (its range is a planning choice).
+  [[nodiscard]] bool is_continuous(int i) const noexcept { return is_continuous_col_[static_cast<std::size_t>(i)] != 0; }
+  /// Set the position limits of configuration entry `i` (e.g. the planning range of a continuous joint).
+  void set_limits(int i, double lo, double hi) noexcept {
+    lower_[i] = lo;
+    upper_[i] = hi;
+  }
+
+ private:
+  enum class Kind : std::uint8_t { fixed, revolute, prismatic };
+  enum class AxisKind : std::uint8_t { x, y, z, general };
+  struct Frame {
+    int parent = -1;
+    Pose origin = Pose::Identity();
+    Kind kind = Kind::fixed;
+    AxisKind axis_kind = AxisKind::z;
+    Vec3 axis = Vec3::UnitZ();  // unit axis; for x/y/z kinds the sign is folded into mimic_mult/axis_sign
+    double axis_sign = 1;       // +-1 for x/y/z kinds
+    int qi = -1;                // configuration index driving this joint, -1 if frozen/fixed
+    double mimic_mult = 1;      // value = mimic_mult * q[qi] + offset (qi >= 0), or offset (frozen)
+    double offset = 0;
+    int mimic_frozen = -1;      // frame index of a frozen master joint this frame mimics
+    double mimic_off = 0;
+    bool constant = false;      // pose independent of q (cached in const_pose)
+    Pose const_pose = Pose::Identity();
+    std::string joint_name;
+  };
+
+  [[nodiscard]] static double value_of(const Frame& f, const Config& q) noexcept {
+    return f.qi >= 0 ? f.mimic_mult * q[f.qi] + f.offset : f.offset;
+  }
+  static void apply_motion(Pose& T, const Frame& f, double v) noexcept {
+    switch (f.kind) {
+      case Kind::fixed: return;
+      case Kind::prismatic: T.translation() += T.linear() * (f.axis * v); return;
+      case Kind::revolute: break;
+    }
+    const double a = f.axis_sign * v;
+    const double c = std::cos(a), s = std::sin(a);
+    auto R = T.linear();
+    switch (f.axis_kind) {
+      case AxisKind::x: {
+        const Vec3 c1 = R.col(1), c2 = R.col(2);
+        R.col(1) = c * c1 + s * c2;
+        R.col(2) = c * c2 - s * c1;
+        return;
+      }
+      case AxisKind::y: {
+        const Vec3 c0 = R.col(0), c2 = R.col(2);
+        R.col(0) = c * c0 - s * c2;
+        R.col(2) = s * c0 + c * c2;
+        return;
+      }
+      case AxisKind::z: {
+        const Vec3 c0 = R.col(0), c1 = R.col(1);
+        R.col(0) = c * c0 + s * c1;
+        R.col(1) = c * c1 - s * c0;
+        return;
+      }
+      case AxisKind::general:
+        T.linear() = T.linear() * Eigen::AngleAxisd(a, f.axis).toRotationMatrix();
+        return;
+    }
+  }
+
+  [[noreturn]] static void fail(const std::string& what, const std::string& field, const std::string& msg) {
+    ::plankton::detail::throw_input_error("plankton.kinematics.chain." + what, {"<chain spec>", 0, 0, field}, msg);
+  }
+
+  void build(const ChainSpec& spec) {
+    names_ = std::make_shared<std::vector<std::string>>();
+    auto& pool = *names_;
+    pool.reserve(2 * spec.joints.size() + 2);
+    if (spec.base.empty()) fail("missing_base", "base", "the chain needs a base link name");
+    std::vector<std::string> link_names{spec.base};
+    frames_.clear();
+    frames_.emplace_back();
+    auto find_link = [&](const std::string& n) -> int {
+      for (std::size_t i = 0; i < link_names.size(); ++i)
+        if (link_names[i] == n) return static_cast<int>(i);
+      return -1;
+    };
+    for (const auto& j : spec.joints) {
+      const int p = find_link(j.parent);
+      if (p < 0)
+        fail("unknown_parent", "joint " + j.name,
+             "joint '" + j.name + "': parent link '" + j.parent + "' is not defined before it");
+      if (find_link(j.child) >= 0)
+        fail("duplicate_link", "joint " + j.name, "joint '" + j.name + "': link '" + j.child + "' already exists");
+      if (j.type != JointType::fixed && !(j.axis.norm() > 1e-12))
+        fail("bad_axis", "joint " + j.name, "joint '" + j.name + "': axis must be non-zero");
+      Frame f;
+      f.parent = p;
+      f.origin = j.origin;
+      f.joint_name = j.name;
+      f.kind = j.type == JointType::fixed       ? Kind::fixed
+               : j.type == JointType::prismatic ? Kind::prismatic
+                                                : Kind::revolute;
+      f.axis = j.type == JointType::fixed ? Vec3::UnitZ() : Vec3(j.axis.normalized());
+      f.axis_kind = AxisKind::general;
+      for (int a = 0; a < 3; ++a) {
+        if (std::abs(std::abs(f.axis[a]) - 1.0) < 1e-15) {
+          f.axis_kind = static_cast<AxisKind>(a);
+          f.axis_sign = f.axis[a] > 0 ? 1.0 : -1.0;
+        }
+      }
+      f.offset = j.value;
+      link_names.push_back(j.child);
+      frames_.push_back(f);
+    }
+    // Configuration joints.
+    std::vector<std::string> cfg = spec.config;
+    if (cfg.empty())
+      for (const auto& j : spec.joints)
+        if (j.type != JointType::fixed && j.mimic.empty()) cfg.push_back(j.name);
+    if constexpr (N != Eigen::Dynamic) {
+      if (static_cast<int>(cfg.size()) != N)
+        fail("dof_mismatch", "config",
+             "the configuration has " + std::to_string(cfg.size()) + " joints, the model type expects " +
+                 std::to_string(N));
+    }
+    const int n = static_cast<int>(cfg.size());
+    lower_.resize(n);
+    upper_.resize(n);
+    vel_.resize(n);
+    acc_.resize(n);
+    is_revolute_col_.assign(static_cast<std::size_t>(n), 0);
+    is_continuous_col_.assign(static_cast<std::size_t>(n), 0);
+    auto joint_of = [&](const std::string& name) -> int {
+      for (std::size_t i = 0; i < spec.joints.size(); ++i)
+        if (spec.joints[i].name == name) return static_cast<int>(i);
+      return -1;
+    };
+    for (int i = 0; i < n; ++i) {
+      const int ji = joint_of(cfg[static_cast<std::size_t>(i)]);
+      if (ji < 0) fail("unknown_joint", "config", "configuration joint '" + cfg[static_cast<std::size_t>(i)] + "' is not in the chain");
+      const JointSpec& j = spec.joints[static_cast<std::size_t>(ji)];
+      if (j.type == JointType::fixed) fail("fixed_in_config", "config", "joint '" + j.name + "' is fixed");
+      if (!(j.lower <= j.upper))
+        fail("bad_limits", "joint " + j.name, "joint '" + j.name + "': lower limit above upper limit");
+      Frame& f = frames_[static_cast<std::size_t>(ji) + 1];
+      f.qi = i;
+      f.offset = 0;
+      lower_[i] = j.lower;
+      upper_[i] = j.upper;
+      vel_[i] = j.velocity;
+      acc_[i] = j.acceleration;
+      is_revolute_col_[static_cast<std::size_t>(i)] = j.type != JointType::prismatic;
+      is_continuous_col_[static_cast<std::size_t>(i)] = j.type == JointType::continuous;
+    }
+    // Mimic joints.
+    for (std::size_t ji = 0; ji < spec.joints.size(); ++ji) {
+      const JointSpec& j = spec.joints[ji];
+      if (j.mimic.empty()) continue;
+      const int mi = joint_of(j.mimic);
+      if (mi < 0) fail("unknown_mimic", "joint " + j.name, "joint '" + j.name + "' mimics unknown joint '" + j.mimic + "'");
+      Frame& f = frames_[ji + 1];
+      const Frame& m = frames_[static_cast<std::size_t>(mi) + 1];
+      if (m.qi >= 0) {
+        f.qi = m.qi;
+        f.mimic_mult = j.multiplier;
+        f.offset = j.offset;
+      } else {
+        f.mimic_frozen = mi + 1;
+        f.mimic_mult = j.multiplier;
+        f.mimic_off = j.offset;
+        f.offset = j.multiplier * m.offset + j.offset;
+      }
+    }
+    // Names and links.
+    for (const auto& s : link_names) pool.push_back(s);
+    const std::size_t link_pool_end = pool.size();
+    for (const auto& s : cfg) pool.push_back(s);
+    links_.clear();
+    for (std::size_t i = 0; i < link_names.size(); ++i)
+      links_.push_back(LinkInfo{std::string_view(pool[i]), frames_[i].parent, {}});
+    qnames_.clear();
+    for (std::size_t i = link_pool_end; i < pool.size(); ++i) qnames_.emplace_back(pool[i]);
+    for (const auto& [ln, shape] : spec.shapes) {
+      const int li = find_link(ln);
+      if (li < 0) fail("unknown_link", "shapes", "collision shape on unknown link '" + ln + "'");
+      links_[static_cast<std::size_t>(li)].shapes.push_back(shape);
+    }
+    // TCP path.
+    tcp_link_ = spec.tcp_link.empty() ? static_cast<int>(link_names.size()) - 1 : find_link(spec.tcp_link);
+    if (tcp_link_ < 0) fail("unknown_link", "tcp_link", "TCP link '" + spec.tcp_link + "' is not in the chain");
+    tcp_offset_ = spec.tcp_offset;
+    tcp_path_.clear();
+    for (int k = tcp_link_; k > 0; k = frames_[static_cast<std::size_t>(k)].parent) tcp_path_.push_back(k);
+    std::reverse(tcp_path_.begin(), tcp_path_.end());
+    // Allowed-collision matrix.
+    const std::size_t nl = link_names.size();
+    acm_.assign(nl * nl, 0);
+    auto allow = [&](std::size_t a, std::size_t b) {
+      acm_[a * nl + b] = 1;
+      acm_[b * nl + a] = 1;
+    };
+    for (std::size_t i = 0; i < nl; ++i) {
+      allow(i, i);
+      if (frames_[i].parent >= 0) allow(i, static_cast<std::size_t>(frames_[i].parent));
+    }
+    for (const auto& [a, b] : spec.allowed_pairs) {
+      const int ia = find_link(a), ib = find_link(b);
+      if (ia < 0 || ib < 0) continue;  // SRDF pairs may name links outside this (sub)model
+      allow(static_cast<std::size_t>(ia), static_cast<std::size_t>(ib));
+    }
+    gripper_.clear();
+    for (const auto& g : spec.gripper_links) {
+      const int gi = find_link(g);
+      if (gi < 0) fail("unknown_link", "gripper_links", "gripper link '" + g + "' is not in the chain");
+      gripper_.push_back(gi);
+    }
+    update_constant_frames();
+  }
+
+  void update_constant_frames() noexcept {
+    for (std::size_t k = 1; k < frames_.size(); ++k) {
+      Frame& f = frames_[k];
+      const bool parent_const = f.parent == 0 || frames_[static_cast<std::size_t>(f.parent)].constant;
+      f.constant = parent_const && f.qi < 0;
+      if (f.constant) {
+        const Pose P = f.parent == 0 ? Pose(Pose::Identity()) : frames_[static_cast<std::size_t>(f.parent)].const_pose;
+        f.const_pose = P * f.origin;
+        apply_motion(f.const_pose, f, f.offset);
+      }
+    }
+  }
+
+  std::shared_ptr<std::vector<std::string>> names_;  // storage behind every string_view (shared by copies)
+  std::vector<Frame> frames_;
+  std::vector<LinkInfo> links_;
+  std::vector<std::string_view> qnames_;
+  Config lower_, upper_, vel_, acc_;
+  std::vector<std::uint8_t> is_revolute_col_, is_continuous_col_;
+  int tcp_link_ = 0;
+  Pose tcp_offset_ = Pose::Identity();
+  std::vector<int> tcp_path_;
+  std::vector<std::uint8_t> acm_;
+  std::vector<int> gripper_;
+};
+
+}  // namespace plankton::kinematics
+
+namespace plankton::kinematics::detail {
+
+/// One URDF joint, as generated from the description file.
+struct JointRow {
+  const char* name;     ///< joint name
+  JointType type;       ///< joint type
+  const char* parent;   ///< parent link
+  const char* child;    ///< child link
+  double xyz[3];        ///< origin xyz
+  double rpy[3];        ///< origin rpy
+  double axis[3];       ///< axis
+  double lower;         ///< lower limit
+  double upper;         ///< upper limit
+  double velocity;      ///< velocity limit
+  const char* mimic;    ///< mimicked joint ("" if none)
+  double multiplier;    ///< mimic multiplier
+  double offset;        ///< mimic offset
+};
+
+/// One SRDF `disable_collisions` pair.
+struct PairRow {
+  const char* a;  ///< first link
+  const char* b;  ///< second link
+};
+
+/// One collision fit of KINEMATICS.md section 3 (capsule and AABB in the link frame, preferred primitive).
+struct FitRow {
+  const char* link;       ///< link name
+  double a[3];            ///< capsule endpoint A
+  double b[3];            ///< capsule endpoint B
+  double radius;          ///< capsule radius
+  double lo[3];           ///< AABB min
+  double hi[3];           ///< AABB max
+  bool prefer_capsule;    ///< true: the capsule is the smaller primitive
+};
+
+/// Vec3 from a C array.
+[[nodiscard]] inline Vec3 v3(const double (&a)[3]) noexcept { return Vec3(a[0], a[1], a[2]); }
+
+/// JointSpec from a generated row.
+[[nodiscard]] inline JointSpec to_spec(const JointRow& r) {
+  JointSpec j = make_joint(r.name, r.type, r.parent, r.child, v3(r.xyz), v3(r.rpy), v3(r.axis), r.lower, r.upper,
+                           r.velocity);
+  j.mimic = r.mimic;
+  j.multiplier = r.multiplier;
+  j.offset = r.offset;
+  return j;
+}
+
+/// The preferred primitive of a fit row.
+[[nodiscard]] inline Shape preferred_shape(const FitRow& f) noexcept {
+  return f.prefer_capsule ? Shape::capsule_from_segment(v3(f.a), v3(f.b), f.radius)
+                          : Shape::box_from_aabb(v3(f.lo), v3(f.hi));
+}
+
+}  // namespace plankton::kinematics::detail
+
+namespace plankton::kinematics::detail::fetch_data {
+
+// clang-format off
+/// URDF joints below the base link, depth first (parents before children).
+inline constexpr JointRow joints[] = {
+    {"r_wheel_joint", JointType::continuous, "base_link", "r_wheel_link", {0.0012914, -0.18738, 0.055325}, {-6.123e-17, 0.0, 0.0}, {0.0, 1.0, 0.0}, 0.0, 0.0, 17.4, "", 1.0, 0.0},
+    {"l_wheel_joint", JointType::continuous, "base_link", "l_wheel_link", {0.0012914, 0.18738, 0.055325}, {-6.123e-17, 0.0, 0.0}, {0.0, 1.0, 0.0}, 0.0, 0.0, 17.4, "", 1.0, 0.0},
+    {"torso_lift_joint", JointType::prismatic, "base_link", "torso_lift_link", {-0.086875, 0.0, 0.37743}, {-6.123e-17, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0.0, 0.38615, 0.1, "", 1.0, 0.0},
+    {"head_pan_joint", JointType::revolute, "torso_lift_link", "head_pan_link", {0.053125, 0.0, 0.603001417713939}, {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, -1.57, 1.57, 1.57, "", 1.0, 0.0},
+    {"head_tilt_joint", JointType::revolute, "head_pan_link", "head_tilt_link", {0.14253, 0.0, 0.057999}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, -0.76, 1.45, 1.57, "", 1.0, 0.0},
+    {"head_camera_joint", JointType::fixed, "head_tilt_link", "head_camera_link", {0.055, 0.0, 0.0225}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"head_camera_rgb_joint", JointType::fixed, "head_camera_link", "head_camera_rgb_frame", {0.0, 0.02, 0.0}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"head_camera_rgb_optical_joint", JointType::fixed, "head_camera_rgb_frame", "head_camera_rgb_optical_frame", {0.0, 0.0, 0.0}, {-1.57079632679, 0.0, -1.57079632679}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"head_camera_depth_joint", JointType::fixed, "head_camera_link", "head_camera_depth_frame", {0.0, 0.045, 0.0}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"head_camera_depth_optical_joint", JointType::fixed, "head_camera_depth_frame", "head_camera_depth_optical_frame", {0.0, 0.0, 0.0}, {-1.57079632679, 0.0, -1.57079632679}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"shoulder_pan_joint", JointType::revolute, "torso_lift_link", "shoulder_pan_link", {0.119525, 0.0, 0.34858}, {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, -1.6056, 1.6056, 1.256, "", 1.0, 0.0},
+    {"shoulder_lift_joint", JointType::revolute, "shoulder_pan_link", "shoulder_lift_link", {0.117, 0.0, 0.0599999999999999}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, -1.221, 1.518, 1.454, "", 1.0, 0.0},
+    {"upperarm_roll_joint", JointType::continuous, "shoulder_lift_link", "upperarm_roll_link", {0.219, 0.0, 0.0}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 1.571, "", 1.0, 0.0},
+    {"elbow_flex_joint", JointType::revolute, "upperarm_roll_link", "elbow_flex_link", {0.133, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, -2.251, 2.251, 1.521, "", 1.0, 0.0},
+    {"forearm_roll_joint", JointType::continuous, "elbow_flex_link", "forearm_roll_link", {0.197, 0.0, 0.0}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 1.571, "", 1.0, 0.0},
+    {"wrist_flex_joint", JointType::revolute, "forearm_roll_link", "wrist_flex_link", {0.1245, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, -2.16, 2.16, 2.268, "", 1.0, 0.0},
+    {"wrist_roll_joint", JointType::continuous, "wrist_flex_link", "wrist_roll_link", {0.1385, 0.0, 0.0}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 2.268, "", 1.0, 0.0},
+    {"gripper_axis", JointType::fixed, "wrist_roll_link", "gripper_link", {0.16645, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"r_gripper_finger_joint", JointType::prismatic, "gripper_link", "r_gripper_finger_link", {0.0, 0.015425, 0.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 0.0, 0.05, 0.05, "", 1.0, 0.0},
+    {"l_gripper_finger_joint", JointType::prismatic, "gripper_link", "l_gripper_finger_link", {0.0, -0.015425, 0.0}, {0.0, 0.0, 0.0}, {0.0, -1.0, 0.0}, 0.0, 0.05, 0.05, "", 1.0, 0.0},
+    {"bellows_joint", JointType::prismatic, "torso_lift_link", "bellows_link", {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 0.0, 0.4, 0.1, "", 1.0, 0.0},
+    {"bellows_joint2", JointType::fixed, "torso_lift_link", "bellows_link2", {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"estop_joint", JointType::fixed, "base_link", "estop_link", {-0.12465, 0.23892, 0.31127}, {1.5708, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"laser_joint", JointType::fixed, "base_link", "laser_link", {0.235, 0.0, 0.2878}, {3.14159265359, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"torso_fixed_joint", JointType::fixed, "base_link", "torso_fixed_link", {-0.086875, 0.0, 0.377425}, {-6.12303176911189e-17, 0.0, 0.0}, {0.0, 1.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+};
+
+/// SRDF disable_collisions pairs.
+inline constexpr PairRow disabled_pairs[] = {
+    {"base_link", "bellows_link"},
+    {"base_link", "bellows_link2"},
+    {"base_link", "estop_link"},
+    {"base_link", "head_pan_link"},
+    {"base_link", "head_tilt_link"},
+    {"base_link", "l_wheel_link"},
+    {"base_link", "laser_link"},
+    {"base_link", "r_wheel_link"},
+    {"base_link", "shoulder_lift_link"},
+    {"base_link", "shoulder_pan_link"},
+    {"base_link", "torso_fixed_link"},
+    {"base_link", "torso_lift_link"},
+    {"base_link", "upperarm_roll_link"},
+    {"bellows_link", "bellows_link2"},
+    {"bellows_link", "elbow_flex_link"},
+    {"bellows_link", "estop_link"},
+    {"bellows_link", "head_pan_link"},
+    {"bellows_link", "head_tilt_link"},
+    {"bellows_link", "l_wheel_link"},
+    {"bellows_link", "laser_link"},
+    {"bellows_link", "r_wheel_link"},
+    {"bellows_link", "shoulder_lift_link"},
+    {"bellows_link", "shoulder_pan_link"},
+    {"bellows_link", "torso_fixed_link"},
+    {"bellows_link", "torso_lift_link"},
+    {"bellows_link", "upperarm_roll_link"},
+    {"bellows_link2", "estop_link"},
+    {"bellows_link2", "head_pan_link"},
+    {"bellows_link2", "head_tilt_link"},
+    {"bellows_link2", "l_wheel_link"},
+    {"bellows_link2", "laser_link"},
+    {"bellows_link2", "r_wheel_link"},
+    {"bellows_link2", "shoulder_lift_link"},
+    {"bellows_link2", "shoulder_pan_link"},
+    {"bellows_link2", "torso_fixed_link"},
+    {"bellows_link2", "torso_lift_link"},
+    {"bellows_link2", "upperarm_roll_link"},
+    {"elbow_flex_link", "estop_link"},
+    {"elbow_flex_link", "forearm_roll_link"},
+    {"elbow_flex_link", "gripper_link"},
+    {"elbow_flex_link", "l_gripper_finger_link"},
+    {"elbow_flex_link", "l_wheel_link"},
+    {"elbow_flex_link", "r_gripper_finger_link"},
+    {"elbow_flex_link", "r_wheel_link"},
+    {"elbow_flex_link", "shoulder_lift_link"},
+    {"elbow_flex_link", "shoulder_pan_link"},
+    {"elbow_flex_link", "upperarm_roll_link"},
+    {"elbow_flex_link", "wrist_flex_link"},
+    {"elbow_flex_link", "wrist_roll_link"},
+    {"estop_link", "forearm_roll_link"},
+    {"estop_link", "head_pan_link"},
+    {"estop_link", "head_tilt_link"},
+    {"estop_link", "l_wheel_link"},
+    {"estop_link", "laser_link"},
+    {"estop_link", "r_gripper_finger_link"},
+    {"estop_link", "r_wheel_link"},
+    {"estop_link", "shoulder_lift_link"},
+    {"estop_link", "shoulder_pan_link"},
+    {"estop_link", "torso_fixed_link"},
+    {"estop_link", "torso_lift_link"},
+    {"estop_link", "upperarm_roll_link"},
+    {"estop_link", "wrist_roll_link"},
+    {"forearm_roll_link", "gripper_link"},
+    {"forearm_roll_link", "l_gripper_finger_link"},
+    {"forearm_roll_link", "l_wheel_link"},
+    {"forearm_roll_link", "r_gripper_finger_link"},
+    {"forearm_roll_link", "shoulder_lift_link"},
+    {"forearm_roll_link", "shoulder_pan_link"},
+    {"forearm_roll_link", "upperarm_roll_link"},
+    {"forearm_roll_link", "wrist_flex_link"},
+    {"forearm_roll_link", "wrist_roll_link"},
+    {"gripper_link", "l_gripper_finger_link"},
+    {"gripper_link", "r_gripper_finger_link"},
+    {"gripper_link", "upperarm_roll_link"},
+    {"gripper_link", "wrist_flex_link"},
+    {"gripper_link", "wrist_roll_link"},
+    {"head_pan_link", "head_tilt_link"},
+    {"head_pan_link", "l_wheel_link"},
+    {"head_pan_link", "laser_link"},
+    {"head_pan_link", "r_wheel_link"},
+    {"head_pan_link", "shoulder_lift_link"},
+    {"head_pan_link", "shoulder_pan_link"},
+    {"head_pan_link", "torso_fixed_link"},
+    {"head_pan_link", "torso_lift_link"},
+    {"head_tilt_link", "l_wheel_link"},
+    {"head_tilt_link", "laser_link"},
+    {"head_tilt_link", "r_wheel_link"},
+    {"head_tilt_link", "shoulder_lift_link"},
+    {"head_tilt_link", "shoulder_pan_link"},
+    {"head_tilt_link", "torso_fixed_link"},
+    {"head_tilt_link", "torso_lift_link"},
+    {"l_gripper_finger_link", "l_wheel_link"},
+    {"l_gripper_finger_link", "r_gripper_finger_link"},
+    {"l_gripper_finger_link", "upperarm_roll_link"},
+    {"l_gripper_finger_link", "wrist_flex_link"},
+    {"l_gripper_finger_link", "wrist_roll_link"},
+    {"l_wheel_link", "laser_link"},
+    {"l_wheel_link", "r_gripper_finger_link"},
+    {"l_wheel_link", "r_wheel_link"},
+    {"l_wheel_link", "shoulder_lift_link"},
+    {"l_wheel_link", "shoulder_pan_link"},
+    {"l_wheel_link", "torso_fixed_link"},
+    {"l_wheel_link", "torso_lift_link"},
+    {"l_wheel_link", "upperarm_roll_link"},
+    {"l_wheel_link", "wrist_flex_link"},
+    {"l_wheel_link", "wrist_roll_link"},
+    {"laser_link", "r_gripper_finger_link"},
+    {"laser_link", "r_wheel_link"},
+    {"laser_link", "shoulder_lift_link"},
+    {"laser_link", "shoulder_pan_link"},
+    {"laser_link", "torso_fixed_link"},
+    {"laser_link", "torso_lift_link"},
+    {"laser_link", "upperarm_roll_link"},
+    {"r_gripper_finger_link", "upperarm_roll_link"},
+    {"r_gripper_finger_link", "wrist_flex_link"},
+    {"r_gripper_finger_link", "wrist_roll_link"},
+    {"r_wheel_link", "shoulder_lift_link"},
+    {"r_wheel_link", "shoulder_pan_link"},
+    {"r_wheel_link", "torso_fixed_link"},
+    {"r_wheel_link", "torso_lift_link"},
+    {"r_wheel_link", "upperarm_roll_link"},
+    {"r_wheel_link", "wrist_roll_link"},
+    {"shoulder_lift_link", "shoulder_pan_link"},
+    {"shoulder_lift_link", "torso_fixed_link"},
+    {"shoulder_lift_link", "upperarm_roll_link"},
+    {"shoulder_lift_link", "wrist_flex_link"},
+    {"shoulder_lift_link", "wrist_roll_link"},
+    {"shoulder_pan_link", "torso_fixed_link"},
+    {"shoulder_pan_link", "torso_lift_link"},
+    {"shoulder_pan_link", "wrist_flex_link"},
+    {"torso_fixed_link", "torso_lift_link"},
+    {"upperarm_roll_link", "wrist_flex_link"},
+    {"upperarm_roll_link", "wrist_roll_link"},
+    {"wrist_flex_link", "wrist_roll_link"},
+};
+
+/// Collision fits (link frame).
+inline constexpr FitRow fits[] = {
+    {"base_link", {0.0004, -0.0067, 0.1944}, {0.0004, 0.0067, 0.1944}, 0.3226, {-0.2869, -0.2641, 0.0000}, {0.2864, 0.2641, 0.3589}, false},
+    {"r_wheel_link", {0.0000, 0.0000, 0.0000}, {0.0000, 0.0000, 0.0000}, 0.0603, {-0.0602, -0.0448, -0.0603}, {0.0603, 0.0448, 0.0603}, true},
+    {"l_wheel_link", {0.0000, 0.0000, 0.0000}, {0.0000, 0.0000, 0.0000}, 0.0603, {-0.0602, -0.0448, -0.0603}, {0.0603, 0.0448, 0.0603}, true},
+    {"torso_lift_link", {-0.0249, 0.0000, 0.0333}, {-0.0249, 0.0000, 0.4930}, 0.1965, {-0.1852, -0.1708, 0.0285}, {0.1716, 0.1708, 0.6030}, false},
+    {"head_pan_link", {0.0126, 0.0000, 0.0576}, {0.1466, 0.0000, 0.0576}, 0.1480, {-0.1249, -0.1430, -0.0030}, {0.1975, 0.1430, 0.1130}, false},
+    {"head_tilt_link", {0.0065, -0.1024, 0.0070}, {0.0065, 0.1023, 0.0070}, 0.0646, {-0.0550, -0.1050, -0.0550}, {0.0550, 0.1050, 0.0550}, false},
+    {"shoulder_pan_link", {-0.0002, 0.0001, 0.0190}, {0.1076, -0.0390, 0.0463}, 0.0849, {-0.0520, -0.0745, -0.0480}, {0.1775, 0.0520, 0.1205}, false},
+    {"shoulder_lift_link", {-0.0029, 0.0406, 0.0000}, {0.1438, -0.0153, 0.0000}, 0.0720, {-0.0600, -0.0520, -0.0597}, {0.1720, 0.0705, 0.0597}, false},
+    {"upperarm_roll_link", {-0.0480, -0.0177, 0.0000}, {0.1330, -0.0177, 0.0000}, 0.0697, {-0.0480, -0.0705, -0.0520}, {0.1850, 0.0520, 0.0520}, false},
+    {"elbow_flex_link", {-0.0003, 0.0468, 0.0000}, {0.1368, -0.0111, 0.0000}, 0.0686, {-0.0520, -0.0520, -0.0520}, {0.1660, 0.0705, 0.0520}, false},
+    {"forearm_roll_link", {-0.0044, 0.0010, 0.0003}, {0.1259, -0.0844, 0.0000}, 0.0597, {-0.0320, -0.0870, -0.0520}, {0.1765, 0.0520, 0.0520}, true},
+    {"wrist_flex_link", {-0.0034, 0.0048, -0.0001}, {0.0619, 0.0048, -0.0001}, 0.0771, {-0.0520, -0.0540, -0.0520}, {0.1165, 0.0670, 0.0520}, false},
+    {"wrist_roll_link", {-0.0090, -0.0019, 0.0000}, {-0.0090, 0.0019, 0.0000}, 0.0538, {-0.0230, -0.0519, -0.0520}, {0.0195, 0.0519, 0.0520}, false},
+    {"gripper_link", {-0.1387, 0.0000, 0.0012}, {-0.0473, 0.0000, 0.0012}, 0.0680, {-0.1540, -0.0630, -0.0399}, {-0.0320, 0.0630, 0.0396}, false},
+    {"r_gripper_finger_link", {-0.0286, -0.0086, 0.0000}, {0.0290, -0.0086, 0.0000}, 0.0143, {-0.0290, -0.0157, -0.0132}, {0.0310, -0.0014, 0.0132}, false},
+    {"l_gripper_finger_link", {-0.0286, 0.0086, 0.0000}, {0.0290, 0.0086, 0.0000}, 0.0143, {-0.0290, 0.0014, -0.0132}, {0.0310, 0.0157, 0.0132}, false},
+    {"bellows_link", {-0.0069, 0.0000, -0.2983}, {-0.0069, 0.0000, 0.0285}, 0.1517, {-0.0332, -0.1494, -0.2983}, {0.0431, 0.1494, 0.0285}, false},
+    {"bellows_link2", {-0.0069, 0.0000, -0.2983}, {-0.0069, 0.0000, 0.0285}, 0.1517, {-0.0332, -0.1494, -0.2983}, {0.0431, 0.1494, 0.0285}, false},
+    {"estop_link", {-0.0022, 0.0026, -0.0047}, {0.0088, -0.0105, 0.0198}, 0.0165, {-0.0174, -0.0239, -0.0145}, {0.0214, 0.0174, 0.0288}, true},
+    {"laser_link", {-0.0338, 0.0000, 0.0519}, {0.0280, 0.0000, 0.0519}, 0.0210, {-0.0473, -0.0189, 0.0349}, {0.0281, 0.0189, 0.0617}, false},
+    {"torso_fixed_link", {-0.0757, 0.0000, -0.0186}, {-0.0757, 0.0000, 0.4431}, 0.1614, {-0.1683, -0.1553, -0.0186}, {-0.0321, 0.1553, 0.4433}, false},
+};
+// clang-format on
+
+}  // namespace plankton::kinematics::detail::fetch_data
+
+namespace plankton::kinematics {
+
+/// Finger travel of Fetch, per finger (m): [0, 0.05]; jaw gap = sum of both.
+inline constexpr double fetch_finger_max = 0.05;
+
+/// Fetch (base fixed): configuration torso_lift, shoulder_pan, shoulder_lift, upperarm_roll, elbow_flex,
+/// forearm_roll, wrist_flex, wrist_roll.
+class Fetch : public SerialChain<8> {
+ public:
+  /// Build the model; both fingers at `gripper_opening` (m each).
+  explicit Fetch(double gripper_opening = 0.0) : SerialChain<8>(make_spec()) {
+    for (int i = 0; i < num_dof(); ++i)
+      if (is_continuous(i)) set_limits(i, -std::numbers::pi, std::numbers::pi);
+    set_gripper(gripper_opening);
+  }
+  /// Opening of each finger (m, clamped to [0, 0.05]).
+  void set_gripper(double q) {
+    const double v = std::clamp(q, 0.0, fetch_finger_max);
+    set_frozen("l_gripper_finger_joint", v);
+    set_frozen("r_gripper_finger_joint", v);
+  }
+  /// Current opening of each finger.
+  [[nodiscard]] double gripper() const noexcept { return frozen("l_gripper_finger_joint"); }
+  /// Head pan/tilt (frozen joints; they only move the head's collision geometry).
+  void set_head(double pan, double tilt) {
+    set_frozen("head_pan_joint", pan);
+    set_frozen("head_tilt_joint", tilt);
+  }
+
+ private:
+  static double accel(std::string_view joint) noexcept {
+    // fetch_moveit_config/config/joint_limits.yaml @ 9c38de60.
+    if (joint == "torso_lift_joint") return 0.5;
+    if (joint == "shoulder_lift_joint") return 1.0;
+    if (joint == "wrist_flex_joint" || joint == "wrist_roll_joint") return 2.5;
+    return 1.5;  // shoulder_pan, upperarm_roll, elbow_flex, forearm_roll
+  }
+  static ChainSpec make_spec() {
+    ChainSpec s;
+    s.base = "base_link";
+    for (const auto& r : detail::fetch_data::joints) {
+      JointSpec j = detail::to_spec(r);
+      j.acceleration = accel(j.name);
+      s.joints.push_back(std::move(j));
+    }
+    s.config = {"torso_lift_joint", "shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",
+                "elbow_flex_joint", "forearm_roll_joint", "wrist_flex_joint", "wrist_roll_joint"};
+    for (const auto& f : detail::fetch_data::fits) {
+      const std::string_view n = f.link;
+      if (n == "r_wheel_link" || n == "l_wheel_link") {
+        // KINEMATICS.md §3.2 note: a cylinder of radius 0.0603, half-width 0.0448 along y is tighter.
+        s.shapes.emplace_back(f.link, Shape::cylinder_at(Vec3::Zero(), Vec3::UnitY(), 0.0603, 2 * 0.0448));
+        continue;
+      }
+      s.shapes.emplace_back(f.link, detail::preferred_shape(f));
+    }
+    for (const auto& p : detail::fetch_data::disabled_pairs) s.allowed_pairs.emplace_back(p.a, p.b);
+    s.tcp_link = "gripper_link";
+    s.gripper_links = {"l_gripper_finger_link", "r_gripper_finger_link"};
+    return s;
+  }
+};
+
+}  // namespace plankton::kinematics
+// #include <plankton/kinematics/fetch_ik.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/fetch_ik.hpp
+/// Closed-form IK of Fetch with two free parameters: `shoulder_pan_joint` (as Fetch's IKFast plugin,
+/// `GetFreeParameters() = {0}`) and the torso height.
+///
+/// For fixed torso t and pan q1 the remaining 6R has a spherical wrist (Pieper 1968), solved geometrically
+/// (KINEMATICS.md §2.4): the wrist centre W = p - 0.30495 x_TCP; in the pan frame d = W - S gives the elbow from
+/// |d| (law of cosines, two signs), then upperarm_roll from d_y and shoulder_lift from a planar rotation
+/// (two branches), then the X-Y-X Euler angles of the spherical wrist (two branches): up to 8 solutions per
+/// (t, q1), plus the 2 pi multiples of the continuous joints inside their planning range. The free parameters are
+/// swept on a grid that starts at the seed and alternates outward (`IkOptions::free_resolution`,
+/// `torso_samples`), or fixed by `IkOptions::free_value` / `IkOptions::torso`.
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+// #include <plankton/kinematics/ik.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/ik.hpp
+/// Inverse kinematics vocabulary (options, result struct, verification) and the generic numeric solver:
+/// damped least squares / Levenberg-Marquardt with joint limits and seeded random restarts under a budget.
+///
+/// Step: dq = J^T (J J^T + lambda^2 I)^-1 e (Wampler 1986; Nakamura & Hanafusa 1986), e = [p* - p; log(R* R^T)]
+/// in the base frame (geometric Jacobian rows: linear, angular). lambda follows the Levenberg-Marquardt rule
+/// (Marquardt 1963): shrink after a step that lowers |e|, grow and retry otherwise. After each step q is clamped
+/// into the limits (projected LM, as TRAC-IK's KDL-NR-JL variant does). Restarts draw uniform configurations
+/// from `plankton::Rng` until the `plankton::Budget` runs out. Every returned solution is within limits and
+/// FK-verified to the tolerances in `IkOptions`; duplicates (max-norm closer than `distinct_tolerance`) are merged.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+
+namespace plankton::kinematics {
+
+/// Options shared by every IK solver.
+struct IkOptions {
+  Budget budget = Budget::of_seconds(0.005);  ///< wall-time / iteration budget of one call
+  std::size_t max_solutions = 64;             ///< stop collecting after this many distinct solutions
+  bool first_only = false;                    ///< return as soon as one verified solution is found
+  double position_tolerance = 1e-6;           ///< FK verification: |p - p*| (m)
+  double orientation_tolerance = 1e-6;        ///< FK verification: rotation angle between R and R* (rad)
+  double distinct_tolerance = 1e-5;           ///< two solutions closer than this (max-norm) are one
+  std::uint64_t seed = 1;                     ///< RNG seed of restarts (same seed, same answer)
+  double free_resolution = 0;                 ///< free-joint sweep step (rad); 0 = the solver's default
+  std::optional<double> free_value;           ///< solve only at this free-joint value (Fetch pan, YuMi j7)
+  std::optional<double> torso;                ///< Fetch: solve only at this torso height (m)
+  int torso_samples = 0;                      ///< Fetch: torso values in the sweep; 0 = the solver's default
+  int max_iterations = 80;                    ///< numeric: iterations per attempt
+};
+
+/// Counters of one IK call.
+struct IkStats {
+  std::uint64_t attempts = 0;     ///< numeric attempts / analytic free-parameter cells tried
+  std::uint64_t iterations = 0;   ///< numeric iterations in total
+  std::uint64_t candidates = 0;   ///< candidate configurations checked (before limits/verification)
+  double seconds = 0;             ///< wall time of the call
+};
+
+/// Result of an IK call: status (solved if at least one solution), solutions sorted by distance to the seed.
+template <int N>
+struct IkResult {
+  using Config = Eigen::Matrix<double, N, 1>;  ///< configuration type
+  Status status = Status::failed;              ///< solved / budget_exhausted / unsolvable / failed / invalid_goal
+  std::vector<Config> solutions;               ///< distinct verified solutions, nearest to the seed first
+  IkStats stats;                               ///< counters
+  /// True if there is at least one solution.
+  [[nodiscard]] bool ok() const noexcept { return !solutions.empty(); }
+};
+
+/// Robots the IK layer works with: a `Robot` that also gives TCP + Jacobian in one pass and limit helpers
+/// (every `SerialChain` does).
+template <class R>
+concept IkRobot = Robot<R> && requires(const R& r, const typename R::Config& q, typename R::Config& qm, Pose& T,
+                                       typename R::Jacobian& J, Rng& rng) {
+  { r.tcp_and_jacobian(q, T, J) } noexcept;
+  { r.within_limits(q, 1e-9) } -> std::convertible_to<bool>;
+  r.clamp(qm);
+  { r.random_config(rng) } -> std::convertible_to<typename R::Config>;
+  { r.num_dof() } -> std::convertible_to<int>;
+};
+
+/// 6-vector pose error [p* - p; log(R* R^T)] (base frame).
+[[nodiscard]] inline Eigen::Matrix<double, 6, 1> pose_error(const Pose& T, const Pose& target) noexcept {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = target.translation() - T.translation();
+  const Eigen::AngleAxisd aa(Eigen::Matrix3d(target.linear() * T.linear().transpose()));
+  e.tail<3>() = aa.angle() * aa.axis();
+  return e;
+}
+
+/// True if `T` matches `target` to the verification tolerances.
+[[nodiscard]] inline bool pose_matches(const Pose& T, const Pose& target, const IkOptions& o) noexcept {
+  return translation_distance(T, target) <= o.position_tolerance &&
+         rotation_distance(T, target) <= o.orientation_tolerance;
+}
+
+/// True if every entry of `target` is finite and its rotation part is orthonormal (a valid goal).
+[[nodiscard]] inline bool valid_target(const Pose& target) noexcept {
+  if (!target.matrix().allFinite()) return false;
+  return (target.linear().transpose() * target.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-6;
+}
+
+namespace detail {
+
+/// Collects verified, distinct, in-limit solutions; sorts them by distance to the seed at the end.
+template <class R>
+class SolutionSink {
+ public:
+  using Config = typename R::Config;
+  SolutionSink(const R& r, const Pose& target, const Config& seed, const IkOptions& o, IkResult<R::dof>& out)
+      : r_(r), target_(target), seed_(seed), o_(o), out_(out) {}
+  /// Verify and add `q`; returns true if it was new.
+  bool offer(const Config& q) noexcept {
+    ++out_.stats.candidates;
+    if (!q.allFinite() || !r_.within_limits(q, 1e-12)) return false;
+    if (!pose_matches(r_.tcp(q), target_, o_)) return false;
+    for (const auto& s : out_.solutions)
+      if ((s - q).cwiseAbs().maxCoeff() < o_.distinct_tolerance) return false;
+    out_.solutions.push_back(q);
+    return true;
+  }
+  /// Enough solutions collected.
+  [[nodiscard]] bool full() const noexcept {
+    return out_.solutions.size() >= (o_.first_only ? std::size_t{1} : o_.max_solutions);
+  }
+  /// Sort by distance to the seed and set the status.
+  void finish(bool exhausted) noexcept {
+    std::sort(out_.solutions.begin(), out_.solutions.end(),
+              [&](const Config& a, const Config& b) { return (a - seed_).squaredNorm() < (b - seed_).squaredNorm(); });
+    const std::size_t cap = o_.first_only ? std::size_t{1} : o_.max_solutions;
+    if (out_.solutions.size() > cap) out_.solutions.resize(cap);
+    out_.status = out_.solutions.empty() ? (exhausted ? Status::budget_exhausted : Status::failed) : Status::solved;
+  }
+
+ private:
+  const R& r_;
+  const Pose& target_;
+  Config seed_;
+  const IkOptions& o_;
+  IkResult<R::dof>& out_;
+};
+
+/// Projected Levenberg-Marquardt from `q` (in place). `locked` (may be -1) is a configuration index kept fixed.
+/// Returns true when |e| < 1e-11 (then `q` is a solution to machine precision).
+template <class R>
+bool lm_solve(const R& r, const Pose& target, typename R::Config& q, int max_iterations, int locked,
+              IkStats& stats) noexcept {
+  using Config = typename R::Config;
+  typename R::Jacobian J(6, r.num_dof());
+  Pose T;
+  r.tcp_and_jacobian(q, T, J);
+  Eigen::Matrix<double, 6, 1> e = pose_error(T, target);
+  double err = e.norm();
+  double lambda2 = 1e-4;
+  Config trial = q;
+  for (int it = 0; it < max_iterations; ++it) {
+    ++stats.iterations;
+    if (err < 1e-11) return true;
+    if (locked >= 0) J.col(locked).setZero();
+    Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+    A.diagonal().array() += lambda2;
+    const Eigen::Matrix<double, 6, 1> y = A.partialPivLu().solve(e);
+    trial = q + J.transpose() * y;
+    r.clamp(trial);
+    const Pose Tt = r.tcp(trial);
+    const Eigen::Matrix<double, 6, 1> et = pose_error(Tt, target);
+    const double errt = et.norm();
+    if (errt < err) {
+      q = trial;
+      e = et;
+      err = errt;
+      lambda2 = std::max(lambda2 * 0.1, 1e-14);
+      r.tcp_and_jacobian(q, T, J);
+    } else {
+      lambda2 = std::min(lambda2 * 10.0, 1e2);
+      if (lambda2 >= 1e2 && err > 1e-6) return false;  // stuck (limit or local minimum)
+    }
+  }
+  return err < 1e-11;
+}
+
+}  // namespace detail
+
+/// Generic numeric IK for any `IkRobot` (the fallback for every `SerialChain`, and the benchmark baseline).
+template <IkRobot R>
+class NumericIk {
+ public:
+  using Config = typename R::Config;  ///< configuration type
+  using Result = IkResult<R::dof>;    ///< result type
+
+  /// Solver for `robot` (kept by reference: it must outlive the solver).
+  explicit NumericIk(const R& robot) noexcept : r_(robot) {}
+
+  /// All distinct solutions found within the budget (random restarts after the seed), nearest to `seed` first.
+  [[nodiscard]] Result ik_all(const Pose& target, const Config& seed, const IkOptions& o = {}) const noexcept {
+    Result res;
+    BudgetClock clock = o.budget.start();
+    if (!valid_target(target) || seed.size() != r_.num_dof()) {
+      res.status = Status::invalid_goal;
+      return res;
+    }
+    detail::SolutionSink<R> sink(r_, target, seed, o, res);
+    Rng rng(o.seed);
+    bool exhausted = false;
+    for (std::uint64_t attempt = 0;; ++attempt) {
+      if (clock.expired_now() || attempt >= o.budget.iterations) {
+        exhausted = true;
+        break;
+      }
+      Config q = attempt == 0 ? seed : r_.random_config(rng);
+      if (attempt == 0) r_.clamp(q);
+      ++res.stats.attempts;
+      if (detail::lm_solve(r_, target, q, o.max_iterations, -1, res.stats)) sink.offer(q);
+      if (sink.full()) break;
+    }
+    sink.finish(exhausted);
+    res.stats.seconds = clock.elapsed();
+    return res;
+  }
+  /// `ik_all` seeded at the middle of the joint limits.
+  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
+    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
+  }
+  /// The first solution found from `seed` (then random restarts), within the budget.
+  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
+    o.first_only = true;
+    return ik_all(target, seed, o);
+  }
+
+ private:
+  const R& r_;
+};
+
+}  // namespace plankton::kinematics
+
+namespace plankton::kinematics {
+
+/// Analytic Fetch IK (model kept by reference; it must outlive the solver).
+class FetchIk {
+ public:
+  using Config = Fetch::Config;     ///< torso + 7 arm joints
+  using Result = IkResult<8>;       ///< result type
+  static constexpr double default_pan_resolution = 0.02;  ///< pan sweep step (rad)
+  static constexpr int default_torso_samples = 9;         ///< torso values in a sweep
+
+  /// Read the link geometry from `robot` (FK at the zero configuration).
+  explicit FetchIk(const Fetch& robot) : r_(robot) {
+    auto ws = r_.make_workspace();
+    r_.fk(Config::Zero(), ws);
+    auto pos = [&](const char* n) { return ws.link_pose(r_.link_index(n)).translation(); };
+    pan0_ = pos("shoulder_pan_link");
+    s_off_ = pos("shoulder_lift_link") - pan0_;
+    upper_ = (pos("elbow_flex_link") - pos("shoulder_lift_link")).norm();
+    fore_ = (pos("wrist_flex_link") - pos("elbow_flex_link")).norm();
+    hand_ = (pos("gripper_link") - pos("wrist_flex_link")).norm();
+  }
+
+  /// All solutions at one (torso, pan) cell appended to `sink` (verified there); returns candidates produced.
+  template <class Sink>
+  int solve_cell(const Pose& target, double torso, double pan, Sink& sink) const noexcept {
+    const Eigen::Matrix3d& R = target.linear();
+    const Vec3 W = target.translation() - hand_ * R.col(0);
+    const Vec3 P = pan0_ + Vec3(0, 0, torso);
+    const double c1 = std::cos(pan), s1 = std::sin(pan);
+    const Vec3 rel = W - P;
+    const Vec3 w(c1 * rel.x() + s1 * rel.y(), -s1 * rel.x() + c1 * rel.y(), rel.z());
+    const Vec3 d = w - s_off_;
+    const double a = upper_, b = fore_;
+    const double c4 = (d.squaredNorm() - a * a - b * b) / (2 * a * b);
+    if (c4 < -1.0 || c4 > 1.0) return 0;
+    int produced = 0;
+    for (int es = 0; es < 2; ++es) {
+      const double q4 = es == 0 ? std::acos(c4) : -std::acos(c4);
+      const double vx = a + b * std::cos(q4), vz = -b * std::sin(q4);
+      if (std::abs(vz) < 1e-12) continue;  // elbow stretched: upperarm_roll undetermined (singular set)
+      const double s3 = -d.y() / vz;
+      if (s3 < -1.0 || s3 > 1.0) continue;
+      const double base3 = std::asin(s3);
+      for (int rs = 0; rs < 2; ++rs) {
+        const double q3 = rs == 0 ? base3 : std::numbers::pi - base3;
+        const double A = vx, C = std::cos(q3) * vz;
+        const double n = A * A + C * C;
+        const double q2 = std::atan2((C * d.x() - A * d.z()) / n, (A * d.x() + C * d.z()) / n);
+        const Eigen::Matrix3d R0 = (Eigen::AngleAxisd(pan, Vec3::UnitZ()) * Eigen::AngleAxisd(q2, Vec3::UnitY()) *
+                                    Eigen::AngleAxisd(q3, Vec3::UnitX()) * Eigen::AngleAxisd(q4, Vec3::UnitY()))
+                                       .toRotationMatrix();
+        const Eigen::Matrix3d M = R0.transpose() * R;  // = Rx(q5) Ry(q6) Rx(q7)
+        const double c6 = std::clamp(M(0, 0), -1.0, 1.0);
+        for (int ws = 0; ws < 2; ++ws) {
+          const double q6 = ws == 0 ? std::acos(c6) : -std::acos(c6);
+          const double s6 = std::sin(q6);
+          if (std::abs(s6) < 1e-12) continue;  // wrist_flex = 0: forearm/wrist roll coupled (singular set)
+          const double q5 = std::atan2(M(1, 0) / s6, -M(2, 0) / s6);
+          const double q7 = std::atan2(M(0, 1) / s6, M(0, 2) / s6);
+          Config q;
+          q << torso, pan, q2, q3, q4, q5, q6, q7;
+          produced += expand_periodic(q, sink);
+        }
+      }
+    }
+    return produced;
+  }
+
+  /// Solutions over the free-parameter sweep (or at the fixed values of `o`), nearest to `seed` first.
+  [[nodiscard]] Result ik_all(const Pose& target, const Config& seed, const IkOptions& o = {}) const noexcept {
+    Result res;
+    BudgetClock clock = o.budget.start();
+    if (!valid_target(target)) {
+      res.status = Status::invalid_goal;
+      return res;
+    }
+    detail::SolutionSink<Fetch> sink(r_, target, seed, o, res);
+    const double tlo = r_.lower()[0], thi = r_.upper()[0], plo = r_.lower()[1], phi = r_.upper()[1];
+    const double pres = o.free_resolution > 0 ? o.free_resolution : default_pan_resolution;
+    const int tn = o.torso ? 1 : (o.torso_samples > 0 ? o.torso_samples : default_torso_samples);
+    const double tstep = tn > 1 ? (thi - tlo) / (tn - 1) : 0.0;
+    const int pn = o.free_value ? 1 : static_cast<int>(std::ceil((phi - plo) / pres)) + 1;
+    const double pstep = pn > 1 ? (phi - plo) / (pn - 1) : 0.0;
+    // Grid indices nearest to the seed, then alternate outward (so the first solution is near the seed).
+    const int t0 = tn > 1 ? static_cast<int>(std::lround((std::clamp(seed[0], tlo, thi) - tlo) / tstep)) : 0;
+    const int p0 = pn > 1 ? static_cast<int>(std::lround((std::clamp(seed[1], plo, phi) - plo) / pstep)) : 0;
+    bool exhausted = false;
+    // The seed's own cell first: a seed that solves the target (or is close) yields the nearest solutions.
+    if (!o.torso || !o.free_value) {
+      ++res.stats.attempts;
+      solve_cell(target, o.torso ? *o.torso : std::clamp(seed[0], tlo, thi),
+                 o.free_value ? *o.free_value : std::clamp(seed[1], plo, phi), sink);
+    }
+    Outward tw{t0, tn};
+    int tk = 0;
+    while (!sink.full() && !exhausted && tw.next(tk)) {
+      const double t = o.torso ? *o.torso : tlo + tk * tstep;
+      Outward pw{p0, pn};
+      int pk = 0;
+      while (pw.next(pk)) {
+        const double p = o.free_value ? *o.free_value : plo + pk * pstep;
+        ++res.stats.attempts;
+        solve_cell(target, t, p, sink);
+        if (sink.full()) break;
+        if (clock.exhausted(res.stats.attempts)) {
+          exhausted = true;
+          break;
+        }
+      }
+    }
+    sink.finish(exhausted);
+    res.stats.seconds = clock.elapsed();
+    return res;
+  }
+  /// `ik_all` seeded at the middle of the joint limits.
+  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
+    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
+  }
+  /// First solution of the sweep that starts at the seed's torso and pan.
+  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
+    o.first_only = true;
+    return ik_all(target, seed, o);
+  }
+  /// The model.
+  [[nodiscard]] const Fetch& robot() const noexcept { return r_; }
+
+ private:
+  /// Indices c, c+1, c-1, c+2, c-2, ... restricted to [0, n).
+  struct Outward {
+    int c, n, step = 0;
+    bool next(int& idx) noexcept {
+      while (step <= 2 * n + 2) {
+        const int k = step++;
+        idx = k == 0 ? c : (k % 2 == 1 ? c + (k + 1) / 2 : c - k / 2);
+        if (idx >= 0 && idx < n) return true;
+      }
+      return false;
+    }
+  };
+  /// Offer `q` with every combination of 2 pi shifts of the continuous joints (indices 3, 5, 7) in range.
+  template <class Sink>
+  int expand_periodic(Config q, Sink& sink) const noexcept {
+    static constexpr std::array<int, 3> idx{3, 5, 7};
+    int produced = 0;
+    auto rec = [&](auto&& self, int k) -> void {
+      if (k == 3) {
+        ++produced;
+        sink.offer(q);
+        return;
+      }
+      const int i = idx[static_cast<std::size_t>(k)];
+      const double base = q[i];
+      const double lo = r_.lower()[i], hi = r_.upper()[i];
+      const double two_pi = 2 * std::numbers::pi;
+      double m = std::fmod(base - lo, two_pi);
+      if (m < 0) m += two_pi;
+      if (m > two_pi - 1e-12) m -= two_pi;
+      double v = lo + m;  // smallest representative >= lo (up to rounding)
+      for (; v <= hi + 1e-12; v += two_pi) {
+        q[i] = std::clamp(v, lo, hi);
+        self(self, k + 1);
+      }
+      q[i] = base;
+    };
+    rec(rec, 0);
+    return produced;
+  }
+
+  const Fetch& r_;
+  Vec3 pan0_, s_off_;
+  double upper_ = 0, fore_ = 0, hand_ = 0;
+};
+
+}  // namespace plankton::kinematics
+// #include <plankton/kinematics/urdf.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/urdf.hpp
+/// Runtime URDF loader (pugixml; compiled only with `PLANKTON_WITH_URDF`, i.e. when linking `plankton::urdf`):
+/// builds a `SerialChain<Eigen::Dynamic>` from the joints on the path between a base and a tip link, for robots
+/// plankton has no compiled model of. Collision `box`/`cylinder`/`sphere` geometry on the path links becomes
+/// `Shape`s (meshes are skipped). Bad input throws `InputError` with ids `plankton.kinematics.urdf.*` and a
+/// `file:line:col (element/attribute)` location.
+
+#ifdef PLANKTON_WITH_URDF
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <pugixml.hpp>
+
+
+namespace plankton::kinematics {
+
+/// Options of the URDF loader.
+struct UrdfOptions {
+  double continuous_range = std::numbers::pi;  ///< continuous joints get [-range, range] for planning
+  Pose tcp_offset = Pose::Identity();           ///< TCP in the tip link frame
+  bool collision_shapes = true;                 ///< read box/cylinder/sphere collision geometry of path links
+};
+
+namespace detail {
+
+/// 1-based line and column of a byte offset in `text`.
+inline SourceLocation urdf_location(const std::string& file, const std::string& text, std::ptrdiff_t offset,
+                                    std::string field) {
+  SourceLocation loc{file, 1, 1, std::move(field)};
+  if (offset < 0) {
+    loc.line = 0;
+    loc.column = 0;
+    return loc;
+  }
+  for (std::ptrdiff_t i = 0; i < offset && i < static_cast<std::ptrdiff_t>(text.size()); ++i) {
+    if (text[static_cast<std::size_t>(i)] == '\n') {
+      ++loc.line;
+      loc.column = 1;
+    } else {
+      ++loc.column;
+    }
+  }
+  return loc;
+}
+
+/// Reads elements of one URDF document, throwing located errors.
+class UrdfReader {
+ public:
+  UrdfReader(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {}
+  [[noreturn]] void fail(const std::string& what, const pugi::xml_node& n, const std::string& field,
+                         const std::string& msg) const {
+    ::plankton::detail::throw_input_error("plankton.kinematics.urdf." + what, urdf_location(file_, text_, n.offset_debug(), field), msg);
+  }
+  [[nodiscard]] std::string attr(const pugi::xml_node& n, const char* name, const std::string& ctx) const {
+    const pugi::xml_attribute a = n.attribute(name);
+    if (!a) fail("missing_attribute", n, ctx + "/@" + name, "<" + std::string(n.name()) + "> needs attribute '" + name + "'");
+    return a.value();
+  }
+  [[nodiscard]] double number(const pugi::xml_node& n, const char* name, double def, const std::string& ctx) const {
+    const pugi::xml_attribute a = n.attribute(name);
+    if (!a) return def;
+    return parse(a.value(), n, ctx + "/@" + name);
+  }
+  [[nodiscard]] double parse(const std::string& s, const pugi::xml_node& n, const std::string& field) const {
+    const char* b = s.c_str();
+    char* e = nullptr;
+    const double v = std::strtod(b, &e);
+    while (e && (*e == ' ' || *e == '\t' || *e == '\n' || *e == '\r')) ++e;
+    if (e == b || (e && *e != '\0') || !std::isfinite(v))
+      fail("bad_number", n, field, "'" + s + "' is not a finite number");
+    return v;
+  }
+  [[nodiscard]] Vec3 vec3(const pugi::xml_node& n, const char* name, const Vec3& def, const std::string& ctx) const {
+    const pugi::xml_attribute a = n.attribute(name);
+    if (!a) return def;
+    std::istringstream is(a.value());
+    std::vector<std::string> tok;
+    for (std::string t; is >> t;) tok.push_back(t);
+    if (tok.size() != 3)
+      fail("bad_vector", n, ctx + "/@" + name, "'" + std::string(a.value()) + "' must be three numbers");
+    return Vec3(parse(tok[0], n, ctx + "/@" + name), parse(tok[1], n, ctx + "/@" + name),
+                parse(tok[2], n, ctx + "/@" + name));
+  }
+  [[nodiscard]] Pose origin(const pugi::xml_node& parent, const std::string& ctx) const {
+    const pugi::xml_node o = parent.child("origin");
+    if (!o) return Pose::Identity();
+    return pose_from_xyz_rpy(vec3(o, "xyz", Vec3::Zero(), ctx + "/origin"), vec3(o, "rpy", Vec3::Zero(), ctx + "/origin"));
+  }
+
+ private:
+  std::string file_;
+  const std::string& text_;
+};
+
+}  // namespace detail
+
+/// Build the chain `base` -> `tip` from URDF text (`file` names it in errors).
+[[nodiscard]] inline SerialChain<Eigen::Dynamic> parse_urdf(const std::string& text, const std::string& base,
+                                                            const std::string& tip, const UrdfOptions& opt = {},
+                                                            const std::string& file = "<string>") {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result pr = doc.load_buffer(text.data(), text.size());
+  if (!pr)
+    ::plankton::detail::throw_input_error("plankton.kinematics.urdf.xml", detail::urdf_location(file, text, pr.offset, ""),
+                              std::string("malformed XML: ") + pr.description());
+  const detail::UrdfReader rd(file, text);
+  const pugi::xml_node robot = doc.child("robot");
+  if (!robot)
+    ::plankton::detail::throw_input_error("plankton.kinematics.urdf.no_robot", detail::urdf_location(file, text, 0, "robot"),
+                              "the document has no <robot> root element");
+  // Links (for existence checks and collision geometry) and joints by child link.
+  std::vector<pugi::xml_node> links, joints;
+  for (pugi::xml_node l : robot.children("link")) {
+    (void)rd.attr(l, "name", "link");
+    links.push_back(l);
+  }
+  for (pugi::xml_node j : robot.children("joint")) joints.push_back(j);
+  auto find_link = [&](const std::string& n) -> pugi::xml_node {
+    for (const auto& l : links)
+      if (n == l.attribute("name").value()) return l;
+    return {};
+  };
+  if (!find_link(base))
+    ::plankton::detail::throw_input_error("plankton.kinematics.urdf.unknown_link", {file, 0, 0, "base"},
+                              "base link '" + base + "' is not in the URDF");
+  if (!find_link(tip))
+    ::plankton::detail::throw_input_error("plankton.kinematics.urdf.unknown_link", {file, 0, 0, "tip"},
+                              "tip link '" + tip + "' is not in the URDF");
+  // Walk from the tip up to the base.
+  std::vector<pugi::xml_node> path;
+  std::string cur = tip;
+  while (cur != base) {
+    pugi::xml_node found;
+    for (const auto& j : joints) {
+      const pugi::xml_node c = j.child("child");
+      if (!c) rd.fail("missing_element", j, "joint/child", "<joint> needs a <child> element");
+      if (rd.attr(c, "link", "joint/child") == cur) {
+        found = j;
+        break;
+      }
+    }
+    if (!found)
+      ::plankton::detail::throw_input_error("plankton.kinematics.urdf.no_path", {file, 0, 0, "tip"},
+                                "link '" + tip + "' is not below '" + base + "' (no joint has child '" + cur + "')");
+    if (path.size() > joints.size()) rd.fail("cycle", found, "joint", "the joint graph has a cycle");
+    path.push_back(found);
+    const pugi::xml_node p = found.child("parent");
+    if (!p) rd.fail("missing_element", found, "joint/parent", "<joint> needs a <parent> element");
+    cur = rd.attr(p, "link", "joint/parent");
+  }
+  std::reverse(path.begin(), path.end());
+
+  ChainSpec spec;
+  spec.base = base;
+  spec.tcp_link = tip;
+  spec.tcp_offset = opt.tcp_offset;
+  for (const auto& j : path) {
+    JointSpec js;
+    js.name = rd.attr(j, "name", "joint");
+    const std::string ctx = "joint[" + js.name + "]";
+    const std::string type = rd.attr(j, "type", ctx);
+    if (type == "fixed") js.type = JointType::fixed;
+    else if (type == "revolute") js.type = JointType::revolute;
+    else if (type == "continuous") js.type = JointType::continuous;
+    else if (type == "prismatic") js.type = JointType::prismatic;
+    else
+      rd.fail("unsupported_joint_type", j, ctx + "/@type",
+              "joint type '" + type + "' is not supported (fixed, revolute, continuous, prismatic)");
+    js.parent = rd.attr(j.child("parent"), "link", ctx + "/parent");
+    js.child = rd.attr(j.child("child"), "link", ctx + "/child");
+    js.origin = rd.origin(j, ctx);
+    if (js.type != JointType::fixed) {
+      const pugi::xml_node ax = j.child("axis");
+      js.axis = ax ? rd.vec3(ax, "xyz", Vec3::UnitX(), ctx + "/axis") : Vec3::UnitX();
+      if (!(js.axis.norm() > 1e-12)) rd.fail("bad_axis", ax ? ax : j, ctx + "/axis/@xyz", "the joint axis is zero");
+      const pugi::xml_node lim = j.child("limit");
+      if (js.type == JointType::continuous) {
+        js.lower = -opt.continuous_range;
+        js.upper = opt.continuous_range;
+        js.velocity = lim ? rd.number(lim, "velocity", 0, ctx + "/limit") : 0;
+      } else {
+        if (!lim) rd.fail("missing_limit", j, ctx + "/limit", "a " + type + " joint needs a <limit> element");
+        js.lower = rd.number(lim, "lower", 0, ctx + "/limit");
+        js.upper = rd.number(lim, "upper", 0, ctx + "/limit");
+        js.velocity = rd.number(lim, "velocity", 0, ctx + "/limit");
+        if (js.lower > js.upper) rd.fail("bad_limits", lim, ctx + "/limit", "lower limit is above the upper limit");
+      }
+      if (const pugi::xml_node m = j.child("mimic")) {
+        js.mimic = rd.attr(m, "joint", ctx + "/mimic");
+        js.multiplier = rd.number(m, "multiplier", 1, ctx + "/mimic");
+        js.offset = rd.number(m, "offset", 0, ctx + "/mimic");
+        bool on_path = false;
+        for (const auto& o : path) on_path = on_path || js.mimic == o.attribute("name").value();
+        if (!on_path) js.mimic.clear();  // master outside the chain: the joint becomes a configuration joint
+      }
+    }
+    spec.joints.push_back(std::move(js));
+  }
+  if (opt.collision_shapes) {
+    std::vector<std::string> names{base};
+    for (const auto& js : spec.joints) names.push_back(js.child);
+    for (const auto& n : names) {
+      const pugi::xml_node l = find_link(n);
+      for (pugi::xml_node c : l.children("collision")) {
+        const std::string ctx = "link[" + n + "]/collision";
+        const Pose o = rd.origin(c, ctx);
+        const pugi::xml_node g = c.child("geometry");
+        if (!g) continue;
+        Shape s;
+        if (const pugi::xml_node b = g.child("box")) {
+          s.type = ShapeType::box;
+          s.half_extents = 0.5 * rd.vec3(b, "size", Vec3::Zero(), ctx + "/geometry/box");
+        } else if (const pugi::xml_node cy = g.child("cylinder")) {
+          s.type = ShapeType::cylinder;
+          s.radius = rd.parse(rd.attr(cy, "radius", ctx + "/geometry/cylinder"), cy, ctx + "/geometry/cylinder/@radius");
+          s.length = rd.parse(rd.attr(cy, "length", ctx + "/geometry/cylinder"), cy, ctx + "/geometry/cylinder/@length");
+        } else if (const pugi::xml_node sp = g.child("sphere")) {
+          s.type = ShapeType::sphere;
+          s.radius = rd.parse(rd.attr(sp, "radius", ctx + "/geometry/sphere"), sp, ctx + "/geometry/sphere/@radius");
+        } else {
+          continue;  // meshes: not represented as primitives
+        }
+        s.origin = o;
+        spec.shapes.emplace_back(n, s);
+      }
+    }
+  }
+  return SerialChain<Eigen::Dynamic>(spec);
+}
+
+/// Build the chain `base` -> `tip` from a URDF file.
+[[nodiscard]] inline SerialChain<Eigen::Dynamic> load_urdf(const std::string& path, const std::string& base,
+                                                           const std::string& tip, const UrdfOptions& opt = {}) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    ::plankton::detail::throw_input_error("plankton.kinematics.urdf.file_not_found", {path, 0, 0, ""},
+                              "cannot open URDF file '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_urdf(ss.str(), base, tip, opt, path);
+}
+
+}  // namespace plankton::kinematics
+
+#endif  // PLANKTON_WITH_URDF
+// #include <plankton/kinematics/yumi.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/yumi.hpp
+/// ABB YuMi (IRB 14000): the whole robot (14 arm joints + 2 grippers) and the single-arm planning view.
+///
+/// Base frame `yumi_body`. Joint order per arm is the URDF chain order (ABB axes 1, 2, 7, 3, 4, 5, 6). The TCP is
+/// ABB's default finger tool frame, `gripper_*_base` + 0.1142 m along z (KINEMATICS.md §1.3). Joint data from
+/// `OrebroUniversity/yumi` @ `fb7f57df` (see detail/yumi_data.hpp); the URDF is used as published (no elbow-offset
+/// correction, KINEMATICS.md §1.5). Position and velocity limits are the URDF's. **Acceleration limits are not in
+/// the URDF or the MoveIt config; plankton uses the velocity limit per second (3.1416 rad/s² for axes 1, 2, 7, 3,
+/// 6.9813 rad/s² for axes 4, 5, 6, 2 m/s² for the fingers): a conservative choice of ours, not an ABB value.**
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+// #include <plankton/kinematics/detail/yumi_data.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/detail/yumi_data.hpp
+/// Derived yumi model data, generated by `tools/gen_robot_data.py yumi` (do not edit by hand).
+///
+/// Joints: `OrebroUniversity/yumi yumi_description/urdf/yumi.urdf` @ commit `fb7f57df05444e6a28df6eda26034de730b8f8fe`
+/// (origins, axes, limits, mimic tags; only the numbers, not the file). Allowed pairs: SRDF
+/// `yumi_moveit_config/config/yumi.srdf` `disable_collisions` @ the same commit. Collision fits: ../shared/robots/KINEMATICS.md
+/// section 3.1 (capsules/boxes fitted to the collision meshes).
+
+
+namespace plankton::kinematics::detail::yumi_data {
+
+// clang-format off
+/// URDF joints below the base link, depth first (parents before children).
+inline constexpr JointRow joints[] = {
+    {"yumi_joint_1_r", JointType::revolute, "yumi_body", "yumi_link_1_r", {0.05355, -0.0725, 0.41492}, {-0.9795, -0.5682, -2.3155}, {0.0, 0.0, 1.0}, -2.94087978961, 2.94087978961, 3.14159265359, "", 1.0, 0.0},
+    {"yumi_joint_2_r", JointType::revolute, "yumi_link_1_r", "yumi_link_2_r", {0.03, 0.0, 0.1}, {1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -2.50454747661, 0.759218224618, 3.14159265359, "", 1.0, 0.0},
+    {"yumi_joint_7_r", JointType::revolute, "yumi_link_2_r", "yumi_link_3_r", {-0.03, 0.17283, 0.0}, {-1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -2.94087978961, 2.94087978961, 3.14159265359, "", 1.0, 0.0},
+    {"yumi_joint_3_r", JointType::revolute, "yumi_link_3_r", "yumi_link_4_r", {-0.04188, 0.0, 0.07873}, {1.57079632679, -1.57079632679, 0.0}, {0.0, 0.0, 1.0}, -2.15548162621, 1.3962634016, 3.14159265359, "", 1.0, 0.0},
+    {"yumi_joint_4_r", JointType::revolute, "yumi_link_4_r", "yumi_link_5_r", {0.0405, 0.16461, 0.0}, {-1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -5.06145483078, 5.06145483078, 6.98131700798, "", 1.0, 0.0},
+    {"yumi_joint_5_r", JointType::revolute, "yumi_link_5_r", "yumi_link_6_r", {-0.027, 0.0, 0.10039}, {1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -1.53588974176, 2.40855436775, 6.98131700798, "", 1.0, 0.0},
+    {"yumi_joint_6_r", JointType::revolute, "yumi_link_6_r", "yumi_link_7_r", {0.027, 0.029, 0.0}, {-1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -3.99680398707, 3.99680398707, 6.98131700798, "", 1.0, 0.0},
+    {"yumi_link_7_r_joint", JointType::fixed, "yumi_link_7_r", "gripper_r_base", {0.0, 0.0, 0.007}, {0.0, 0.0, 3.14159265359}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"gripper_r_joint", JointType::prismatic, "gripper_r_base", "gripper_r_finger_r", {0.0, -0.0065, 0.0837}, {0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}, 0.0, 0.025, 2.0, "", 1.0, 0.0},
+    {"gripper_r_joint_m", JointType::prismatic, "gripper_r_base", "gripper_r_finger_l", {0.0, 0.0065, 0.0837}, {0.0, 0.0, 3.14159265359}, {-1.0, 0.0, 0.0}, 0.0, 0.025, 2.0, "gripper_r_joint", 1.0, 0.0},
+    {"yumi_joint_1_l", JointType::revolute, "yumi_body", "yumi_link_1_l", {0.05355, 0.0725, 0.41492}, {0.9781, -0.5716, 2.318}, {0.0, 0.0, 1.0}, -2.94087978961, 2.94087978961, 3.14159265359, "", 1.0, 0.0},
+    {"yumi_joint_2_l", JointType::revolute, "yumi_link_1_l", "yumi_link_2_l", {0.03, 0.0, 0.1}, {1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -2.50454747661, 0.759218224618, 3.14159265359, "", 1.0, 0.0},
+    {"yumi_joint_7_l", JointType::revolute, "yumi_link_2_l", "yumi_link_3_l", {-0.03, 0.17283, 0.0}, {-1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -2.94087978961, 2.94087978961, 3.14159265359, "", 1.0, 0.0},
+    {"yumi_joint_3_l", JointType::revolute, "yumi_link_3_l", "yumi_link_4_l", {-0.04188, 0.0, 0.07873}, {1.57079632679, -1.57079632679, 0.0}, {0.0, 0.0, 1.0}, -2.15548162621, 1.3962634016, 3.14159265359, "", 1.0, 0.0},
+    {"yumi_joint_4_l", JointType::revolute, "yumi_link_4_l", "yumi_link_5_l", {0.0405, 0.16461, 0.0}, {-1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -5.06145483078, 5.06145483078, 6.98131700798, "", 1.0, 0.0},
+    {"yumi_joint_5_l", JointType::revolute, "yumi_link_5_l", "yumi_link_6_l", {-0.027, 0.0, 0.10039}, {1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -1.53588974176, 2.40855436775, 6.98131700798, "", 1.0, 0.0},
+    {"yumi_joint_6_l", JointType::revolute, "yumi_link_6_l", "yumi_link_7_l", {0.027, 0.029, 0.0}, {-1.57079632679, 0.0, 0.0}, {0.0, 0.0, 1.0}, -3.99680398707, 3.99680398707, 6.98131700798, "", 1.0, 0.0},
+    {"yumi_link_7_l_joint", JointType::fixed, "yumi_link_7_l", "gripper_l_base", {0.0, 0.0, 0.007}, {0.0, 0.0, 3.14159265359}, {1.0, 0.0, 0.0}, 0.0, 0.0, 0.0, "", 1.0, 0.0},
+    {"gripper_l_joint", JointType::prismatic, "gripper_l_base", "gripper_l_finger_r", {0.0, -0.0065, 0.0837}, {0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}, 0.0, 0.025, 2.0, "", 1.0, 0.0},
+    {"gripper_l_joint_m", JointType::prismatic, "gripper_l_base", "gripper_l_finger_l", {0.0, 0.0065, 0.0837}, {0.0, 0.0, 3.14159265359}, {-1.0, 0.0, 0.0}, 0.0, 0.025, 2.0, "gripper_l_joint", 1.0, 0.0},
+};
+
+/// SRDF disable_collisions pairs.
+inline constexpr PairRow disabled_pairs[] = {
+    {"gripper_l_base", "gripper_l_finger_l"},
+    {"gripper_l_base", "gripper_l_finger_r"},
+    {"gripper_l_base", "yumi_link_3_l"},
+    {"gripper_l_base", "yumi_link_4_l"},
+    {"gripper_l_base", "yumi_link_6_l"},
+    {"gripper_l_base", "yumi_link_7_l"},
+    {"gripper_l_finger_l", "gripper_l_finger_r"},
+    {"gripper_l_finger_l", "yumi_link_3_l"},
+    {"gripper_l_finger_l", "yumi_link_4_l"},
+    {"gripper_l_finger_l", "yumi_link_5_l"},
+    {"gripper_l_finger_l", "yumi_link_6_l"},
+    {"gripper_l_finger_l", "yumi_link_7_l"},
+    {"gripper_r_base", "gripper_r_finger_l"},
+    {"gripper_r_base", "gripper_r_finger_r"},
+    {"gripper_r_base", "yumi_link_3_r"},
+    {"gripper_r_base", "yumi_link_4_r"},
+    {"gripper_r_base", "yumi_link_6_r"},
+    {"gripper_r_base", "yumi_link_7_r"},
+    {"gripper_r_finger_l", "gripper_r_finger_r"},
+    {"gripper_r_finger_r", "yumi_link_3_r"},
+    {"gripper_r_finger_r", "yumi_link_4_r"},
+    {"gripper_r_finger_r", "yumi_link_5_r"},
+    {"gripper_r_finger_r", "yumi_link_6_r"},
+    {"gripper_r_finger_r", "yumi_link_7_r"},
+    {"yumi_body", "yumi_link_1_l"},
+    {"yumi_body", "yumi_link_1_r"},
+    {"yumi_link_1_l", "yumi_link_1_r"},
+    {"yumi_link_1_l", "yumi_link_2_l"},
+    {"yumi_link_1_l", "yumi_link_3_l"},
+    {"yumi_link_1_r", "yumi_link_2_r"},
+    {"yumi_link_1_r", "yumi_link_3_r"},
+    {"yumi_link_2_l", "yumi_link_3_l"},
+    {"yumi_link_2_r", "yumi_link_3_r"},
+    {"yumi_link_3_l", "yumi_link_4_l"},
+    {"yumi_link_3_l", "yumi_link_5_l"},
+    {"yumi_link_3_l", "yumi_link_6_l"},
+    {"yumi_link_3_l", "yumi_link_7_l"},
+    {"yumi_link_3_r", "yumi_link_4_r"},
+    {"yumi_link_3_r", "yumi_link_5_r"},
+    {"yumi_link_3_r", "yumi_link_6_r"},
+    {"yumi_link_3_r", "yumi_link_7_r"},
+    {"yumi_link_4_l", "yumi_link_5_l"},
+    {"yumi_link_4_l", "yumi_link_6_l"},
+    {"yumi_link_4_l", "yumi_link_7_l"},
+    {"yumi_link_4_r", "yumi_link_5_r"},
+    {"yumi_link_4_r", "yumi_link_6_r"},
+    {"yumi_link_4_r", "yumi_link_7_r"},
+    {"yumi_link_5_l", "yumi_link_6_l"},
+    {"yumi_link_5_r", "yumi_link_6_r"},
+    {"yumi_link_6_l", "yumi_link_7_l"},
+    {"yumi_link_6_r", "yumi_link_7_r"},
+};
+
+/// Collision fits (link frame).
+inline constexpr FitRow fits[] = {
+    {"yumi_body", {-0.0939, 0.0001, -0.0020}, {-0.0939, 0.0001, 0.3631}, 0.2828, {-0.3607, -0.1997, -0.1000}, {0.1349, 0.1997, 0.4709}, false},
+    {"yumi_link_1_r", {-0.0004, 0.0006, 0.0272}, {0.0306, -0.0553, 0.0992}, 0.0675, {-0.0614, -0.0780, 0.0000}, {0.0787, 0.0624, 0.1489}, true},
+    {"yumi_link_2_r", {-0.0005, -0.0012, -0.0295}, {-0.0296, 0.1412, -0.0063}, 0.0624, {-0.0849, -0.0483, -0.0780}, {0.0483, 0.1728, 0.0536}, true},
+    {"yumi_link_3_r", {-0.0427, -0.0385, 0.0783}, {0.0004, 0.0000, 0.0305}, 0.0545, {-0.0901, -0.0791, 0.0000}, {0.0474, 0.0475, 0.1269}, true},
+    {"yumi_link_4_r", {0.0026, -0.0002, -0.0294}, {0.0422, 0.1369, 0.0086}, 0.0563, {-0.0482, -0.0482, -0.0782}, {0.0852, 0.1646, 0.0476}, true},
+    {"yumi_link_5_r", {0.0032, -0.0016, 0.0035}, {-0.0281, -0.0568, 0.0936}, 0.0450, {-0.0590, -0.0704, 0.0000}, {0.0415, 0.0415, 0.1323}, true},
+    {"yumi_link_6_r", {-0.0095, -0.0171, -0.0230}, {0.0242, -0.0101, -0.0045}, 0.0565, {-0.0335, -0.0663, -0.0667}, {0.0679, 0.0328, 0.0270}, false},
+    {"yumi_link_7_r", {0.0000, 0.0000, 0.0035}, {0.0000, 0.0000, 0.0035}, 0.0317, {-0.0315, -0.0315, -0.0110}, {0.0315, 0.0315, 0.0125}, false},
+    {"gripper_r_base", {0.0000, 0.0039, 0.0198}, {0.0000, 0.0039, 0.0619}, 0.0419, {-0.0416, -0.0345, 0.0000}, {0.0416, 0.0345, 0.0931}, false},
+    {"gripper_r_finger_r", {-0.0019, 0.0060, 0.0000}, {-0.0019, 0.0060, 0.0416}, 0.0107, {-0.0109, -0.0045, 0.0000}, {0.0000, 0.0167, 0.0522}, false},
+    {"gripper_r_finger_l", {-0.0019, 0.0060, 0.0000}, {-0.0019, 0.0060, 0.0416}, 0.0107, {-0.0109, -0.0045, 0.0000}, {0.0000, 0.0167, 0.0522}, false},
+};
+// clang-format on
+
+}  // namespace plankton::kinematics::detail::yumi_data
+
+namespace plankton::kinematics {
+
+/// Which YuMi arm.
+enum class Arm : std::uint8_t {
+  left,   ///< ROB_L, joints `*_l`
+  right,  ///< ROB_R, joints `*_r`
+};
+
+/// TCP offset along z of `gripper_*_base` (ABB `SG_FRAME_FINGERS`, 114.2 mm).
+inline constexpr double yumi_tcp_z = 0.1142;
+/// Finger travel per finger (m): `gripper_*_joint` in [0, 0.025].
+inline constexpr double yumi_finger_max = 0.025;
+
+namespace detail {
+
+/// "l" or "r".
+[[nodiscard]] inline std::string yumi_side(Arm a) { return a == Arm::left ? "l" : "r"; }
+
+/// The 7 joint names of one arm in chain order.
+[[nodiscard]] inline std::array<std::string, 7> yumi_arm_joints(Arm a) {
+  const std::string s = yumi_side(a);
+  return {"yumi_joint_1_" + s, "yumi_joint_2_" + s, "yumi_joint_7_" + s, "yumi_joint_3_" + s,
+          "yumi_joint_4_" + s, "yumi_joint_5_" + s, "yumi_joint_6_" + s};
+}
+
+/// Left-arm name of a right-arm link of the fit table (same meshes, same link frames).
+[[nodiscard]] inline std::string yumi_mirror_name(std::string n) {
+  if (n.rfind("gripper_r_", 0) == 0) return "gripper_l_" + n.substr(10);
+  if (n.size() > 2 && n.compare(n.size() - 2, 2, "_r") == 0 && n.rfind("yumi_link_", 0) == 0)
+    return n.substr(0, n.size() - 2) + "_l";
+  return n;
+}
+
+/// Joints, shapes, allowed pairs of the whole robot (configuration left to the caller).
+[[nodiscard]] inline ChainSpec yumi_spec() {
+  ChainSpec s;
+  s.base = "yumi_body";
+  for (const auto& r : yumi_data::joints) {
+    JointSpec j = to_spec(r);
+    const bool big = j.name.find("joint_4") != std::string::npos || j.name.find("joint_5") != std::string::npos ||
+                     j.name.find("joint_6") != std::string::npos;
+    j.acceleration = j.type == JointType::prismatic ? 2.0 : (big ? 6.9813 : 3.1416);
+    s.joints.push_back(std::move(j));
+  }
+  for (const auto& f : yumi_data::fits) {
+    if (std::string_view(f.link) == "yumi_body") {
+      // Three-box split of KINEMATICS.md §3.1 (bounds every triangle; 73.5 L instead of 113 L).
+      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3582, -0.1997, -0.100}, {0.1349, 0.1997, 0.100}));
+      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3598, -0.1171, 0.100}, {-0.0582, 0.1174, 0.300}));
+      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3607, -0.1302, 0.300}, {0.0881, 0.1302, 0.471}));
+      continue;
+    }
+    s.shapes.emplace_back(f.link, preferred_shape(f));
+    s.shapes.emplace_back(yumi_mirror_name(f.link), preferred_shape(f));
+  }
+  for (const auto& p : yumi_data::disabled_pairs) s.allowed_pairs.emplace_back(p.a, p.b);
+  return s;
+}
+
+}  // namespace detail
+
+/// ABB's calibration / sync pose of one arm in chain order (j2 = -130 deg, j7 = +-135 deg, j3 = 30 deg, j5 = 40 deg).
+[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_calibration_pose(Arm a) noexcept {
+  Eigen::Matrix<double, 7, 1> q;
+  q << 0.0, -2.2689280275926285, (a == Arm::left ? 1.0 : -1.0) * 2.356194490192345, 0.5235987755982988, 0.0,
+      0.6981317007977318, 0.0;
+  return q;
+}
+
+/// Whole YuMi: configuration = left arm (7, chain order), right arm (7), `gripper_l_joint`, `gripper_r_joint`.
+/// `tcp()`/`jacobian()` refer to the left TCP; `tcp(q, arm)` gives either.
+class Yumi : public SerialChain<16> {
+ public:
+  /// Build the model (all data compiled in).
+  Yumi() : SerialChain<16>(make_spec()) {}
+  using SerialChain<16>::tcp;
+  /// TCP of `arm` in `yumi_body`.
+  [[nodiscard]] Pose tcp(const Config& q, Arm arm) const noexcept {
+    Workspace ws = make_workspace();
+    fk(q, ws);
+    return ws.link_pose(link_index(arm == Arm::left ? "gripper_l_base" : "gripper_r_base")) * tcp_offset();
+  }
+
+ private:
+  static ChainSpec make_spec() {
+    ChainSpec s = detail::yumi_spec();
+    for (const auto& n : detail::yumi_arm_joints(Arm::left)) s.config.push_back(n);
+    for (const auto& n : detail::yumi_arm_joints(Arm::right)) s.config.push_back(n);
+    s.config.push_back("gripper_l_joint");
+    s.config.push_back("gripper_r_joint");
+    s.tcp_link = "gripper_l_base";
+    s.tcp_offset = translation(0, 0, yumi_tcp_z);
+    s.gripper_links = {"gripper_l_finger_r", "gripper_l_finger_l", "gripper_r_finger_r", "gripper_r_finger_l"};
+    return s;
+  }
+};
+
+/// Single-arm planning view of YuMi (7 DOF, chain order). `fk` also places the body, the other arm (held at a
+/// configuration stored in the view, default: ABB calibration pose) and both grippers (opening stored in the view).
+class YumiArm : public SerialChain<7> {
+ public:
+  /// View of `arm`; the other arm at its calibration pose, both grippers at `gripper_opening` per finger.
+  explicit YumiArm(Arm arm, double gripper_opening = 0.0) : SerialChain<7>(make_spec(arm)), arm_(arm) {
+    set_other_arm(yumi_calibration_pose(other()));
+    set_gripper(gripper_opening);
+    set_other_gripper(gripper_opening);
+  }
+  /// The planning arm.
+  [[nodiscard]] Arm arm() const noexcept { return arm_; }
+  /// The other arm.
+  [[nodiscard]] Arm other() const noexcept { return arm_ == Arm::left ? Arm::right : Arm::left; }
+  /// Opening of this arm's gripper, per finger (m, clamped to [0, 0.025]; jaw gap = 2x).
+  void set_gripper(double q) { set_frozen("gripper_" + detail::yumi_side(arm_) + "_joint", clamp_finger(q)); }
+  /// Current finger opening of this arm's gripper.
+  [[nodiscard]] double gripper() const noexcept { return frozen(arm_ == Arm::left ? "gripper_l_joint" : "gripper_r_joint"); }
+  /// Opening of the other arm's gripper, per finger.
+  void set_other_gripper(double q) { set_frozen("gripper_" + detail::yumi_side(other()) + "_joint", clamp_finger(q)); }
+  /// Configuration (chain order) at which the other arm is held.
+  void set_other_arm(const Eigen::Matrix<double, 7, 1>& q) {
+    const auto names = detail::yumi_arm_joints(other());
+    for (int i = 0; i < 7; ++i) set_frozen(names[static_cast<std::size_t>(i)], q[i]);
+  }
+  /// Configuration at which the other arm is held.
+  [[nodiscard]] Eigen::Matrix<double, 7, 1> other_arm() const {
+    const auto names = detail::yumi_arm_joints(other());
+    Eigen::Matrix<double, 7, 1> q;
+    for (int i = 0; i < 7; ++i) q[i] = frozen(names[static_cast<std::size_t>(i)]);
+    return q;
+  }
+
+ private:
+  static double clamp_finger(double q) noexcept { return std::clamp(q, 0.0, yumi_finger_max); }
+  static ChainSpec make_spec(Arm arm) {
+    ChainSpec s = detail::yumi_spec();
+    for (const auto& n : detail::yumi_arm_joints(arm)) s.config.push_back(n);
+    const std::string side = detail::yumi_side(arm);
+    s.tcp_link = "gripper_" + side + "_base";
+    s.tcp_offset = translation(0, 0, yumi_tcp_z);
+    s.gripper_links = {"gripper_" + side + "_finger_r", "gripper_" + side + "_finger_l"};
+    return s;
+  }
+  Arm arm_;
+};
+
+}  // namespace plankton::kinematics
+// #include <plankton/kinematics/yumi_ik.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/yumi_ik.hpp
+/// IK of one YuMi arm with `yumi_joint_7_*` (ABB axis 7, chain position 3) as the free joint.
+///
+/// What this solver is (and is not): YuMi has no closed form for any single free joint (KINEMATICS.md §1.4;
+/// Elias & Wen 2025 solve the 6R left after locking j7 with IK-Geo's `IK_4_6_intersecting`, a 1-D search over q5
+/// with closed-form subproblems). plankton does **not** implement that subproblem scheme yet. It sweeps the free
+/// joint j7 on a grid that starts at the seed and alternates outward; at each j7 value the remaining 6R is solved
+/// by a projected Levenberg-Marquardt iteration (6 x 6, square, so Newton converges quadratically near a solution)
+/// seeded by continuation (the solutions found at the neighbouring j7 value), by the caller's seed and by random
+/// restarts. Every solution is polished to |e| < 1e-11 and FK-verified. `ik_near` (first solution) does not
+/// sweep: it runs the unlocked 7-DOF iteration from the seed (the nearest solution when the seed is close) and
+/// then from random restarts, which succeeds more often per attempt than the locked 6R. `ik_all` sweeps; if the
+/// sweep finds nothing, unlocked random restarts use the rest of the budget.
+
+#include <cmath>
+#include <vector>
+
+
+namespace plankton::kinematics {
+
+/// Free-joint (j7) sweep + locked 6R Levenberg-Marquardt IK for a `YumiArm` (kept by reference).
+class YumiIk {
+ public:
+  using Config = YumiArm::Config;  ///< 7 joints, chain order
+  using Result = IkResult<7>;      ///< result type
+  static constexpr int free_index = 2;                     ///< chain position of yumi_joint_7_*
+  static constexpr double default_resolution = 0.1;        ///< j7 sweep step (rad)
+  static constexpr int restarts_per_cell = 2;              ///< random restarts at each j7 value
+
+  /// Solver for `robot`.
+  explicit YumiIk(const YumiArm& robot) noexcept : r_(robot) {}
+
+  /// Solutions over the j7 sweep (or at `o.free_value`), nearest to `seed` first, within the budget.
+  [[nodiscard]] Result ik_all(const Pose& target, const Config& seed, const IkOptions& o = {}) const noexcept {
+    Result res;
+    BudgetClock clock = o.budget.start();
+    if (!valid_target(target)) {
+      res.status = Status::invalid_goal;
+      return res;
+    }
+    detail::SolutionSink<YumiArm> sink(r_, target, seed, o, res);
+    Rng rng(o.seed);
+    bool exhausted = false;
+    if (o.first_only && !o.free_value) {
+      // First solution: unlocked 7-DOF iterations from the seed, then from random restarts. (Measured: an
+      // unlocked restart succeeds more often than a locked one, so the j7 sweep is kept for ik_all.)
+      for (std::uint64_t attempt = 0; !sink.full(); ++attempt) {
+        if (attempt > 0 && (clock.expired_now() || attempt >= o.budget.iterations)) {
+          exhausted = true;
+          break;
+        }
+        Config q = attempt == 0 ? seed : r_.random_config(rng);
+        r_.clamp(q);
+        ++res.stats.attempts;
+        if (detail::lm_solve(r_, target, q, o.max_iterations, -1, res.stats)) sink.offer(q);
+      }
+      sink.finish(exhausted);
+      res.stats.seconds = clock.elapsed();
+      return res;
+    }
+    const double lo = r_.lower()[free_index], hi = r_.upper()[free_index];
+    const double step = o.free_resolution > 0 ? o.free_resolution : default_resolution;
+    const int n = o.free_value ? 1 : static_cast<int>(std::ceil((hi - lo) / step)) + 1;
+    const double h = n > 1 ? (hi - lo) / (n - 1) : 0.0;
+    const int c = n > 1 ? static_cast<int>(std::lround((std::clamp(seed[free_index], lo, hi) - lo) / h)) : 0;
+    // Cells c, c+1, c-1, c+2, c-2, ...: the upward and downward walks each continue their own solutions.
+    std::vector<Config> up_prev, down_prev, cur;
+    for (int k = 0; k <= 2 * n && !sink.full(); ++k) {
+      const int idx = k == 0 ? c : (k % 2 == 1 ? c + (k + 1) / 2 : c - k / 2);
+      if (idx < 0 || idx >= n) continue;
+      const double v = o.free_value ? *o.free_value : lo + idx * h;
+      std::vector<Config>& prev = idx >= c ? up_prev : down_prev;
+      cur.clear();
+      auto attempt = [&](Config q) {
+        q[free_index] = v;
+        r_.clamp(q);
+        ++res.stats.attempts;
+        if (!detail::lm_solve(r_, target, q, o.max_iterations, free_index, res.stats)) return;
+        sink.offer(q);
+        for (const auto& x : cur)
+          if ((x - q).cwiseAbs().maxCoeff() < o.distinct_tolerance) return;
+        cur.push_back(q);
+      };
+      for (const auto& p : prev) attempt(p);
+      if (!sink.full()) attempt(seed);
+      for (int rr = 0; rr < restarts_per_cell && !sink.full(); ++rr) attempt(r_.random_config(rng));
+      prev = cur;
+      if (idx == c) down_prev = cur;
+      if (clock.expired_now()) {
+        exhausted = true;
+        break;
+      }
+    }
+    // The sweep is exhausted without a solution: unlocked 7-DOF restarts for the rest of the budget.
+    while (res.solutions.empty() && !exhausted && !o.free_value) {
+      if (clock.expired_now() || res.stats.attempts >= o.budget.iterations) {
+        exhausted = true;
+        break;
+      }
+      Config q = r_.random_config(rng);
+      ++res.stats.attempts;
+      if (detail::lm_solve(r_, target, q, o.max_iterations, -1, res.stats)) sink.offer(q);
+    }
+    sink.finish(exhausted);
+    res.stats.seconds = clock.elapsed();
+    return res;
+  }
+  /// `ik_all` seeded at the middle of the joint limits.
+  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
+    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
+  }
+  /// First solution: the unlocked iteration from the seed, then unlocked random restarts.
+  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
+    o.first_only = true;
+    return ik_all(target, seed, o);
+  }
+  /// The model.
+  [[nodiscard]] const YumiArm& robot() const noexcept { return r_; }
+
+ private:
+  const YumiArm& r_;
+};
+
+/// The best IK solver plankton has for `robot`: analytic for Fetch.
+[[nodiscard]] inline FetchIk make_ik(const Fetch& robot) { return FetchIk(robot); }
+/// The best IK solver plankton has for `robot`: the j7 sweep for a YuMi arm.
+[[nodiscard]] inline YumiIk make_ik(const YumiArm& robot) noexcept { return YumiIk(robot); }
+/// The best IK solver plankton has for `robot`: numeric for any other chain.
+template <int N>
+[[nodiscard]] NumericIk<SerialChain<N>> make_ik(const SerialChain<N>& robot) noexcept {
+  return NumericIk<SerialChain<N>>(robot);
+}
+
+}  // namespace plankton::kinematics
 // #include <plankton/motion.hpp>
 // SPDX-License-Identifier: MIT
 /// @file motion.hpp
-/// Umbrella header of the motion module.
+/// Umbrella header of the motion module: joint spaces, checker concepts, samplers, goals, nearest
+/// neighbours, RRT-Connect, BIT*, path simplification, time parameterisation and Cartesian moves.
 
+// #include <plankton/motion/bit_star.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/bit_star.hpp
+/// Batch Informed Trees, BIT* (Gammell, Srinivasa & Barfoot, "Batch Informed Trees (BIT*): Sampling-based
+/// optimal planning via the heuristically guided search of implicit random geometric graphs", ICRA 2015).
+///
+/// Batches of samples (informed ones, drawn in the prolate hyperspheroid of Gammell et al. 2014 once a
+/// solution exists) define an implicit k-nearest random geometric graph that is searched in order of
+/// estimated solution cost: a vertex queue ordered by g_T(v) + h^(v) and an edge queue ordered by
+/// f^ = g_T(v) + c^(v, x) + h^(x) (Alg. 1), with lazy collision checking of the best edge only, rewiring,
+/// and pruning of states that cannot improve the solution (Alg. 2). Anytime: the solution improves until
+/// the budget ends, and every improvement is recorded in the result's cost trace.
+///
+/// Implementation notes: queue keys are lazy (stored at push, recomputed when an entry reaches the top;
+/// costs only decrease, and the end-of-batch test re-keys the whole edge queue, so no promising edge is
+/// dropped); failed edges are cached until the next prune; ties are broken by insertion order, so a seed
+/// fixes the result; the start is also joined to every goal by an implicit edge (so a free straight line
+/// is the first edge tried). Goals may be several configurations (h^ = distance to the nearest); informed
+/// sampling uses the hyperspheroid for a single goal and rejection sampling otherwise.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SVD>
+
+// #include <plankton/motion/bit_star_settings.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/bit_star_settings.hpp
+/// Settings of BIT* (kept apart from the algorithm, as Ruckig and VAMP do).
+
+#include <cstddef>
+
+namespace plankton::motion {
+
+/// Settings of `BitStar`; defaults follow OMPL's BITstar (100 samples per batch, k-nearest RGG).
+struct BitStarSettings {
+  /// Samples drawn per batch (m in Gammell et al. 2015, Alg. 1 line 5).
+  std::size_t samples_per_batch = 100;
+  /// Scale of the k-nearest connection count k = rewire_factor * e (1 + 1/n) log(q) (Karaman & Frazzoli 2011).
+  double rewire_factor = 1.1;
+  /// Sample the informed set (prolate hyperspheroid, Gammell et al. 2014) once a solution exists.
+  bool informed_sampling = true;
+  /// Prune states that cannot improve the solution at the start of a batch (Alg. 2).
+  bool prune = true;
+  /// Only prune when the solution improved by more than this fraction since the last prune.
+  double prune_threshold = 0.05;
+  /// Stop at the first solution instead of improving until the budget ends.
+  bool stop_on_first_solution = false;
+  /// Stop once the solution cost is within this factor of the straight-line lower bound (<= 1: never).
+  double stop_at_cost_factor = 0.0;
+  /// With a goal sampler: goal configurations drawn per batch.
+  std::size_t goal_samples_per_batch = 4;
+  /// Rejection-sampling attempts per informed sample before it is skipped.
+  std::size_t max_sample_attempts = 1000;
+  /// Measure time per phase (sampling, nearest-neighbour queries, checking) into the statistics.
+  bool time_phases = true;
+};
+
+}  // namespace plankton::motion
+// #include <plankton/motion/checker.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/checker.hpp
+/// Validity-checker concepts (OMPL's StateValidityChecker / MotionValidator split, as concepts) and a
+/// discretised motion validator that turns any state checker into a motion validator.
+///
+/// Checkers are taken as non-const references so they can keep counters and scratch space; planners call
+/// them through a reference and never copy them.
+///
+/// **Motion-validity convention:** `is_motion_valid(a, b)` answers whether every state of the straight
+/// segment a -> b is valid *except `a`*, which the caller guarantees to be valid already (OMPL's
+/// `checkMotion(s1, s2)` convention). `b` IS checked (and checked first). Planners check start and goal
+/// states with `is_valid` before they plan.
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <string>
+#include <utility>
+
+// #include <plankton/motion/space.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/space.hpp
+/// Joint (configuration) space: box bounds, optional per-joint weights, weighted Euclidean distance and
+/// straight-line interpolation. `N` is the number of joints or `Eigen::Dynamic` (sized at run time).
+///
+/// The metric is d(a, b) = sqrt(sum_i w_i (a_i - b_i)^2) (w_i = 1 by default). Planners and the
+/// nearest-neighbour structures work in "metric coordinates" y_i = sqrt(w_i) x_i, where d is the plain
+/// Euclidean distance, so kd-trees and the prolate-hyperspheroid sampler of BIT* stay exact.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <string>
+
+
+namespace plankton::motion {
+
+/// A box-bounded joint space R^N with a weighted Euclidean metric (OMPL's RealVectorStateSpace, weighted).
+template <int N>
+class JointSpace {
+ public:
+  /// A configuration: one value per joint (radians or metres).
+  using State = Eigen::Matrix<double, N, 1>;
+  /// Compile-time dimension (`Eigen::Dynamic` when sized at run time).
+  static constexpr int compile_dimension = N;
+
+  /// Space with bounds `lower` <= q <= `upper` and unit weights.
+  /// @throws InputError `plankton.motion.space.bounds` when sizes differ, a bound is not finite or lower > upper.
+  JointSpace(const State& lower, const State& upper) : JointSpace(lower, upper, State::Ones(lower.size())) {}
+
+  /// Space with bounds and per-joint weights w_i > 0 (distance sqrt(sum w_i dq_i^2)).
+  /// @throws InputError `plankton.motion.space.bounds` / `plankton.motion.space.weights` on bad input.
+  JointSpace(const State& lower, const State& upper, const State& weights)
+      : lower_(lower), upper_(upper), weights_(weights), sqrt_weights_(weights.cwiseSqrt()) {
+    if (lower.size() != upper.size() || lower.size() == 0)
+      plankton::detail::throw_input_error("plankton.motion.space.bounds", {"<JointSpace>", 0, 0, "upper"},
+                                "expected lower and upper bounds of the same non-zero size, got " +
+                                    std::to_string(lower.size()) + " and " + std::to_string(upper.size()));
+    if (weights.size() != lower.size())
+      plankton::detail::throw_input_error("plankton.motion.space.weights", {"<JointSpace>", 0, 0, "weights"},
+                                "expected " + std::to_string(lower.size()) + " weights, got " +
+                                    std::to_string(weights.size()));
+    for (Eigen::Index i = 0; i < lower.size(); ++i) {
+      if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i])
+        plankton::detail::throw_input_error("plankton.motion.space.bounds",
+                                  {"<JointSpace>", 0, 0, "lower[" + std::to_string(i) + "]"},
+                                  "joint " + std::to_string(i) + " bounds must be finite with lower <= upper, got [" +
+                                      std::to_string(lower[i]) + ", " + std::to_string(upper[i]) + "]");
+      if (!(weights[i] > 0.0) || !std::isfinite(weights[i]))
+        plankton::detail::throw_input_error("plankton.motion.space.weights",
+                                  {"<JointSpace>", 0, 0, "weights[" + std::to_string(i) + "]"},
+                                  "joint weights must be finite and > 0, got " + std::to_string(weights[i]));
+    }
+  }
+
+  /// Number of joints.
+  [[nodiscard]] int dimension() const noexcept { return static_cast<int>(lower_.size()); }
+  /// Lower joint bounds.
+  [[nodiscard]] const State& lower() const noexcept { return lower_; }
+  /// Upper joint bounds.
+  [[nodiscard]] const State& upper() const noexcept { return upper_; }
+  /// Per-joint metric weights.
+  [[nodiscard]] const State& weights() const noexcept { return weights_; }
+  /// sqrt of the weights (scale from joint to metric coordinates).
+  [[nodiscard]] const State& sqrt_weights() const noexcept { return sqrt_weights_; }
+
+  /// Weighted Euclidean distance d(a, b).
+  [[nodiscard]] double distance(const State& a, const State& b) const noexcept {
+    return std::sqrt(squared_distance(a, b));
+  }
+  /// d(a, b)^2 (cheaper; monotone in d).
+  [[nodiscard]] double squared_distance(const State& a, const State& b) const noexcept {
+    return ((a - b).cwiseProduct(sqrt_weights_)).squaredNorm();
+  }
+  /// Point a + t (b - a) on the straight segment; t in [0, 1] (t = 0 gives a, t = 1 gives b exactly).
+  void interpolate(const State& a, const State& b, double t, State& out) const noexcept {
+    if (t >= 1.0) {
+      out = b;
+      return;
+    }
+    out = a + t * (b - a);
+  }
+  /// Returning form of interpolate().
+  [[nodiscard]] State interpolate(const State& a, const State& b, double t) const {
+    State out(a.size());
+    interpolate(a, b, t, out);
+    return out;
+  }
+  /// True when every joint is within bounds (inclusive).
+  [[nodiscard]] bool satisfies_bounds(const State& q) const noexcept {
+    if (q.size() != lower_.size()) return false;
+    return (q.array() >= lower_.array()).all() && (q.array() <= upper_.array()).all();
+  }
+  /// Clamp every joint into its bounds.
+  void enforce_bounds(State& q) const noexcept { q = q.cwiseMax(lower_).cwiseMin(upper_); }
+  /// The diagonal of the bounding box in the metric (largest possible distance).
+  [[nodiscard]] double maximum_extent() const noexcept {
+    return ((upper_ - lower_).cwiseProduct(sqrt_weights_)).norm();
+  }
+  /// Metric coordinates y = sqrt(w) .* q written to `out[0..dimension)` (for nearest-neighbour structures).
+  void to_metric(const State& q, double* out) const noexcept {
+    for (Eigen::Index i = 0; i < q.size(); ++i) out[i] = q[i] * sqrt_weights_[i];
+  }
+  /// Inverse of to_metric().
+  void from_metric(const double* y, State& q) const noexcept {
+    for (Eigen::Index i = 0; i < lower_.size(); ++i) q[i] = y[i] / sqrt_weights_[i];
+  }
+  /// A zero state of the right size.
+  [[nodiscard]] State zero() const { return State::Zero(lower_.size()); }
+
+ private:
+  State lower_, upper_, weights_, sqrt_weights_;
+};
+
+/// A joint space sized at run time.
+using DynamicJointSpace = JointSpace<Eigen::Dynamic>;
+
+/// What planners need from a space (JointSpace<N> is the model; any type with this interface works).
+template <class S>
+concept Space = requires(const S& s, const typename S::State& a, typename S::State& out, double* y) {
+  typename S::State;
+  { s.dimension() } -> std::convertible_to<int>;
+  { s.distance(a, a) } -> std::convertible_to<double>;
+  { s.interpolate(a, a, 0.5, out) };
+  { s.satisfies_bounds(a) } -> std::convertible_to<bool>;
+  { s.lower() } -> std::convertible_to<const typename S::State&>;
+  { s.upper() } -> std::convertible_to<const typename S::State&>;
+  { s.to_metric(a, y) };
+  { s.maximum_extent() } -> std::convertible_to<double>;
+};
+
+}  // namespace plankton::motion
+
+namespace plankton::motion {
+
+/// A state validity checker: `c.is_valid(s)` is true when `s` is collision-free (and otherwise admissible).
+template <class C, class State>
+concept StateValidityChecker = requires(C& c, const State& s) {
+  { c.is_valid(s) } -> std::same_as<bool>;
+};
+
+/// A motion validator: also checks whole straight segments. `is_motion_valid(a, b)` must check every
+/// state of the segment except `a` (assumed valid), including `b`.
+template <class C, class State>
+concept MotionValidator = StateValidityChecker<C, State> && requires(C& c, const State& a, const State& b) {
+  { c.is_motion_valid(a, b) } -> std::same_as<bool>;
+};
+
+/// A checker that counts the state checks it made (`checks()`); planners report deltas of it.
+template <class C>
+concept CountingChecker = requires(const C& c) {
+  { c.checks() } -> std::convertible_to<std::uint64_t>;
+};
+
+/// Number of state checks made so far by `c` if it counts them, else 0.
+template <class C>
+[[nodiscard]] std::uint64_t checks_of(const C& c) noexcept {
+  if constexpr (CountingChecker<C>)
+    return static_cast<std::uint64_t>(c.checks());
+  else
+    return 0;
+}
+
+/// Number of discretisation intervals of segment a -> b at joint resolution `resolution`:
+/// ceil(max_i |b_i - a_i| / resolution), at least 1 (L-infinity: no joint moves more than `resolution`
+/// between two checked states); capped at 2^30.
+template <class State>
+[[nodiscard]] std::int64_t segment_steps(const State& a, const State& b, double resolution) noexcept {
+  const double m = (b - a).cwiseAbs().maxCoeff();
+  const double n = std::ceil(m / resolution);
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(n, 1073741824.0)));
+}
+
+/// Visit the interior indices 1..n-1 of a segment discretised into n intervals in bisection order (the
+/// order of OMPL's DiscreteMotionValidator: the midpoint, then the midpoints of both halves, ...), stopping
+/// as soon as `f(i)` returns false. Returns false if some `f(i)` did. Allocation-free: level L visits
+/// i = floor(j n / 2^L) for odd j, skipping values equal to a neighbouring (coarser) boundary; every index
+/// is visited exactly once. `n` is at most 2^30.
+template <class F>
+[[nodiscard]] bool for_each_bisection_index(std::int64_t n, F&& f) noexcept(noexcept(f(std::int64_t{1}))) {
+  if (n <= 1) return true;
+  for (std::int64_t denom = 2; denom / 2 < n; denom *= 2) {
+    for (std::int64_t j = 1; j < denom; j += 2) {
+      const std::int64_t i = j * n / denom;
+      if (i == (j - 1) * n / denom || i == (j + 1) * n / denom) continue;  // already visited (or an endpoint)
+      if (!f(i)) return false;
+    }
+  }
+  return true;
+}
+
+/// Turns a state checker into a motion validator by discretising segments (VAMP/OMPL style).
+///
+/// A segment a -> b is cut into n = segment_steps(a, b, resolution) intervals; `b` is checked first, then
+/// the interior points in bisection order (collisions in the middle of a segment are found early).
+/// Counts state checks (`checks()`), motion checks and rejected motions.
+template <class Space, class Checker>
+  requires StateValidityChecker<Checker, typename Space::State>
+class DiscreteMotionValidator {
+ public:
+  /// The configuration type.
+  using State = typename Space::State;
+
+  /// Wrap `checker` (kept by reference) for `space` with a joint-space `resolution` (rad per check).
+  /// @throws InputError `plankton.motion.checker.resolution` when resolution is not finite and > 0.
+  DiscreteMotionValidator(const Space& space, Checker& checker, double resolution)
+      : space_(&space), checker_(&checker), resolution_(resolution), tmp_(space.lower()) {
+    if (!(resolution > 0.0) || !std::isfinite(resolution))
+      plankton::detail::throw_input_error("plankton.motion.checker.resolution", {"<DiscreteMotionValidator>", 0, 0, "resolution"},
+                                "resolution must be finite and > 0, got " + std::to_string(resolution));
+  }
+
+  /// Check one state (counted).
+  [[nodiscard]] bool is_valid(const State& s) noexcept(noexcept(std::declval<Checker&>().is_valid(s))) {
+    ++checks_;
+    return checker_->is_valid(s);
+  }
+
+  /// Check the segment a -> b, excluding `a`, including `b` (checked first), interior in bisection order.
+  [[nodiscard]] bool is_motion_valid(const State& a, const State& b) noexcept(
+      noexcept(std::declval<Checker&>().is_valid(a))) {
+    ++motion_checks_;
+    if (!is_valid(b)) {
+      ++motion_rejections_;
+      return false;
+    }
+    const std::int64_t n = segment_steps(a, b, resolution_);
+    const double inv = 1.0 / static_cast<double>(n);
+    const bool ok = for_each_bisection_index(n, [&](std::int64_t i) {
+      space_->interpolate(a, b, static_cast<double>(i) * inv, tmp_);
+      return is_valid(tmp_);
+    });
+    if (!ok) ++motion_rejections_;
+    return ok;
+  }
+
+  /// Joint-space resolution (rad between checked states along a segment, L-infinity).
+  [[nodiscard]] double resolution() const noexcept { return resolution_; }
+  /// Change the resolution (must be > 0).
+  void set_resolution(double r) noexcept { resolution_ = r > 0.0 ? r : resolution_; }
+  /// State checks made (including those inside motion checks).
+  [[nodiscard]] std::uint64_t checks() const noexcept { return checks_; }
+  /// Motion (segment) checks made.
+  [[nodiscard]] std::uint64_t motion_checks() const noexcept { return motion_checks_; }
+  /// Motion checks that found an invalid state.
+  [[nodiscard]] std::uint64_t motion_rejections() const noexcept { return motion_rejections_; }
+  /// Zero all counters.
+  void reset_counters() noexcept { checks_ = motion_checks_ = motion_rejections_ = 0; }
+  /// The wrapped state checker.
+  [[nodiscard]] Checker& state_checker() noexcept { return *checker_; }
+
+ private:
+  const Space* space_;
+  Checker* checker_;
+  double resolution_;
+  State tmp_;
+  std::uint64_t checks_ = 0, motion_checks_ = 0, motion_rejections_ = 0;
+};
+
+/// True when every waypoint and every segment of `path` is valid (first waypoint checked with is_valid).
+template <class Checker, class Path>
+[[nodiscard]] bool is_path_valid(Checker& checker, const Path& path) {
+  if (path.empty()) return false;
+  if (!checker.is_valid(path.front())) return false;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!checker.is_motion_valid(path[i - 1], path[i])) return false;
+  return true;
+}
+
+}  // namespace plankton::motion
+// #include <plankton/motion/detail/planner_common.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/detail/planner_common.hpp
+/// Shared helpers of the planners: start/goal validation, phase timing.
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+// #include <plankton/motion/goal.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/goal.hpp
+/// Goals: a single configuration, a set of configurations (e.g. all IK solutions of a grasp: the planner
+/// connects to any of them), or a goal sampler that produces goal configurations on demand.
+
+#include <cstddef>
+#include <functional>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::motion {
+
+/// A goal region given by explicit configurations and/or a goal sampler (OMPL's GoalStates +
+/// GoalLazySamples, without threads). Paths end exactly at one of the goal configurations.
+template <class State>
+class Goal {
+ public:
+  /// Draws one goal configuration into `out`; returns false when it could not (e.g. IK failed).
+  using SampleFn = std::function<bool(Rng&, State&)>;
+
+  /// Empty goal (planners report invalid_goal).
+  Goal() = default;
+  /// Single configuration.
+  static Goal state(State q) {
+    Goal g;
+    g.states_.push_back(std::move(q));
+    return g;
+  }
+  /// A set of configurations: reaching any of them solves the problem.
+  static Goal states(std::vector<State> qs) {
+    Goal g;
+    g.states_ = std::move(qs);
+    return g;
+  }
+  /// A goal sampler: planners call it (at most `max_samples` times per solve) to obtain more goal
+  /// configurations; `initial` configurations may be given as well.
+  static Goal sampler(SampleFn fn, std::size_t max_samples = 100, std::vector<State> initial = {}) {
+    Goal g;
+    g.states_ = std::move(initial);
+    g.sample_ = std::move(fn);
+    g.max_samples_ = max_samples;
+    return g;
+  }
+
+  /// The explicit goal configurations.
+  [[nodiscard]] const std::vector<State>& configurations() const noexcept { return states_; }
+  /// True when a goal sampler is present.
+  [[nodiscard]] bool can_sample() const noexcept { return static_cast<bool>(sample_); }
+  /// Maximum number of sampler calls a planner makes per solve.
+  [[nodiscard]] std::size_t max_samples() const noexcept { return sample_ ? max_samples_ : 0; }
+  /// Draw a goal configuration with the sampler (false when there is none or it failed).
+  bool sample(Rng& rng, State& out) const { return sample_ && sample_(rng, out); }
+  /// True when there is nothing to reach.
+  [[nodiscard]] bool empty() const noexcept { return states_.empty() && !sample_; }
+
+ private:
+  std::vector<State> states_;
+  SampleFn sample_;
+  std::size_t max_samples_ = 0;
+};
+
+/// A motion-planning query: start configuration and goal.
+template <class State>
+struct Problem {
+  State start;       ///< start configuration (must be valid)
+  Goal<State> goal;  ///< goal configuration(s)
+};
+
+/// Query from a start to a single goal configuration.
+template <class State>
+[[nodiscard]] Problem<State> make_problem(State start, State goal) {
+  return Problem<State>{std::move(start), Goal<State>::state(std::move(goal))};
+}
+
+}  // namespace plankton::motion
+
+namespace plankton::motion::detail {
+
+/// Adds the elapsed time of a scope to a nanosecond counter (when enabled).
+class PhaseTimer {
+ public:
+  /// Start timing into `acc` if `on`.
+  PhaseTimer(std::int64_t& acc, bool on) noexcept : acc_(on ? &acc : nullptr) {
+    if (acc_) t0_ = std::chrono::steady_clock::now();
+  }
+  ~PhaseTimer() {
+    if (acc_) acc_[0] += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  std::int64_t* acc_;
+  std::chrono::steady_clock::time_point t0_{};
+};
+
+/// True when `q` has the space's dimension, is finite and within bounds.
+template <class Space, class State>
+[[nodiscard]] bool admissible(const Space& space, const State& q) noexcept {
+  return q.size() == space.dimension() && q.allFinite() && space.satisfies_bounds(q);
+}
+
+}  // namespace plankton::motion::detail
+// #include <plankton/motion/nearest.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/nearest.hpp
+/// Nearest-neighbour structures over points in metric coordinates (Euclidean distance): an incremental
+/// bucket kd-tree (Bentley 1975; Friedman, Bentley & Finkel 1977 search with incremental distance
+/// bounds, Arya & Mount 1993) and a brute-force reference. Both support incremental insertion and an
+/// optional tag filter (planners keep several point classes in one structure, e.g. BIT* samples/vertices).
+///
+/// Points are identified by their insertion index 0, 1, 2, ...; coordinates are stored contiguously.
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace plankton::motion {
+
+/// A neighbour found by a query: point id and squared distance.
+struct Neighbor {
+  std::uint32_t id = 0;   ///< insertion index of the point
+  double sq_dist = 0.0;   ///< squared Euclidean distance to the query
+};
+
+/// Accept only points whose tag equals `want` (no filtering when `tags` is null).
+struct NeighborFilter {
+  const std::uint8_t* tags = nullptr;  ///< one tag per point id (owned by the caller)
+  std::uint8_t want = 0;               ///< tag value to accept
+  /// True when point `i` passes.
+  [[nodiscard]] bool accepts(std::uint32_t i) const noexcept { return tags == nullptr || tags[i] == want; }
+};
+
+/// What planners need from a nearest-neighbour structure.
+template <class T>
+concept NearestNeighbors = requires(T& t, const T& ct, const double* p, std::vector<Neighbor>& out,
+                                    NeighborFilter f) {
+  { t.reset(1) };
+  { t.reserve(std::size_t{1}) };
+  { t.insert(p) } -> std::convertible_to<std::uint32_t>;
+  { ct.nearest(p, f) } -> std::same_as<Neighbor>;
+  { ct.k_nearest(p, std::size_t{1}, out, f) };
+  { ct.within(p, 1.0, out, f) };
+  { ct.size() } -> std::convertible_to<std::size_t>;
+  { ct.point(std::uint32_t{0}) } -> std::convertible_to<const double*>;
+};
+
+namespace detail {
+/// Squared Euclidean distance with early exit once `bound` is exceeded (checked every 4 coordinates);
+/// `D` > 0 fixes the dimension at compile time. The summation order is the same for every `D`, so all
+/// structures return bit-identical distances.
+template <int D>
+[[nodiscard]] inline double sq_dist(const double* a, const double* b, int dim, double bound) noexcept {
+  const int n = D > 0 ? D : dim;
+  double s = 0.0;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const double d0 = a[i] - b[i], d1 = a[i + 1] - b[i + 1], d2 = a[i + 2] - b[i + 2], d3 = a[i + 3] - b[i + 3];
+    s += d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;
+    if (s > bound) return s;
+  }
+  for (; i < n; ++i) {
+    const double d = a[i] - b[i];
+    s += d * d;
+  }
+  return s;
+}
+
+/// Keep `out` as the k best neighbours sorted by distance (insertion into a short sorted array).
+inline void push_k(std::vector<Neighbor>& out, std::size_t k, Neighbor n) noexcept {
+  if (out.size() < k) {
+    out.push_back(n);  // capacity reserved by the caller's query
+  } else if (n.sq_dist < out.back().sq_dist) {
+    out.back() = n;
+  } else {
+    return;
+  }
+  for (std::size_t i = out.size() - 1; i > 0 && out[i].sq_dist < out[i - 1].sq_dist; --i) std::swap(out[i], out[i - 1]);
+}
+}  // namespace detail
+
+/// Brute-force nearest neighbours (reference and small sets). `D` = compile-time dimension or Eigen::Dynamic.
+template <int D = Eigen::Dynamic>
+class LinearNeighbors {
+ public:
+  /// Clear and set the dimension.
+  void reset(int dim) noexcept {
+    dim_ = D > 0 ? D : dim;
+    pts_.clear();
+  }
+  /// Reserve room for `n` points.
+  void reserve(std::size_t n) { pts_.reserve(n * static_cast<std::size_t>(dim_)); }
+  /// Add a point (copied); returns its id.
+  std::uint32_t insert(const double* p) {
+    const auto id = static_cast<std::uint32_t>(size());
+    pts_.insert(pts_.end(), p, p + dim_);
+    return id;
+  }
+  /// Number of points.
+  [[nodiscard]] std::size_t size() const noexcept { return dim_ > 0 ? pts_.size() / static_cast<std::size_t>(dim_) : 0; }
+  /// Coordinates of point `i`.
+  [[nodiscard]] const double* point(std::uint32_t i) const noexcept { return pts_.data() + std::size_t{i} * dim_; }
+  /// The nearest accepted point (id = UINT32_MAX and infinite distance when none).
+  [[nodiscard]] Neighbor nearest(const double* q, NeighborFilter f = {}) const noexcept {
+    Neighbor best{std::numeric_limits<std::uint32_t>::max(), std::numeric_limits<double>::infinity()};
+    const auto n = static_cast<std::uint32_t>(size());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (!f.accepts(i)) continue;
+      const double d = detail::sq_dist<D>(point(i), q, dim_, best.sq_dist);
+      if (d < best.sq_dist) best = {i, d};
+    }
+    return best;
+  }
+  /// The `k` nearest accepted points, sorted by distance.
+  void k_nearest(const double* q, std::size_t k, std::vector<Neighbor>& out, NeighborFilter f = {}) const {
+    out.clear();
+    out.reserve(k);
+    if (k == 0) return;
+    const auto n = static_cast<std::uint32_t>(size());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (!f.accepts(i)) continue;
+      const double bound = out.size() < k ? std::numeric_limits<double>::infinity() : out.back().sq_dist;
+      const double d = detail::sq_dist<D>(point(i), q, dim_, bound);
+      detail::push_k(out, k, {i, d});
+    }
+  }
+  /// All accepted points with distance <= r (unsorted).
+  void within(const double* q, double r, std::vector<Neighbor>& out, NeighborFilter f = {}) const {
+    out.clear();
+    const double r2 = r * r;
+    const auto n = static_cast<std::uint32_t>(size());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (!f.accepts(i)) continue;
+      const double d = detail::sq_dist<D>(point(i), q, dim_, r2);
+      if (d <= r2) out.push_back({i, d});
+    }
+  }
+
+ private:
+  int dim_ = D > 0 ? D : 0;
+  std::vector<double> pts_;
+};
+
+/// Incremental bucket kd-tree: leaves hold up to `bucket` points (linked through the point arrays, so
+/// insertion allocates only amortised array growth); a full leaf splits at the mean of its widest
+/// coordinate. Queries descend to the nearer child first and prune the far child with the incremental
+/// squared distance to its cell (Arya & Mount 1993), so results equal brute force exactly.
+template <int D = Eigen::Dynamic>
+class KdTreeNeighbors {
+ public:
+  /// Points per leaf before it splits.
+  static constexpr std::uint32_t bucket = 12;
+  /// nearest() scans linearly while the structure holds at most this many points.
+  static constexpr std::size_t linear_below = 64;
+
+  /// Clear and set the dimension.
+  void reset(int dim) {
+    dim_ = D > 0 ? D : dim;
+    pts_.clear();
+    next_.clear();
+    nodes_.clear();
+    nodes_.push_back(Node{});  // root: empty leaf
+    offsets_.assign(static_cast<std::size_t>(dim_), 0.0);
+  }
+  /// Reserve room for `n` points.
+  void reserve(std::size_t n) {
+    pts_.reserve(n * static_cast<std::size_t>(dim_));
+    next_.reserve(n);
+    nodes_.reserve(n / 4 + 1);
+  }
+  /// Number of points.
+  [[nodiscard]] std::size_t size() const noexcept { return next_.size(); }
+  /// Coordinates of point `i`.
+  [[nodiscard]] const double* point(std::uint32_t i) const noexcept { return pts_.data() + std::size_t{i} * dim_; }
+
+  /// Add a point (copied); returns its id.
+  std::uint32_t insert(const double* p) {
+    if (nodes_.empty()) reset(dim_);
+    const auto id = static_cast<std::uint32_t>(size());
+    pts_.insert(pts_.end(), p, p + dim_);
+    next_.push_back(none);
+    std::uint32_t n = 0;
+    while (nodes_[n].left != none) n = p[nodes_[n].dim] < nodes_[n].split ? nodes_[n].left : nodes_[n].right;
+    Node& leaf = nodes_[n];
+    next_[id] = leaf.head;
+    leaf.head = id;
+    ++leaf.count;
+    if (leaf.count > bucket) split(n);
+    return id;
+  }
+
+  /// The nearest accepted point (id = UINT32_MAX and infinite distance when none).
+  [[nodiscard]] Neighbor nearest(const double* q, NeighborFilter f = {}) const noexcept {
+    Neighbor best{std::numeric_limits<std::uint32_t>::max(), std::numeric_limits<double>::infinity()};
+    if (size() == 0) return best;
+    if (size() <= linear_below) {  // small sets: a linear scan beats the descent (same result, same ties)
+      const auto n = static_cast<std::uint32_t>(size());
+      for (std::uint32_t i = 0; i < n; ++i) {
+        if (!f.accepts(i)) continue;
+        const double d = detail::sq_dist<D>(point(i), q, dim_, best.sq_dist);
+        if (d < best.sq_dist) best = {i, d};
+      }
+      return best;
+    }
+    std::fill(offsets_.begin(), offsets_.end(), 0.0);
+    search_nearest(0, q, 0.0, f, best);
+    return best;
+  }
+  /// The `k` nearest accepted points, sorted by distance.
+  void k_nearest(const double* q, std::size_t k, std::vector<Neighbor>& out, NeighborFilter f = {}) const {
+    out.clear();
+    out.reserve(k);
+    if (k == 0 || size() == 0) return;
+    std::fill(offsets_.begin(), offsets_.end(), 0.0);
+    search_k(0, q, 0.0, k, f, out);
+  }
+  /// All accepted points with distance <= r (unsorted).
+  void within(const double* q, double r, std::vector<Neighbor>& out, NeighborFilter f = {}) const {
+    out.clear();
+    if (size() == 0) return;
+    std::fill(offsets_.begin(), offsets_.end(), 0.0);
+    search_radius(0, q, 0.0, r * r, f, out);
+  }
+
+ private:
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  struct Node {
+    double split = 0.0;
+    std::uint32_t left = none, right = none;  // internal when left != none
+    std::uint32_t head = none, count = 0;     // leaf bucket (linked through next_)
+    int dim = 0;
+  };
+
+  void split(std::uint32_t n) {
+    // widest coordinate of the bucket
+    int best_dim = 0;
+    double best_spread = -1.0, best_mean = 0.0;
+    for (int d = 0; d < dim_; ++d) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0.0;
+      for (std::uint32_t i = nodes_[n].head; i != none; i = next_[i]) {
+        const double v = point(i)[d];
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+        sum += v;
+      }
+      if (hi - lo > best_spread) {
+        best_spread = hi - lo;
+        best_dim = d;
+        best_mean = sum / nodes_[n].count;
+      }
+    }
+    if (!(best_spread > 0.0)) return;  // all points equal: keep one (larger) bucket
+    const auto l = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(Node{});
+    nodes_.push_back(Node{});
+    Node& node = nodes_[n];
+    std::uint32_t i = node.head;
+    while (i != none) {
+      const std::uint32_t nx = next_[i];
+      Node& child = nodes_[point(i)[best_dim] < best_mean ? l : l + 1];
+      next_[i] = child.head;
+      child.head = i;
+      ++child.count;
+      i = nx;
+    }
+    node.head = none;
+    node.count = 0;
+    node.dim = best_dim;
+    node.split = best_mean;
+    node.left = l;
+    node.right = l + 1;
+  }
+
+  void search_nearest(std::uint32_t n, const double* q, double rd, NeighborFilter f, Neighbor& best) const noexcept {
+    const Node& node = nodes_[n];
+    if (node.left == none) {
+      for (std::uint32_t i = node.head; i != none; i = next_[i]) {
+        if (!f.accepts(i)) continue;
+        const double d = detail::sq_dist<D>(point(i), q, dim_, best.sq_dist);
+        if (d < best.sq_dist || (d == best.sq_dist && i < best.id)) best = {i, d};
+      }
+      return;
+    }
+    const double diff = q[node.dim] - node.split;
+    const std::uint32_t near = diff < 0 ? node.left : node.right;
+    const std::uint32_t far = diff < 0 ? node.right : node.left;
+    search_nearest(near, q, rd, f, best);
+    const auto k = static_cast<std::size_t>(node.dim);
+    const double old = offsets_[k];
+    const double nrd = rd - old * old + diff * diff;
+    if (nrd <= best.sq_dist) {
+      offsets_[k] = diff;
+      search_nearest(far, q, nrd, f, best);
+      offsets_[k] = old;
+    }
+  }
+
+  void search_k(std::uint32_t n, const double* q, double rd, std::size_t k, NeighborFilter f,
+                std::vector<Neighbor>& out) const noexcept {
+    const Node& node = nodes_[n];
+    if (node.left == none) {
+      for (std::uint32_t i = node.head; i != none; i = next_[i]) {
+        if (!f.accepts(i)) continue;
+        const double bound = out.size() < k ? std::numeric_limits<double>::infinity() : out.back().sq_dist;
+        const double d = detail::sq_dist<D>(point(i), q, dim_, bound);
+        detail::push_k(out, k, {i, d});
+      }
+      return;
+    }
+    const double diff = q[node.dim] - node.split;
+    const std::uint32_t near = diff < 0 ? node.left : node.right;
+    const std::uint32_t far = diff < 0 ? node.right : node.left;
+    search_k(near, q, rd, k, f, out);
+    const auto kd = static_cast<std::size_t>(node.dim);
+    const double old = offsets_[kd];
+    const double nrd = rd - old * old + diff * diff;
+    if (out.size() < k || nrd <= out.back().sq_dist) {
+      offsets_[kd] = diff;
+      search_k(far, q, nrd, k, f, out);
+      offsets_[kd] = old;
+    }
+  }
+
+  void search_radius(std::uint32_t n, const double* q, double rd, double r2, NeighborFilter f,
+                     std::vector<Neighbor>& out) const {
+    const Node& node = nodes_[n];
+    if (node.left == none) {
+      for (std::uint32_t i = node.head; i != none; i = next_[i]) {
+        if (!f.accepts(i)) continue;
+        const double d = detail::sq_dist<D>(point(i), q, dim_, r2);
+        if (d <= r2) out.push_back({i, d});
+      }
+      return;
+    }
+    const double diff = q[node.dim] - node.split;
+    const std::uint32_t near = diff < 0 ? node.left : node.right;
+    const std::uint32_t far = diff < 0 ? node.right : node.left;
+    search_radius(near, q, rd, r2, f, out);
+    const auto kd = static_cast<std::size_t>(node.dim);
+    const double old = offsets_[kd];
+    const double nrd = rd - old * old + diff * diff;
+    if (nrd <= r2) {
+      offsets_[kd] = diff;
+      search_radius(far, q, nrd, r2, f, out);
+      offsets_[kd] = old;
+    }
+  }
+
+  int dim_ = D > 0 ? D : 0;
+  std::vector<double> pts_;
+  std::vector<std::uint32_t> next_;
+  std::vector<Node> nodes_;
+  mutable std::vector<double> offsets_;  // per-query scratch (queries are not thread-safe per instance)
+};
+
+}  // namespace plankton::motion
+// #include <plankton/motion/result.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/result.hpp
+/// What a planner returns: status, path, cost and statistics (VAMP's PlanningResult, OMPL's PlannerStatus).
+
+#include <cstdint>
+#include <vector>
+
+
+namespace plankton::motion {
+
+/// Planner statistics (all counts are for one solve()).
+struct PlannerStats {
+  std::uint64_t iterations = 0;     ///< main-loop iterations (RRT-Connect: samples; BIT*: edges processed)
+  std::uint64_t states = 0;         ///< states stored in the tree(s) (and sample set) at the end
+  std::uint64_t state_checks = 0;   ///< is_valid calls the planner made directly
+  std::uint64_t motion_checks = 0;  ///< is_motion_valid calls the planner made
+  std::uint64_t checks = 0;         ///< state checks counted by the checker (CountingChecker), else state_checks
+  std::uint64_t batches = 0;        ///< BIT*: sampling batches; RRT-Connect: 0
+  std::uint64_t goal_samples = 0;   ///< goal configurations obtained from a goal sampler
+  std::int64_t sample_ns = 0;       ///< time spent sampling
+  std::int64_t nearest_ns = 0;      ///< time spent in nearest-neighbour queries and insertions
+  std::int64_t check_ns = 0;        ///< time spent in the checker
+  std::int64_t total_ns = 0;        ///< wall time of solve()
+};
+
+/// One point of an anytime planner's cost trace.
+struct CostSample {
+  double seconds = 0.0;  ///< time since solve() started
+  double cost = 0.0;     ///< best solution cost at that time
+};
+
+/// The outcome of a planner call.
+template <class State>
+struct PlannerResult {
+  Status status = Status::failed;  ///< solved / approximate / budget_exhausted / cancelled / invalid_start / invalid_goal
+  std::vector<State> path;         ///< waypoints start..goal (empty unless has_solution(status))
+  double cost = 0.0;               ///< path length in the space metric (infinity without a path)
+  std::size_t goal_index = 0;      ///< goal reached: index into Goal::configurations(), or size() + k for the k-th sampled goal
+  PlannerStats stats;              ///< statistics
+  std::vector<CostSample> trace;   ///< anytime planners: best cost each time it improved
+  /// True for solved or approximate.
+  [[nodiscard]] bool ok() const noexcept { return has_solution(status); }
+};
+
+/// Length of a path in the metric of `space`.
+template <class Space, class Path>
+[[nodiscard]] double path_length(const Space& space, const Path& path) noexcept {
+  double c = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) c += space.distance(path[i - 1], path[i]);
+  return c;
+}
+
+}  // namespace plankton::motion
+// #include <plankton/motion/sampler.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/sampler.hpp
+/// State samplers: the `Sampler` concept (so later work can bias sampling, e.g. with learned critical
+/// regions) and uniform, Gaussian-around-a-state and Halton (low-discrepancy) samplers.
+///
+/// Samplers draw from the planner's `plankton::Rng`, so a planner seed fixes the sequence. A sampler with
+/// internal state (Halton) also offers `reset(Rng&)`, which planners call at the start of every solve.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <string>
+#include <utility>
+
+
+namespace plankton::motion {
+
+/// A state sampler: `s.sample(rng, out)` writes a state (within the space bounds) into `out`.
+template <class S, class State>
+concept Sampler = requires(S& s, Rng& rng, State& out) {
+  { s.sample(rng, out) };
+};
+
+/// A sampler with per-solve state: `s.reset(rng)` restarts its sequence (called by planners at solve start).
+template <class S>
+concept ResettableSampler = requires(S& s, Rng& rng) {
+  { s.reset(rng) };
+};
+
+/// Restart `s` if it has per-solve state (no-op otherwise).
+template <class S>
+void reset_sampler(S& s, Rng& rng) noexcept {
+  if constexpr (ResettableSampler<S>) s.reset(rng);
+}
+
+/// Uniform samples in the space's bounding box.
+template <class Space>
+class UniformSampler {
+ public:
+  /// Configuration type.
+  using State = typename Space::State;
+  /// Sample in `space` (kept by reference).
+  explicit UniformSampler(const Space& space) noexcept : space_(&space) {}
+  /// Write a uniform state into `out`.
+  void sample(Rng& rng, State& out) const noexcept {
+    const auto& lo = space_->lower();
+    const auto& hi = space_->upper();
+    for (Eigen::Index i = 0; i < lo.size(); ++i) out[i] = rng.uniform(lo[i], hi[i]);
+  }
+
+ private:
+  const Space* space_;
+};
+
+/// Gaussian samples N(mean, diag(sigma^2)) around a state, re-drawn per joint until inside the bounds
+/// (after 16 tries the joint is clamped), for sampling near a goal or a narrow passage.
+template <class Space>
+class GaussianSampler {
+ public:
+  /// Configuration type.
+  using State = typename Space::State;
+  /// Sample around `mean` with the same `sigma` on every joint.
+  /// @throws InputError `plankton.motion.sampler.sigma` when sigma is not > 0.
+  GaussianSampler(const Space& space, State mean, double sigma)
+      : GaussianSampler(space, std::move(mean), State::Constant(space.dimension(), sigma)) {}
+  /// Sample around `mean` with per-joint standard deviations.
+  GaussianSampler(const Space& space, State mean, State sigma)
+      : space_(&space), mean_(std::move(mean)), sigma_(std::move(sigma)) {
+    if (mean_.size() != space.dimension() || sigma_.size() != space.dimension())
+      plankton::detail::throw_input_error("plankton.motion.sampler.size", {"<GaussianSampler>", 0, 0, "mean"},
+                                "expected " + std::to_string(space.dimension()) + " values");
+    for (Eigen::Index i = 0; i < sigma_.size(); ++i)
+      if (!(sigma_[i] > 0.0) || !std::isfinite(sigma_[i]))
+        plankton::detail::throw_input_error("plankton.motion.sampler.sigma", {"<GaussianSampler>", 0, 0, "sigma"},
+                                  "standard deviations must be finite and > 0, got " + std::to_string(sigma_[i]));
+  }
+  /// Write a Gaussian state (within bounds) into `out`.
+  void sample(Rng& rng, State& out) const noexcept {
+    const auto& lo = space_->lower();
+    const auto& hi = space_->upper();
+    for (Eigen::Index i = 0; i < lo.size(); ++i) {
+      double v = mean_[i];
+      for (int t = 0; t < 16; ++t) {
+        v = rng.normal(mean_[i], sigma_[i]);
+        if (v >= lo[i] && v <= hi[i]) break;
+      }
+      out[i] = std::clamp(v, lo[i], hi[i]);
+    }
+  }
+  /// Move the centre.
+  void set_mean(const State& m) { mean_ = m; }
+
+ private:
+  const Space* space_;
+  State mean_, sigma_;
+};
+
+/// Halton low-discrepancy sequence (Halton 1960) with a Cranley-Patterson random shift drawn from the
+/// seed at `reset()`: deterministic per seed, more even coverage than uniform. Up to 32 dimensions
+/// (first 32 primes as bases).
+template <class Space>
+class HaltonSampler {
+ public:
+  /// Configuration type.
+  using State = typename Space::State;
+  /// Sample in `space` (kept by reference).
+  /// @throws InputError `plankton.motion.sampler.dimension` above 32 joints.
+  explicit HaltonSampler(const Space& space) : space_(&space) {
+    if (space.dimension() > static_cast<int>(primes.size()))
+      plankton::detail::throw_input_error("plankton.motion.sampler.dimension", {"<HaltonSampler>", 0, 0, "dimension"},
+                                "Halton sampling supports up to 32 joints, got " + std::to_string(space.dimension()));
+    shift_.fill(0.0);
+  }
+  /// Restart the sequence (index 1) with a new random shift from `rng`.
+  void reset(Rng& rng) noexcept {
+    index_ = 1;
+    for (int i = 0; i < space_->dimension(); ++i) shift_[static_cast<std::size_t>(i)] = rng.uniform();
+  }
+  /// Next point of the shifted sequence, scaled to the bounds. (`rng` is not used: Halton is deterministic.)
+  void sample(Rng& /*rng*/, State& out) noexcept {
+    const auto& lo = space_->lower();
+    const auto& hi = space_->upper();
+    for (int i = 0; i < space_->dimension(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      double u = radical_inverse(index_, primes[k]) + shift_[k];
+      if (u >= 1.0) u -= 1.0;
+      out[i] = lo[i] + u * (hi[i] - lo[i]);
+    }
+    ++index_;
+  }
+  /// Radical inverse of `n` in base `b` (van der Corput): digits of n mirrored about the radix point.
+  [[nodiscard]] static double radical_inverse(std::uint64_t n, std::uint32_t b) noexcept {
+    double inv = 1.0 / b, f = inv, r = 0.0;
+    while (n > 0) {
+      r += static_cast<double>(n % b) * f;
+      n /= b;
+      f *= inv;
+    }
+    return r;
+  }
+  /// The first 32 primes (one Halton base per joint).
+  static constexpr std::array<std::uint32_t, 32> primes{2,  3,  5,  7,  11, 13, 17, 19, 23, 29,  31,
+                                                        37, 41, 43, 47, 53, 59, 61, 67, 71, 73,  79,
+                                                        83, 89, 97, 101, 103, 107, 109, 113, 127, 131};
+
+ private:
+  const Space* space_;
+  std::uint64_t index_ = 1;
+  std::array<double, 32> shift_{};
+};
+
+}  // namespace plankton::motion
+
+namespace plankton::motion {
+
+/// BIT* over `Space` with motion validator `Checker`, sampler `Samp` (used until a solution exists) and
+/// neighbour structure `NN`.
+template <class Space, class Checker, class Samp = UniformSampler<Space>,
+          class NN = KdTreeNeighbors<Space::compile_dimension>>
+class BitStar {
+  static_assert(MotionValidator<Checker, typename Space::State>,
+                "plankton::motion::BitStar requires Checker::is_valid(const State&) -> bool and "
+                "Checker::is_motion_valid(const State&, const State&) -> bool");
+  static_assert(Sampler<Samp, typename Space::State>, "plankton::motion::BitStar requires Sampler::sample(Rng&, State&)");
+  static_assert(NearestNeighbors<NN>, "plankton::motion::BitStar requires a NearestNeighbors structure");
+
+ public:
+  /// Configuration type.
+  using State = typename Space::State;
+  /// Result type of solve().
+  using Result = PlannerResult<State>;
+
+  /// Plan in `space` with `checker` (kept by reference) and `sampler` (copied).
+  BitStar(const Space& space, Checker& checker, Samp sampler, BitStarSettings settings = {})
+      : space_(&space), checker_(&checker), sampler_(std::move(sampler)), settings_(settings) {}
+  /// Plan with a sampler constructed from the space.
+  BitStar(const Space& space, Checker& checker, BitStarSettings settings = {})
+    requires std::constructible_from<Samp, const Space&>
+      : BitStar(space, checker, Samp(space), settings) {}
+
+  /// The settings.
+  [[nodiscard]] const BitStarSettings& settings() const noexcept { return settings_; }
+  /// Replace the settings.
+  void set_settings(const BitStarSettings& s) noexcept { settings_ = s; }
+
+  /// Plan from `problem.start` to any goal configuration, improving until `budget` ends; same seed, same result.
+  [[nodiscard]] Result solve(const Problem<State>& problem, const Budget& budget, std::uint64_t seed) {
+    Result res;
+    Stopwatch total;
+    BudgetClock clock = budget.start();
+    rng_.reseed(seed);
+    reset_sampler(sampler_, rng_);
+    timed_ = settings_.time_phases;
+    st_ = &res.stats;
+    const std::uint64_t checks0 = checks_of(*checker_);
+    dim_ = space_->dimension();
+    metric_.assign(static_cast<std::size_t>(dim_), 0.0);
+    clear();
+    auto finish = [&](Status s) -> Result& {
+      res.status = s;
+      res.stats.states = live_count();
+      const std::uint64_t c = checks_of(*checker_) - checks0;
+      res.stats.checks = CountingChecker<Checker> ? c : res.stats.state_checks;
+      res.stats.total_ns = total.nanoseconds();
+      if (has_solution(s)) {
+        extract_path(res);
+        res.cost = path_length(*space_, res.path);
+      } else {
+        res.path.clear();
+        res.cost = std::numeric_limits<double>::infinity();
+      }
+      st_ = nullptr;
+      return res;
+    };
+
+    // --- start and goals ---
+    if (!detail::admissible(*space_, problem.start) || !check_state(problem.start))
+      return finish(Status::invalid_start);
+    if (problem.goal.empty()) return finish(Status::invalid_goal);
+    start_ = problem.start;
+    for (std::size_t gi = 0; gi < problem.goal.configurations().size(); ++gi) {
+      const State& g = problem.goal.configurations()[gi];
+      if (!detail::admissible(*space_, g) || !check_state(g)) continue;
+      goals_.push_back(g);
+      goal_src_.push_back(static_cast<std::uint32_t>(gi));
+    }
+    n_configurations_ = problem.goal.configurations().size();
+    goal_draws_ = 0;
+    draw_goal_samples(problem.goal, res.stats);
+    if (goals_.empty() && !problem.goal.can_sample()) return finish(Status::invalid_goal);
+    add_state(start_, tag_vertex);
+    g_[0] = 0.0;
+    for (std::size_t gi = 0; gi < goals_.size(); ++gi) add_goal_state(gi);
+
+    std::uint64_t loops = 0;
+    while (!clock.exhausted(loops++)) {
+      if (qe_.empty() && qv_.empty()) {
+        // --- new batch (Alg. 1 lines 3-8) ---
+        if (settings_.stop_on_first_solution && solved()) break;
+        if (solved() && c_best_ <= lower_bound_ * (1.0 + 1e-12)) break;  // straight line: optimal
+        if (solved() && settings_.stop_at_cost_factor > 1.0 &&
+            c_best_ <= settings_.stop_at_cost_factor * lower_bound_)
+          break;
+        ++batch_;
+        ++res.stats.batches;
+        if (problem.goal.can_sample()) {
+          const std::size_t before = goals_.size();
+          draw_goal_samples(problem.goal, res.stats);
+          for (std::size_t gi = before; gi < goals_.size(); ++gi) add_goal_state(gi);
+        }
+        if (settings_.prune && solved() && c_best_ < pruned_at_ * (1.0 - settings_.prune_threshold)) prune();
+        sample_batch(clock);
+        rebuild_nn();
+        for (std::uint32_t v = 0; v < tags_.size(); ++v)
+          if (tags_[v] == tag_vertex) push_vertex(v);
+        const double q = static_cast<double>(live_count());
+        const double n = static_cast<double>(dim_);
+        k_ = static_cast<std::size_t>(
+            std::ceil(settings_.rewire_factor * std::numbers::e * (1.0 + 1.0 / n) * std::log(std::max(q, 2.0))));
+        k_ = std::max<std::size_t>(k_, 1);
+        if (qv_.empty()) break;
+        continue;
+      }
+      // --- expand vertices while the best vertex could beat the best edge (Alg. 1 lines 9-10) ---
+      refresh_vertex_top();
+      refresh_edge_top();
+      while (!qv_.empty() && (qe_.empty() || qv_.front().key <= qe_.front().key)) {
+        const std::uint32_t v = qv_.front().v;
+        std::pop_heap(qv_.begin(), qv_.end(), VertexCmp{});
+        qv_.pop_back();
+        expand(v);
+        refresh_vertex_top();
+        refresh_edge_top();
+      }
+      if (qe_.empty()) {
+        qv_.clear();
+        continue;
+      }
+      // --- process the best edge (lines 11-23) ---
+      const Edge e = qe_.front();
+      std::pop_heap(qe_.begin(), qe_.end(), EdgeCmp{});
+      qe_.pop_back();
+      if (e.key >= c_best_) {
+        // end of batch unless a stale key hides a better edge: re-key everything once
+        if (rekey_edges()) {
+          qe_.push_back(e);
+          std::push_heap(qe_.begin(), qe_.end(), EdgeCmp{});
+          continue;
+        }
+        qe_.clear();
+        qv_.clear();
+        continue;
+      }
+      ++res.stats.iterations;
+      const std::uint32_t v = e.v, x = e.x;
+      const double c_hat = e.c_hat;
+      if (g_[v] + c_hat >= g_[x]) continue;  // cannot improve x (lazy queue pruning, line 19)
+      if (ghat_[v] + c_hat + hhat_[x] >= c_best_) continue;
+      if (parent_[x] == v) continue;
+      if (failed_.count(edge_id(v, x)) != 0) continue;
+      if (!check_motion(states_[v], states_[x])) {
+        failed_.insert(edge_id(v, x));
+        continue;
+      }
+      const double c = c_hat;  // geometric edge cost = metric length
+      if (g_[v] + c >= g_[x]) continue;
+      if (tags_[x] == tag_vertex) {
+        detach(x);  // rewiring (line 16)
+      } else {
+        tags_[x] = tag_vertex;  // sample becomes a vertex (line 17)
+        added_batch_[x] = batch_;
+        push_vertex_with_g(x, g_[v] + c);
+      }
+      attach(x, v, g_[v] + c);
+      if (goal_index_[x] != no_goal) update_best(x, clock);
+      // goals in x's subtree got cheaper too (rewiring)
+      for (std::uint32_t gv : subtree_goals_) update_best(gv, clock);
+      subtree_goals_.clear();
+    }
+    if (solved()) return finish(Status::solved);
+    if (clock.cancelled()) return finish(Status::cancelled);
+    return finish(Status::budget_exhausted);
+  }
+
+ private:
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::uint32_t no_goal = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::uint8_t tag_sample = 0, tag_vertex = 1, tag_dead = 2;
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
+  struct Edge {
+    double key, tie;  // f^ = g(v) + c^ + h^(x); tie-break g(v) + c^
+    double c_hat;
+    std::uint64_t seq;
+    std::uint32_t v, x;
+  };
+  struct EdgeCmp {  // max-heap comparator -> min key on top
+    bool operator()(const Edge& a, const Edge& b) const noexcept {
+      if (a.key != b.key) return a.key > b.key;
+      if (a.tie != b.tie) return a.tie > b.tie;
+      return a.seq > b.seq;
+    }
+  };
+  struct VEntry {
+    double key;
+    std::uint64_t seq;
+    std::uint32_t v;
+  };
+  struct VertexCmp {
+    bool operator()(const VEntry& a, const VEntry& b) const noexcept {
+      if (a.key != b.key) return a.key > b.key;
+      return a.seq > b.seq;
+    }
+  };
+
+  [[nodiscard]] bool solved() const noexcept { return best_goal_ != none; }
+  [[nodiscard]] static std::uint64_t edge_id(std::uint32_t a, std::uint32_t b) noexcept {
+    return (std::uint64_t{a} << 32) | b;
+  }
+  [[nodiscard]] std::size_t live_count() const noexcept {
+    std::size_t n = 0;
+    for (auto t : tags_) n += t != tag_dead;
+    return n;
+  }
+
+  void clear() {
+    states_.clear();
+    tags_.clear();
+    g_.clear();
+    ghat_.clear();
+    hhat_.clear();
+    parent_.clear();
+    first_child_.clear();
+    next_sib_.clear();
+    prev_sib_.clear();
+    goal_index_.clear();
+    added_batch_.clear();
+    goals_.clear();
+    goal_src_.clear();
+    qe_.clear();
+    qv_.clear();
+    failed_.clear();
+    subtree_goals_.clear();
+    trace_.clear();
+    best_goal_ = none;
+    c_best_ = inf;
+    pruned_at_ = inf;
+    batch_ = 0;
+    seq_ = 0;
+    k_ = 1;
+    lower_bound_ = inf;
+  }
+
+  bool check_state(const State& q) {
+    detail::PhaseTimer t(st_->check_ns, timed_);
+    ++st_->state_checks;
+    return checker_->is_valid(q);
+  }
+  bool check_motion(const State& a, const State& b) {
+    detail::PhaseTimer t(st_->check_ns, timed_);
+    ++st_->motion_checks;
+    return checker_->is_motion_valid(a, b);
+  }
+
+  void draw_goal_samples(const Goal<State>& goal, PlannerStats& st) {
+    if (!goal.can_sample()) return;
+    const std::size_t want = goals_.empty() ? std::max<std::size_t>(settings_.goal_samples_per_batch, 1)
+                                            : settings_.goal_samples_per_batch;
+    for (std::size_t i = 0; i < want && goal_draws_ < goal.max_samples(); ++i) {
+      ++goal_draws_;
+      State g = space_->lower();
+      if (goal.sample(rng_, g) && detail::admissible(*space_, g) && check_state(g)) {
+        goals_.push_back(g);
+        goal_src_.push_back(static_cast<std::uint32_t>(n_configurations_ + st.goal_samples));
+        ++st.goal_samples;
+      }
+    }
+  }
+
+  double heuristic_to_goal(const State& q) const noexcept {
+    double h = inf;
+    for (const State& g : goals_) h = std::min(h, space_->distance(q, g));
+    return h;
+  }
+
+  std::uint32_t add_state(const State& q, std::uint8_t tag) {
+    const auto id = static_cast<std::uint32_t>(states_.size());
+    states_.push_back(q);
+    tags_.push_back(tag);
+    g_.push_back(inf);
+    ghat_.push_back(space_->distance(start_, q));
+    hhat_.push_back(heuristic_to_goal(q));
+    parent_.push_back(none);
+    first_child_.push_back(none);
+    next_sib_.push_back(none);
+    prev_sib_.push_back(none);
+    goal_index_.push_back(no_goal);
+    added_batch_.push_back(batch_);
+    return id;
+  }
+  void add_goal_state(std::size_t gi) {
+    // h^ of existing states may shrink with a new goal
+    for (std::size_t i = 0; i < states_.size(); ++i)
+      hhat_[i] = std::min(hhat_[i], space_->distance(states_[i], goals_[gi]));
+    const std::uint32_t id = add_state(goals_[gi], tag_sample);
+    goal_index_[id] = static_cast<std::uint32_t>(gi);
+    hhat_[id] = 0.0;
+    lower_bound_ = std::min(lower_bound_, ghat_[id]);
+    if (space_->distance(start_, goals_[gi]) == 0.0) {  // start is a goal
+      tags_[id] = tag_vertex;
+      attach(id, 0, 0.0);
+      best_goal_ = id;
+      c_best_ = 0.0;
+    }
+  }
+
+  // --- tree bookkeeping (children as doubly linked sibling lists) ---
+  void attach(std::uint32_t x, std::uint32_t p, double g) {
+    parent_[x] = p;
+    prev_sib_[x] = none;
+    next_sib_[x] = first_child_[p];
+    if (first_child_[p] != none) prev_sib_[first_child_[p]] = x;
+    first_child_[p] = x;
+    const double delta = g - g_[x];
+    g_[x] = g;
+    if (std::isfinite(delta)) propagate(x, delta);
+  }
+  void detach(std::uint32_t x) {
+    const std::uint32_t p = parent_[x];
+    if (p == none) return;
+    if (prev_sib_[x] != none)
+      next_sib_[prev_sib_[x]] = next_sib_[x];
+    else
+      first_child_[p] = next_sib_[x];
+    if (next_sib_[x] != none) prev_sib_[next_sib_[x]] = prev_sib_[x];
+    parent_[x] = prev_sib_[x] = next_sib_[x] = none;
+  }
+  // cost of x changed by delta (< 0): update its descendants and remember goals among them
+  void propagate(std::uint32_t x, double delta) {
+    stack_.clear();
+    for (std::uint32_t c = first_child_[x]; c != none; c = next_sib_[c]) stack_.push_back(c);
+    while (!stack_.empty()) {
+      const std::uint32_t n = stack_.back();
+      stack_.pop_back();
+      g_[n] += delta;
+      if (goal_index_[n] != no_goal) subtree_goals_.push_back(n);
+      for (std::uint32_t c = first_child_[n]; c != none; c = next_sib_[c]) stack_.push_back(c);
+    }
+  }
+  void update_best(std::uint32_t goal_vertex, BudgetClock& clock) {
+    if (g_[goal_vertex] < c_best_) {
+      c_best_ = g_[goal_vertex];
+      best_goal_ = goal_vertex;
+      trace_.push_back({clock.elapsed(), c_best_});
+    }
+  }
+
+  // --- queues ---
+  void push_vertex(std::uint32_t v) { push_vertex_with_g(v, g_[v]); }
+  void push_vertex_with_g(std::uint32_t v, double g) {
+    qv_.push_back({g + hhat_[v], seq_++, v});
+    std::push_heap(qv_.begin(), qv_.end(), VertexCmp{});
+  }
+  void push_edge(std::uint32_t v, std::uint32_t x, double c_hat) {
+    qe_.push_back({g_[v] + c_hat + hhat_[x], g_[v] + c_hat, c_hat, seq_++, v, x});
+    std::push_heap(qe_.begin(), qe_.end(), EdgeCmp{});
+  }
+  void refresh_vertex_top() {
+    while (!qv_.empty()) {
+      VEntry top = qv_.front();
+      const double k = g_[top.v] + hhat_[top.v];
+      if (k == top.key) return;
+      std::pop_heap(qv_.begin(), qv_.end(), VertexCmp{});
+      qv_.back().key = k;
+      std::push_heap(qv_.begin(), qv_.end(), VertexCmp{});
+      if (qv_.front().v == top.v && qv_.front().key == k) return;
+    }
+  }
+  void refresh_edge_top() {
+    while (!qe_.empty()) {
+      const Edge& top = qe_.front();
+      const double k = g_[top.v] + top.c_hat + hhat_[top.x];
+      if (k == top.key) return;
+      std::pop_heap(qe_.begin(), qe_.end(), EdgeCmp{});
+      qe_.back().key = k;
+      qe_.back().tie = g_[qe_.back().v] + qe_.back().c_hat;
+      std::push_heap(qe_.begin(), qe_.end(), EdgeCmp{});
+    }
+  }
+  // Re-key every edge; true when some edge can still improve the solution.
+  bool rekey_edges() {
+    bool any = false;
+    for (Edge& e : qe_) {
+      e.key = g_[e.v] + e.c_hat + hhat_[e.x];
+      e.tie = g_[e.v] + e.c_hat;
+      any = any || e.key < c_best_;
+    }
+    std::make_heap(qe_.begin(), qe_.end(), EdgeCmp{});
+    return any;
+  }
+
+  // ExpandVertex (Alg. 3 of the ICRA paper): edges to the k nearest samples, and -- for vertices added in
+  // this batch (v not in V_old) -- rewiring edges to the k nearest vertices. One k-nearest query over all
+  // live states (the implicit k-nearest RGG over X_samples u V) serves both.
+  void expand(std::uint32_t v) {
+    {
+      detail::PhaseTimer t(st_->nearest_ns, timed_);
+      nn_.k_nearest(nn_.point(nn_id(v)), k_ + 1, near_);
+    }
+    const bool new_vertex = added_batch_[v] == batch_;
+    if (v == 0) {
+      // the start also gets edges to every unconnected goal, so a free straight line is found in the
+      // first batch whatever k is (an extra edge of the implicit graph; the queue order decides when)
+      for (std::uint32_t x = 1; x < tags_.size(); ++x) {
+        if (goal_index_[x] == no_goal || tags_[x] != tag_sample) continue;
+        const double c_hat = space_->distance(states_[0], states_[x]);
+        if (c_hat < c_best_) push_edge(0, x, c_hat);
+      }
+    }
+    for (const Neighbor& nb : near_) {
+      const std::uint32_t w = state_of_nn_[nb.id];
+      if (w == v) continue;
+      const double c_hat = std::sqrt(nb.sq_dist);
+      if (tags_[w] == tag_sample) {
+        if (ghat_[v] + c_hat + hhat_[w] < c_best_ && g_[v] + c_hat < g_[w]) push_edge(v, w, c_hat);
+      } else if (new_vertex && tags_[w] == tag_vertex) {
+        if (parent_[w] == v || parent_[v] == w) continue;
+        if (ghat_[v] + c_hat + hhat_[w] < c_best_ && g_[v] + c_hat < g_[w]) push_edge(v, w, c_hat);
+      }
+    }
+  }
+
+  // --- sampling ---
+  void sample_batch(BudgetClock& clock) {
+    detail::PhaseTimer t(st_->sample_ns, timed_);
+    State q = space_->lower();
+    const bool informed = settings_.informed_sampling && solved();
+    if (informed) setup_informed();
+    for (std::size_t i = 0; i < settings_.samples_per_batch; ++i) {
+      if ((i & 15) == 15 && clock.expired_now()) return;
+      bool ok = false;
+      if (!informed) {
+        sampler_.sample(rng_, q);
+        ok = true;
+      } else {
+        for (std::size_t a = 0; a < settings_.max_sample_attempts && !ok; ++a) ok = sample_informed(q);
+      }
+      if (!ok) continue;
+      if (!check_state(q)) continue;  // samples are drawn from X_free
+      add_state(q, tag_sample);
+    }
+  }
+  void setup_informed() {
+    use_phs_ = false;
+    if (goals_.size() != 1 || !std::isfinite(c_best_)) return;
+    const int n = dim_;
+    Eigen::VectorXd xs(n), xg(n);
+    space_->to_metric(start_, xs.data());
+    space_->to_metric(goals_[0], xg.data());
+    const double c_min = (xg - xs).norm();
+    if (!(c_min > 0.0) || c_best_ <= c_min) return;
+    centre_ = 0.5 * (xs + xg);
+    const Eigen::VectorXd a1 = (xg - xs) / c_min;
+    // rotation to the world frame (Gammell et al. 2014, eq. 8): C = U diag(1,...,1, det U det V) V^T of a1 e1^T
+    Eigen::MatrixXd M = a1 * Eigen::RowVectorXd::Unit(n, 0);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
+    d[n - 1] = svd.matrixU().determinant() * svd.matrixV().determinant();
+    const double r1 = 0.5 * c_best_, ri = 0.5 * std::sqrt(c_best_ * c_best_ - c_min * c_min);
+    Eigen::VectorXd L = Eigen::VectorXd::Constant(n, ri);
+    L[0] = r1;
+    CL_ = svd.matrixU() * d.asDiagonal() * svd.matrixV().transpose() * L.asDiagonal();
+    // hyperspheroid vs bounding-box volume (log): sample whichever region is smaller, reject the rest
+    double log_phs = std::log(std::pow(std::numbers::pi, 0.5 * n)) - std::lgamma(0.5 * n + 1.0);
+    for (int i = 0; i < n; ++i) log_phs += std::log(L[i]);
+    double log_box = 0.0;
+    for (int i = 0; i < n; ++i)
+      log_box += std::log((space_->upper()[i] - space_->lower()[i]) * space_->sqrt_weights()[i] + 1e-300);
+    use_phs_ = log_phs < log_box;
+    ball_.resize(n);
+    y_.resize(n);
+  }
+  bool sample_informed(State& q) {
+    if (use_phs_) {
+      // uniform in the unit n-ball: Gaussian direction, radius u^(1/n)
+      double norm2 = 0.0;
+      for (int i = 0; i < dim_; ++i) {
+        ball_[i] = rng_.normal();
+        norm2 += ball_[i] * ball_[i];
+      }
+      const double r = std::pow(rng_.uniform(), 1.0 / dim_) / std::sqrt(norm2);
+      y_.noalias() = CL_ * (ball_ * r);
+      y_ += centre_;
+      space_->from_metric(y_.data(), q);
+      if (!space_->satisfies_bounds(q)) return false;
+    } else {
+      sampler_.sample(rng_, q);
+    }
+    return space_->distance(start_, q) + heuristic_to_goal(q) < c_best_;
+  }
+
+  // --- neighbour structure over the live states, rebuilt at every batch ---
+  std::uint32_t nn_id(std::uint32_t s) const noexcept { return nn_of_state_[s]; }
+  void rebuild_nn() {
+    detail::PhaseTimer t(st_->nearest_ns, timed_);
+    nn_.reset(dim_);
+    nn_.reserve(states_.size());
+    state_of_nn_.clear();
+    nn_of_state_.assign(states_.size(), none);
+    for (std::uint32_t s = 0; s < states_.size(); ++s) {
+      if (tags_[s] == tag_dead) continue;
+      space_->to_metric(states_[s], metric_.data());
+      nn_of_state_[s] = nn_.insert(metric_.data());
+      state_of_nn_.push_back(s);
+    }
+  }
+
+  // Prune (Alg. 2): drop samples with f^ >= c_best and vertices with f^ > c_best; vertices cut off from the
+  // tree become samples again; then compact all arrays.
+  void prune() {
+    pruned_at_ = c_best_;
+    const std::size_t n = states_.size();
+    std::vector<std::uint8_t> keep(n, 0);  // 0 drop, 1 vertex, 2 sample
+    // the best path always survives (f^ <= c_best up to rounding)
+    std::vector<std::uint8_t> on_best(n, 0);
+    for (std::uint32_t v = best_goal_; v != none; v = parent_[v]) on_best[v] = 1;
+    const double limit = c_best_ * (1.0 + 1e-9);
+    // vertices reachable from the root through kept vertices
+    stack_.clear();
+    stack_.push_back(0);
+    while (!stack_.empty()) {
+      const std::uint32_t v = stack_.back();
+      stack_.pop_back();
+      keep[v] = 1;
+      for (std::uint32_t c = first_child_[v]; c != none; c = next_sib_[c])
+        if (on_best[c] || ghat_[c] + hhat_[c] <= limit) stack_.push_back(c);
+    }
+    for (std::uint32_t s = 0; s < n; ++s) {
+      if (keep[s] || tags_[s] == tag_dead) continue;
+      if (ghat_[s] + hhat_[s] < c_best_ || s == best_goal_) keep[s] = 2;
+    }
+    std::vector<std::uint32_t> remap(n, none);
+    std::uint32_t m = 0;
+    for (std::uint32_t s = 0; s < n; ++s)
+      if (keep[s]) remap[s] = m++;
+    auto compact = [&](auto& vec) {
+      for (std::uint32_t s = 0; s < n; ++s)
+        if (keep[s]) vec[remap[s]] = vec[s];
+      vec.resize(m);
+    };
+    std::vector<std::uint32_t> old_parent = parent_;
+    compact(states_);
+    compact(g_);
+    compact(ghat_);
+    compact(hhat_);
+    compact(goal_index_);
+    compact(added_batch_);
+    compact(old_parent);
+    tags_.assign(m, tag_sample);
+    parent_.assign(m, none);
+    first_child_.assign(m, none);
+    next_sib_.assign(m, none);
+    prev_sib_.assign(m, none);
+    std::vector<std::uint8_t> kept_kind(m);
+    for (std::uint32_t s = 0; s < n; ++s)
+      if (keep[s]) kept_kind[remap[s]] = keep[s];
+    for (std::uint32_t s = 0; s < m; ++s) {
+      if (kept_kind[s] == 1) {
+        tags_[s] = tag_vertex;
+        if (s != 0) {
+          const std::uint32_t p = remap[old_parent[s]];
+          const double g = g_[s];
+          g_[s] = inf;  // attach() sets it without propagation
+          attach(s, p, g);
+        }
+      } else {
+        g_[s] = inf;
+      }
+    }
+    best_goal_ = remap[best_goal_];
+    failed_.clear();
+  }
+
+  void extract_path(Result& res) const {
+    res.path.clear();
+    for (std::uint32_t n = best_goal_; n != none; n = parent_[n]) res.path.push_back(states_[n]);
+    std::reverse(res.path.begin(), res.path.end());
+    res.goal_index = goal_src_[goal_index_[best_goal_]];
+    res.trace = trace_;
+  }
+
+  const Space* space_;
+  Checker* checker_;
+  Samp sampler_;
+  BitStarSettings settings_;
+  Rng rng_{0};
+  PlannerStats* st_ = nullptr;
+  bool timed_ = true;
+  int dim_ = 0;
+  State start_{};
+  std::vector<State> goals_;
+  std::vector<std::uint32_t> goal_src_;  // index of goals_[i] in configurations() (+ sampled goals after them)
+  std::size_t goal_draws_ = 0, n_configurations_ = 0;
+  // per-state arrays (index = state id)
+  std::vector<State> states_;
+  std::vector<std::uint8_t> tags_;
+  std::vector<double> g_, ghat_, hhat_;
+  std::vector<std::uint32_t> parent_, first_child_, next_sib_, prev_sib_, goal_index_, added_batch_;
+  // neighbour structure (rebuilt per batch)
+  NN nn_;
+  std::vector<std::uint32_t> state_of_nn_, nn_of_state_;
+  std::vector<Neighbor> near_;
+  std::vector<double> metric_;
+  // queues
+  std::vector<Edge> qe_;
+  std::vector<VEntry> qv_;
+  std::unordered_set<std::uint64_t> failed_;
+  std::vector<std::uint32_t> stack_, subtree_goals_;
+  std::vector<CostSample> trace_;
+  std::uint32_t best_goal_ = none;
+  double c_best_ = inf, pruned_at_ = inf, lower_bound_ = inf;
+  std::uint32_t batch_ = 0;
+  std::uint64_t seq_ = 0;
+  std::size_t k_ = 1;
+  // informed sampling
+  bool use_phs_ = false;
+  Eigen::MatrixXd CL_;
+  Eigen::VectorXd centre_, ball_, y_;
+};
+
+/// One-call BIT* with a uniform sampler and the kd-tree.
+template <class Space, class Checker>
+[[nodiscard]] PlannerResult<typename Space::State> bit_star(const Space& space, Checker& checker,
+                                                            const Problem<typename Space::State>& problem,
+                                                            const Budget& budget, std::uint64_t seed,
+                                                            const BitStarSettings& settings = {}) {
+  BitStar<Space, Checker> planner(space, checker, settings);
+  return planner.solve(problem, budget, seed);
+}
+
+}  // namespace plankton::motion
+// #include <plankton/motion/cartesian.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/cartesian.hpp
+/// Straight-line Cartesian moves of the TCP (pre-grasp -> grasp, lift, retreat): the line from the current
+/// TCP pose to a target pose is cut into small steps (translation linear, rotation by slerp); each step is
+/// solved by damped-least-squares IK (Wampler 1986; Nakamura & Hanafusa 1986: dq = J^T (J J^T + lambda^2 I)^-1 e)
+/// seeded from the previous step. A step is accepted only if IK converged, the joints are within limits,
+/// no joint moved more than `max_joint_step` since the previous step (no IK branch jump), and the checker
+/// accepts the joint-space segment from the previous step. Otherwise the move stops with a clear reason.
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+
+namespace plankton::motion {
+
+/// What Cartesian moves need from a robot (the kinematics robots satisfy it): `R::Config`, `tcp(q)` -> Pose
+/// (base frame), `jacobian(q)` (6 x dof geometric Jacobian, rows linear then angular velocity, base
+/// frame), and position limits `lower()` / `upper()`.
+template <class R>
+concept CartesianRobot = requires(const R& r, const typename R::Config& q) {
+  typename R::Config;
+  { r.tcp(q) } -> std::convertible_to<Pose>;
+  { r.jacobian(q).rows() } -> std::convertible_to<Eigen::Index>;
+  { r.jacobian(q).cols() } -> std::convertible_to<Eigen::Index>;
+  { r.lower() } -> std::convertible_to<typename R::Config>;
+  { r.upper() } -> std::convertible_to<typename R::Config>;
+};
+
+/// A checker that accepts everything (Cartesian moves without collision checking).
+struct AlwaysValid {
+  /// Always true.
+  template <class S>
+  bool is_valid(const S&) noexcept {
+    return true;
+  }
+  /// Always true.
+  template <class S>
+  bool is_motion_valid(const S&, const S&) noexcept {
+    return true;
+  }
+};
+
+/// Settings of cartesian_line().
+struct CartesianSettings {
+  double max_translation_step = 0.005;  ///< line discretisation: metres per step
+  double max_rotation_step = 0.02;      ///< line discretisation: radians per step
+  double max_joint_step = 0.1;          ///< continuity bound: max change of any joint between steps (rad)
+  double position_tolerance = 1e-4;     ///< IK convergence: TCP position error (m)
+  double orientation_tolerance = 1e-3;  ///< IK convergence: TCP orientation error (rad)
+  int max_iterations = 100;             ///< DLS iterations per step
+  double damping = 0.01;                ///< lambda of the damped least squares
+  double max_iteration_step = 0.2;      ///< cap on one DLS update (rad, per joint)
+};
+
+/// Why a Cartesian move stopped.
+enum class CartesianFailure : std::uint8_t {
+  none,           ///< the whole line was followed
+  invalid_start,  ///< the start configuration is out of limits or invalid
+  unreachable,    ///< IK did not converge at a step (pose outside the workspace or singular)
+  joint_limit,    ///< IK needed to leave the joint limits
+  joint_jump,     ///< consecutive steps differ by more than max_joint_step (branch change)
+  collision,      ///< the checker rejected the state or the segment from the previous step
+};
+
+/// Stable lowercase name of a CartesianFailure.
+[[nodiscard]] constexpr std::string_view to_string(CartesianFailure f) noexcept {
+  switch (f) {
+    case CartesianFailure::none: return "none";
+    case CartesianFailure::invalid_start: return "invalid_start";
+    case CartesianFailure::unreachable: return "unreachable";
+    case CartesianFailure::joint_limit: return "joint_limit";
+    case CartesianFailure::joint_jump: return "joint_jump";
+    case CartesianFailure::collision: return "collision";
+  }
+  return "unknown";
+}
+
+/// Result of a Cartesian move.
+template <class Config>
+struct CartesianResult {
+  Status status = Status::failed;                     ///< solved, or failed / invalid_start with `failure` saying why
+  CartesianFailure failure = CartesianFailure::none;  ///< reason when not solved
+  std::vector<Config> path;           ///< joint waypoints from the start up to the last accepted step
+  double fraction = 0.0;              ///< fraction of the line achieved (1 when solved)
+  std::size_t steps = 0;              ///< steps the line was cut into
+  std::size_t failed_step = 0;        ///< index of the step that failed (when not solved)
+  double max_position_error = 0.0;    ///< largest TCP position error at accepted steps (m)
+  double max_orientation_error = 0.0; ///< largest TCP orientation error at accepted steps (rad)
+  std::uint64_t ik_iterations = 0;    ///< DLS iterations in total
+  /// True when the whole line was followed.
+  [[nodiscard]] bool ok() const noexcept { return status == Status::solved; }
+};
+
+namespace detail {
+/// 6-vector pose error [p_t - p; log(R_t R^T)] in the base frame (matches a base-frame geometric Jacobian).
+inline Eigen::Matrix<double, 6, 1> pose_error(const Pose& target, const Pose& current) noexcept {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = target.translation() - current.translation();
+  const Eigen::AngleAxisd aa(target.linear() * current.linear().transpose());
+  e.tail<3>() = aa.axis() * aa.angle();
+  if (!e.tail<3>().allFinite()) e.tail<3>().setZero();
+  return e;
+}
+}  // namespace detail
+
+/// Move the TCP of `robot` on the straight line from tcp(start) to `target` (see file comment).
+template <class R, class Checker>
+  requires CartesianRobot<R>
+[[nodiscard]] CartesianResult<typename R::Config> cartesian_line(const R& robot, Checker& checker,
+                                                                 const typename R::Config& start, const Pose& target,
+                                                                 const CartesianSettings& settings = {}) {
+  static_assert(MotionValidator<Checker, typename R::Config>,
+                "plankton::motion::cartesian_line requires Checker::is_valid / is_motion_valid on R::Config");
+  using Config = typename R::Config;
+  CartesianResult<Config> res;
+  const Config lo = robot.lower(), hi = robot.upper();
+  auto within = [&](const Config& q) { return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all(); };
+  if (start.size() != lo.size() || !start.allFinite() || !within(start) || !checker.is_valid(start)) {
+    res.status = Status::invalid_start;
+    res.failure = CartesianFailure::invalid_start;
+    return res;
+  }
+  res.path.push_back(start);
+  const Pose T0 = robot.tcp(start);
+  const Eigen::Vector3d dp = target.translation() - T0.translation();
+  const Eigen::Quaterniond q0(T0.linear()), q1(target.linear());
+  const double angle = q0.angularDistance(q1);
+  const auto steps = static_cast<std::size_t>(std::max({1.0, std::ceil(dp.norm() / settings.max_translation_step),
+                                                          std::ceil(angle / settings.max_rotation_step)}));
+  res.steps = steps;
+  Config q = start, prev = start;
+  const Eigen::Index n = start.size();
+  Eigen::Matrix<double, 6, 6> A;
+  const double lambda2 = settings.damping * settings.damping;
+  for (std::size_t k = 1; k <= steps; ++k) {
+    const double s = static_cast<double>(k) / static_cast<double>(steps);
+    Pose Tk = Pose::Identity();
+    Tk.translation() = T0.translation() + s * dp;
+    Tk.linear() = q0.slerp(s, q1).toRotationMatrix();
+    // damped least squares, seeded from the previous step
+    bool converged = false, hit_limit = false;
+    double ep = 0.0, er = 0.0;
+    for (int it = 0; it < settings.max_iterations; ++it) {
+      ++res.ik_iterations;
+      const Eigen::Matrix<double, 6, 1> e = detail::pose_error(Tk, robot.tcp(q));
+      ep = e.head<3>().norm();
+      er = e.tail<3>().norm();
+      if (ep <= settings.position_tolerance && er <= settings.orientation_tolerance) {
+        converged = true;
+        break;
+      }
+      const auto J = robot.jacobian(q);
+      A.noalias() = J * J.transpose();
+      A.diagonal().array() += lambda2;
+      Eigen::Matrix<double, Eigen::Dynamic, 1> dq = J.transpose() * A.ldlt().solve(e);
+      const double m = dq.cwiseAbs().maxCoeff();
+      if (m > settings.max_iteration_step) dq *= settings.max_iteration_step / m;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double v = q[i] + dq[i];
+        if (v < lo[i] || v > hi[i]) hit_limit = true;
+        q[i] = std::clamp(v, lo[i], hi[i]);
+      }
+    }
+    CartesianFailure why = CartesianFailure::none;
+    if (!converged)
+      why = hit_limit ? CartesianFailure::joint_limit : CartesianFailure::unreachable;
+    else if ((q - prev).cwiseAbs().maxCoeff() > settings.max_joint_step)
+      why = CartesianFailure::joint_jump;
+    else if (!checker.is_motion_valid(prev, q))
+      why = CartesianFailure::collision;
+    if (why != CartesianFailure::none) {
+      res.status = Status::failed;
+      res.failure = why;
+      res.failed_step = k;
+      res.fraction = static_cast<double>(k - 1) / static_cast<double>(steps);
+      return res;
+    }
+    res.max_position_error = std::max(res.max_position_error, ep);
+    res.max_orientation_error = std::max(res.max_orientation_error, er);
+    res.path.push_back(q);
+    prev = q;
+  }
+  res.status = Status::solved;
+  res.fraction = 1.0;
+  return res;
+}
+
+/// Translate the TCP by `delta` (base frame) along a straight line, keeping its orientation.
+template <class R, class Checker>
+  requires CartesianRobot<R>
+[[nodiscard]] CartesianResult<typename R::Config> cartesian_translate(const R& robot, Checker& checker,
+                                                                      const typename R::Config& start,
+                                                                      const Eigen::Vector3d& delta,
+                                                                      const CartesianSettings& settings = {}) {
+  Pose target = robot.tcp(start);
+  target.translation() += delta;
+  return cartesian_line(robot, checker, start, target, settings);
+}
+
+}  // namespace plankton::motion
+// #include <plankton/motion/path_simplify.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/path_simplify.hpp
+/// Path post-processing that keeps validity: random shortcutting between points anywhere on the path
+/// (Geraerts & Overmars, "Creating high-quality paths for motion planning", IJRR 2007, sec. 3.1 "partial"
+/// shortcuts at arbitrary path parameters) and greedy redundant-waypoint removal. Every change is
+/// accepted only after `is_motion_valid` of the new segment and only when it makes the path strictly
+/// shorter, so the result is valid (under the checker) and never longer. Endpoints are kept bit-exact.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+
+namespace plankton::motion {
+
+/// Settings of simplify_path().
+struct SimplifySettings {
+  std::size_t shortcut_attempts = 100;   ///< random shortcut attempts (0 disables shortcutting)
+  std::size_t max_failures_in_row = 30;  ///< stop shortcutting after this many useless attempts in a row
+  bool remove_redundant = true;          ///< greedy removal of waypoints whose neighbours connect directly
+  double min_gain = 1e-9;                ///< a change must shorten the path by more than this
+};
+
+/// Outcome of simplify_path().
+struct SimplifyResult {
+  Status status = Status::solved;     ///< solved; budget_exhausted when the budget cut it short (path still valid)
+  double length_before = 0.0;         ///< path length on entry
+  double length_after = 0.0;          ///< path length on return (<= length_before)
+  std::uint64_t shortcuts = 0;        ///< accepted shortcuts
+  std::uint64_t removed = 0;          ///< waypoints removed as redundant
+  std::uint64_t motion_checks = 0;    ///< is_motion_valid calls made
+  std::int64_t total_ns = 0;          ///< wall time
+};
+
+/// Shorten `path` in place by random shortcutting and redundant-waypoint removal (see file comment).
+/// The input path must be valid; each new waypoint was checked with `is_valid` and each new segment with
+/// `is_motion_valid`.
+template <class Space, class Checker>
+SimplifyResult simplify_path(const Space& space, Checker& checker, std::vector<typename Space::State>& path,
+                             const SimplifySettings& settings = {}, const Budget& budget = {},
+                             std::uint64_t seed = 1) {
+  static_assert(MotionValidator<Checker, typename Space::State>,
+                "plankton::motion::simplify_path requires Checker::is_motion_valid(const State&, const State&) -> bool");
+  using State = typename Space::State;
+  SimplifyResult r;
+  Stopwatch watch;
+  BudgetClock clock = budget.start();
+  Rng rng(seed);
+  r.length_before = path_length(space, path);
+  std::vector<double> cum;  // cumulative arc length at each waypoint
+  auto recompute = [&] {
+    cum.assign(path.size(), 0.0);
+    for (std::size_t i = 1; i < path.size(); ++i) cum[i] = cum[i - 1] + space.distance(path[i - 1], path[i]);
+  };
+  // segment index and parameter of arc length s
+  auto locate = [&](double s, std::size_t& seg, double& t) {
+    seg = static_cast<std::size_t>(std::upper_bound(cum.begin(), cum.end(), s) - cum.begin());
+    seg = std::clamp<std::size_t>(seg, 1, path.size() - 1) - 1;
+    const double len = cum[seg + 1] - cum[seg];
+    t = len > 0.0 ? std::clamp((s - cum[seg]) / len, 0.0, 1.0) : 0.0;
+  };
+  State p1 = space.lower(), p2 = space.lower();
+  std::size_t fails = 0;
+  std::uint64_t it = 0;
+  if (path.size() >= 3) {
+    for (std::size_t a = 0; a < settings.shortcut_attempts && fails < settings.max_failures_in_row; ++a) {
+      if (clock.exhausted(it++)) {
+        r.status = Status::budget_exhausted;
+        break;
+      }
+      recompute();
+      const double total = cum.back();
+      double s1 = rng.uniform(0.0, total), s2 = rng.uniform(0.0, total);
+      if (s1 > s2) std::swap(s1, s2);
+      std::size_t i, j;
+      double t1, t2;
+      locate(s1, i, t1);
+      locate(s2, j, t2);
+      if (j <= i) {  // both on one segment: nothing to gain
+        ++fails;
+        continue;
+      }
+      space.interpolate(path[i], path[i + 1], t1, p1);
+      space.interpolate(path[j], path[j + 1], t2, p2);
+      // length of the part replaced: p1 -> path[i+1] -> ... -> path[j] -> p2
+      const double old_len = (cum[i + 1] - s1) + (cum[j] - cum[i + 1]) + (s2 - cum[j]);
+      const double new_len = space.distance(p1, p2);
+      if (old_len - new_len <= settings.min_gain) {
+        ++fails;
+        continue;
+      }
+      // p1 lies on a checked segment but maybe between two checked states: check it too
+      ++r.motion_checks;
+      if ((t1 > 0.0 && !checker.is_valid(p1)) || !checker.is_motion_valid(p1, p2)) {
+        ++fails;
+        continue;
+      }
+      // replace path[i+1..j] by p1, p2 (dropping either when it coincides with a kept waypoint)
+      std::vector<State> np;
+      np.reserve(path.size() + 2);
+      for (std::size_t k = 0; k <= i; ++k) np.push_back(path[k]);
+      if (space.distance(p1, path[i]) > 0.0) np.push_back(p1);
+      if (space.distance(p2, path[j + 1]) > 0.0) np.push_back(p2);
+      for (std::size_t k = j + 1; k < path.size(); ++k) np.push_back(path[k]);
+      path.swap(np);
+      ++r.shortcuts;
+      fails = 0;
+    }
+  }
+  if (settings.remove_redundant) {
+    for (std::size_t i = 1; i + 1 < path.size();) {
+      if (clock.exhausted(it++)) {
+        r.status = Status::budget_exhausted;
+        break;
+      }
+      ++r.motion_checks;
+      if (checker.is_motion_valid(path[i - 1], path[i + 1])) {
+        path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
+        ++r.removed;
+      } else {
+        ++i;
+      }
+    }
+  }
+  r.length_after = path_length(space, path);
+  r.total_ns = watch.nanoseconds();
+  return r;
+}
+
+/// Subdivide every segment so that no joint moves more than `max_step` between consecutive waypoints
+/// (for re-checking, display or dense execution). The result contains the original waypoints.
+template <class Space>
+[[nodiscard]] std::vector<typename Space::State> densify_path(const Space& space,
+                                                              const std::vector<typename Space::State>& path,
+                                                              double max_step) {
+  std::vector<typename Space::State> out;
+  if (path.empty()) return out;
+  out.push_back(path.front());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const std::int64_t n = segment_steps(path[i - 1], path[i], max_step);
+    for (std::int64_t k = 1; k <= n; ++k)
+      out.push_back(space.interpolate(path[i - 1], path[i], static_cast<double>(k) / static_cast<double>(n)));
+  }
+  return out;
+}
+
+}  // namespace plankton::motion
+// #include <plankton/motion/rrt_connect.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/rrt_connect.hpp
+/// RRT-Connect (Kuffner & LaValle, "RRT-Connect: An efficient approach to single-query path planning",
+/// ICRA 2000): two trees, one from the start and one from all goal configurations, grown alternately by
+/// EXTEND towards a random sample and CONNECT (repeated EXTEND) of the other tree towards the new state.
+///
+/// Templated over space, checker (a MotionValidator), sampler and nearest-neighbour structure. The
+/// planner object keeps its trees between solves (capacity is reused); `solve` is deterministic per seed.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+// #include <plankton/motion/rrt_connect_settings.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/rrt_connect_settings.hpp
+/// Settings of RRT-Connect (kept apart from the algorithm, as Ruckig and VAMP do).
+
+#include <cstddef>
+
+namespace plankton::motion {
+
+/// Settings of `RrtConnect`; defaults suit 6-16 joint arms with a 0.01-0.05 rad checker resolution.
+struct RrtConnectSettings {
+  /// Extension step ("range") in the space metric; <= 0 means 0.2 x the space's maximum extent (OMPL's default).
+  double range = 0.0;
+  /// Try the straight segment start -> each goal before growing trees (one motion check per goal).
+  bool try_direct = true;
+  /// With a goal sampler: probability per iteration of drawing one more goal configuration
+  /// (always drawn while the goal tree is empty).
+  double goal_sample_probability = 0.05;
+  /// On budget exhaustion return the start-tree path that ends closest to a goal, with status approximate.
+  bool approximate_solutions = false;
+  /// Measure time per phase (sampling, nearest-neighbour queries, checking) into the statistics.
+  bool time_phases = true;
+  /// Tree capacity reserved up front (states per tree), to avoid reallocation while planning.
+  std::size_t reserve_states = 4096;
+};
+
+}  // namespace plankton::motion
+
+namespace plankton::motion {
+
+/// RRT-Connect over `Space` with motion validator `Checker`, sampler `Samp` and neighbour structure `NN`.
+template <class Space, class Checker, class Samp = UniformSampler<Space>,
+          class NN = KdTreeNeighbors<Space::compile_dimension>>
+class RrtConnect {
+  static_assert(MotionValidator<Checker, typename Space::State>,
+                "plankton::motion::RrtConnect requires Checker::is_valid(const State&) -> bool and "
+                "Checker::is_motion_valid(const State&, const State&) -> bool");
+  static_assert(Sampler<Samp, typename Space::State>,
+                "plankton::motion::RrtConnect requires Sampler::sample(Rng&, State&)");
+  static_assert(NearestNeighbors<NN>, "plankton::motion::RrtConnect requires a NearestNeighbors structure");
+
+ public:
+  /// Configuration type.
+  using State = typename Space::State;
+  /// Result type of solve().
+  using Result = PlannerResult<State>;
+
+  /// Plan in `space` with `checker` (kept by reference) and `sampler` (copied).
+  RrtConnect(const Space& space, Checker& checker, Samp sampler, RrtConnectSettings settings = {})
+      : space_(&space), checker_(&checker), sampler_(std::move(sampler)), settings_(settings) {}
+  /// Plan with the default-constructed-from-space sampler.
+  RrtConnect(const Space& space, Checker& checker, RrtConnectSettings settings = {})
+    requires std::constructible_from<Samp, const Space&>
+      : RrtConnect(space, checker, Samp(space), settings) {}
+
+  /// The settings.
+  [[nodiscard]] const RrtConnectSettings& settings() const noexcept { return settings_; }
+  /// Replace the settings.
+  void set_settings(const RrtConnectSettings& s) noexcept { settings_ = s; }
+  /// The sampler (e.g. to re-centre a Gaussian sampler).
+  [[nodiscard]] Samp& sampler() noexcept { return sampler_; }
+
+  /// Plan from `problem.start` to any goal configuration within `budget`; same seed, same result.
+  [[nodiscard]] Result solve(const Problem<State>& problem, const Budget& budget, std::uint64_t seed) {
+    Result res;
+    Stopwatch total;
+    BudgetClock clock = budget.start();
+    Rng rng(seed);
+    reset_sampler(sampler_, rng);
+    const bool timed = settings_.time_phases;
+    const std::uint64_t checks0 = checks_of(*checker_);
+    dim_ = space_->dimension();
+    range_ = settings_.range > 0.0 ? settings_.range : 0.2 * space_->maximum_extent();
+    metric_.assign(static_cast<std::size_t>(dim_), 0.0);
+    auto finish = [&](Status s) -> Result& {
+      res.status = s;
+      res.stats.states = trees_[0].states.size() + trees_[1].states.size();
+      const std::uint64_t c = checks_of(*checker_) - checks0;
+      res.stats.checks = CountingChecker<Checker> ? c : res.stats.state_checks;
+      res.stats.total_ns = total.nanoseconds();
+      if (!has_solution(s)) {
+        res.path.clear();
+        res.cost = std::numeric_limits<double>::infinity();
+      } else {
+        res.cost = path_length(*space_, res.path);
+      }
+      return res;
+    };
+    for (auto& t : trees_) t.clear(dim_, settings_.reserve_states);
+
+    // --- start and goals ---
+    if (!detail::admissible(*space_, problem.start)) return finish(Status::invalid_start);
+    if (!check_state(problem.start, res.stats)) return finish(Status::invalid_start);
+    if (problem.goal.empty()) return finish(Status::invalid_goal);
+    goals_.clear();
+    for (const State& g : problem.goal.configurations()) goals_.push_back(g);
+    add_node(trees_[0], problem.start, none, 0, res.stats);
+    for (std::size_t gi = 0; gi < goals_.size(); ++gi) {
+      const State& g = goals_[gi];
+      if (!detail::admissible(*space_, g) || !check_state(g, res.stats)) continue;
+      add_node(trees_[1], g, none, static_cast<std::uint32_t>(gi), res.stats);
+    }
+    if (trees_[1].states.empty() && !problem.goal.can_sample()) return finish(Status::invalid_goal);
+
+    // --- direct connection ---
+    if (settings_.try_direct) {
+      for (std::uint32_t r = 0; r < trees_[1].states.size(); ++r) {
+        if (check_motion(problem.start, trees_[1].states[r], res.stats)) {
+          res.path = {problem.start, trees_[1].states[r]};
+          res.goal_index = trees_[1].root[r];
+          return finish(Status::solved);
+        }
+      }
+    }
+
+    std::size_t ta = 0;  // tree that EXTENDs this iteration
+    State q_rand = space_->lower();
+    double best_approx = std::numeric_limits<double>::infinity();
+    std::uint32_t best_approx_node = 0;
+    std::size_t goal_draws = 0;
+    while (!clock.exhausted(res.stats.iterations)) {
+      ++res.stats.iterations;
+      // goal sampler: more goal roots
+      if (problem.goal.can_sample() && goal_draws < problem.goal.max_samples() &&
+          (trees_[1].states.empty() || rng.bernoulli(settings_.goal_sample_probability))) {
+        ++goal_draws;
+        State g = space_->lower();
+        bool ok;
+        {
+          detail::PhaseTimer t(res.stats.sample_ns, timed);
+          ok = problem.goal.sample(rng, g);
+        }
+        if (ok && detail::admissible(*space_, g) && check_state(g, res.stats)) {
+          ++res.stats.goal_samples;
+          goals_.push_back(g);
+          add_node(trees_[1], g, none, static_cast<std::uint32_t>(goals_.size() - 1), res.stats);
+        }
+      }
+      if (trees_[1].states.empty()) continue;
+      {
+        detail::PhaseTimer t(res.stats.sample_ns, timed);
+        sampler_.sample(rng, q_rand);
+      }
+      Tree& a = trees_[ta];
+      Tree& b = trees_[1 - ta];
+      const std::uint32_t na = extend(a, q_rand, res.stats).first;
+      if (na != none) {
+        const State& q_new = a.states[na];
+        if (settings_.approximate_solutions && ta == 0) {
+          const Neighbor nb = nearest(trees_[1], q_new, res.stats);
+          if (nb.sq_dist < best_approx) {
+            best_approx = nb.sq_dist;
+            best_approx_node = na;
+          }
+        }
+        // CONNECT: extend b towards q_new until reached or trapped
+        std::pair<std::uint32_t, bool> step{none, false};
+        do {
+          step = extend(b, q_new, res.stats);
+        } while (step.first != none && !step.second);
+        if (step.second) {
+          const std::uint32_t start_node = ta == 0 ? na : step.first;
+          const std::uint32_t goal_node = ta == 0 ? step.first : na;
+          build_path(start_node, goal_node, res);
+          return finish(Status::solved);
+        }
+      }
+      ta = 1 - ta;
+    }
+    if (clock.cancelled()) return finish(Status::cancelled);
+    if (settings_.approximate_solutions && std::isfinite(best_approx)) {
+      res.path.clear();
+      for (std::uint32_t n = best_approx_node; n != none; n = trees_[0].parent[n]) res.path.push_back(trees_[0].states[n]);
+      std::reverse(res.path.begin(), res.path.end());
+      return finish(Status::approximate);
+    }
+    return finish(Status::budget_exhausted);
+  }
+
+ private:
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+  struct Tree {
+    NN nn;
+    std::vector<State> states;
+    std::vector<std::uint32_t> parent;
+    std::vector<std::uint32_t> root;  // goal index of the root this node descends from
+    void clear(int dim, std::size_t reserve) {
+      nn.reset(dim);
+      nn.reserve(reserve);
+      states.clear();
+      parent.clear();
+      root.clear();
+      states.reserve(reserve);
+      parent.reserve(reserve);
+      root.reserve(reserve);
+    }
+  };
+
+  bool check_state(const State& q, PlannerStats& st) {
+    detail::PhaseTimer t(st.check_ns, settings_.time_phases);
+    ++st.state_checks;
+    return checker_->is_valid(q);
+  }
+  bool check_motion(const State& a, const State& b, PlannerStats& st) {
+    detail::PhaseTimer t(st.check_ns, settings_.time_phases);
+    ++st.motion_checks;
+    return checker_->is_motion_valid(a, b);
+  }
+  std::uint32_t add_node(Tree& t, const State& q, std::uint32_t parent, std::uint32_t root, PlannerStats& st) {
+    detail::PhaseTimer tm(st.nearest_ns, settings_.time_phases);
+    space_->to_metric(q, metric_.data());
+    const std::uint32_t id = t.nn.insert(metric_.data());
+    t.states.push_back(q);
+    t.parent.push_back(parent);
+    t.root.push_back(parent == none ? root : t.root[parent]);
+    return id;
+  }
+  Neighbor nearest(const Tree& t, const State& q, PlannerStats& st) {
+    detail::PhaseTimer tm(st.nearest_ns, settings_.time_phases);
+    space_->to_metric(q, metric_.data());
+    return t.nn.nearest(metric_.data());
+  }
+  // EXTEND (Kuffner & LaValle 2000, Fig. 2): step of at most `range` from the nearest node towards q.
+  // Returns (new node or none when trapped, reached q).
+  std::pair<std::uint32_t, bool> extend(Tree& t, const State& q, PlannerStats& st) {
+    const Neighbor nb = nearest(t, q, st);
+    const State& qn = t.states[nb.id];
+    const double d = std::sqrt(nb.sq_dist);
+    if (d == 0.0) return {nb.id, true};
+    const bool reach = d <= range_;
+    if (!reach) space_->interpolate(qn, q, range_ / d, tmp_);
+    const State& target = reach ? q : tmp_;
+    if (!check_motion(qn, target, st)) return {none, false};
+    const std::uint32_t id = add_node(t, target, nb.id, 0, st);
+    return {id, reach};
+  }
+  void build_path(std::uint32_t start_node, std::uint32_t goal_node, Result& res) {
+    res.path.clear();
+    for (std::uint32_t n = start_node; n != none; n = trees_[0].parent[n]) res.path.push_back(trees_[0].states[n]);
+    std::reverse(res.path.begin(), res.path.end());
+    // the connection state appears in both trees: skip its duplicate
+    std::uint32_t n = goal_node;
+    if (space_->distance(res.path.back(), trees_[1].states[n]) == 0.0) n = trees_[1].parent[n];
+    for (; n != none; n = trees_[1].parent[n]) res.path.push_back(trees_[1].states[n]);
+    res.goal_index = trees_[1].root[goal_node];
+    // make the endpoints bit-exact copies of the query states
+    res.path.back() = goals_[res.goal_index];
+  }
+
+  const Space* space_;
+  Checker* checker_;
+  Samp sampler_;
+  RrtConnectSettings settings_;
+  Tree trees_[2];
+  std::vector<State> goals_;
+  std::vector<double> metric_;
+  State tmp_{};
+  int dim_ = 0;
+  double range_ = 1.0;
+};
+
+/// One-call RRT-Connect with a uniform sampler and the kd-tree: `rrt_connect(space, checker, problem, budget, seed)`.
+template <class Space, class Checker>
+[[nodiscard]] PlannerResult<typename Space::State> rrt_connect(const Space& space, Checker& checker,
+                                                               const Problem<typename Space::State>& problem,
+                                                               const Budget& budget, std::uint64_t seed,
+                                                               const RrtConnectSettings& settings = {}) {
+  RrtConnect<Space, Checker> planner(space, checker, settings);
+  return planner.solve(problem, budget, seed);
+}
+
+}  // namespace plankton::motion
+// #include <plankton/motion/time_parameterization.hpp>
+// SPDX-License-Identifier: MIT
+/// @file motion/time_parameterization.hpp
+/// Time-optimal time parameterisation of a geometric (piecewise-linear) joint path under per-joint
+/// velocity and acceleration limits, sampled at a fixed period, starting and ending at rest.
+///
+/// 1. **Blending.** Corners are replaced by circular arcs (Kunz & Stilman, "Time-optimal trajectory
+///    generation for path following with bounded acceleration and velocity", RSS 2012, sec. IV, eqs. 3-9)
+///    whose distance from the corner is at most `max_deviation` (and which use at most half of each
+///    adjacent segment). The resulting path q(s) is parameterised by arc length with a continuous tangent.
+///    With `max_deviation = 0` (or at reversals) the trajectory stops at the corner and follows the
+///    polyline exactly.
+/// 2. **TOPP-RA** (Pham & Pham, "A new approach to time-optimal path parameterization based on
+///    reachability analysis", IEEE T-RO 2018): on a grid s_0..s_K (piece boundaries are grid points),
+///    with x = sdot^2 and u = sddot constant per stage, x_{k+1} = x_k + 2 Delta_k u_k (eq. 7). The
+///    constraints |q'_i| sdot <= v_i and |q'_i u + q''_i x| <= a_i are imposed at both ends of each stage
+///    (their "interpolation" discretisation). A backward pass computes the controllable sets
+///    K_k = [0, x_k^max] (Alg. 1; each one-step set is the projection of a 2-variable LP, solved here by
+///    bisection on x, since the set is an interval containing 0), then a forward pass picks the largest
+///    admissible u_k that stays controllable (Alg. 2), which is time-optimal on the grid.
+/// 3. **Sampling.** The duration is rounded up to a whole number of periods by slowing down uniformly
+///    (which can only lower velocities and accelerations); positions, velocities and accelerations are
+///    evaluated exactly on the blended path at t = j * period.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace plankton::motion {
+
+/// Settings of time_parameterize().
+struct TimeParameterizationSettings {
+  double period = 0.004;          ///< sample period in seconds (250 Hz: YuMi EGM / ros_control rates)
+  double max_deviation = 0.02;    ///< max distance (rad, Euclidean) of a corner blend from the corner; 0: stop at corners
+  double grid_step = 0.002;       ///< TOPP-RA grid step in arc length (rad); refined per piece
+  std::size_t max_grid_points = 20000;  ///< cap on grid points (the step grows on long paths)
+  double max_joint_step = 0.05;   ///< bound on any joint's change between two samples (rad); caps v_i <= step / period
+};
+
+/// A trajectory sampled at a fixed period: t_j = j * period, j = 0..size()-1; starts and ends at rest.
+template <class State>
+struct Trajectory {
+  Status status = Status::failed;  ///< solved, or invalid_input (see message)
+  double period = 0.0;             ///< sample period (s)
+  double duration = 0.0;           ///< (size() - 1) * period
+  std::vector<State> positions;    ///< q(t_j)
+  std::vector<State> velocities;   ///< qdot(t_j)
+  std::vector<State> accelerations;  ///< qddot(t_j) (of the stage containing t_j)
+  double max_deviation = 0.0;      ///< largest distance of the blended path from a waypoint corner it rounds
+  double max_joint_step = 0.0;     ///< largest |q_i(t_{j+1}) - q_i(t_j)| over samples and joints
+  double optimal_duration = 0.0;   ///< duration of the time-optimal profile before rounding to the period
+  std::size_t grid_points = 0;     ///< TOPP-RA grid size used
+  /// Number of samples.
+  [[nodiscard]] std::size_t size() const noexcept { return positions.size(); }
+};
+
+namespace detail {
+
+/// One piece of the blended path: a line or a circular arc, parameterised by arc length.
+struct PathPiece {
+  bool arc = false;
+  double length = 0.0;
+  bool stop_after = false;     // the tangent is discontinuous at the end: x must be 0 there
+  Eigen::VectorXd p, dir;      // line: start, unit direction
+  Eigen::VectorXd c, x, y;     // arc: centre and unit axes (c + r (x cos(s/r) + y sin(s/r)))
+  double r = 0.0;
+  void eval(double s, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
+    if (!arc) {
+      q = p + s * dir;
+      dq = dir;
+      ddq.setZero(dir.size());
+    } else {
+      const double a = s / r, ca = std::cos(a), sa = std::sin(a);
+      q = c + r * (x * ca + y * sa);
+      dq = -x * sa + y * ca;
+      ddq = -(x * ca + y * sa) / r;
+    }
+  }
+};
+
+/// Build lines and Kunz-Stilman blends from waypoints (duplicates removed). Returns the largest deviation.
+inline double build_pieces(const std::vector<Eigen::VectorXd>& w, double delta, std::vector<PathPiece>& pieces) {
+  pieces.clear();
+  const std::size_t m = w.size();
+  if (m < 2) return 0.0;
+  // blend at each interior waypoint: distance l cut from both neighbouring segments
+  std::vector<double> cut(m, 0.0);
+  std::vector<PathPiece> blends(m);
+  std::vector<bool> stop(m, false);
+  double max_dev = 0.0;
+  for (std::size_t i = 1; i + 1 < m; ++i) {
+    const Eigen::VectorXd d1 = w[i] - w[i - 1], d2 = w[i + 1] - w[i];
+    const double n1 = d1.norm(), n2 = d2.norm();
+    const Eigen::VectorXd y1 = d1 / n1, y2 = d2 / n2;
+    const double cosang = std::clamp(y1.dot(y2), -1.0, 1.0);
+    const double alpha = std::acos(cosang);
+    if (alpha < 1e-9) continue;  // collinear: tangent continuous, no blend needed
+    if (delta <= 0.0 || alpha > std::numbers::pi - 1e-6) {
+      stop[i] = true;
+      continue;
+    }
+    // Kunz & Stilman 2012, eqs. (3)-(9)
+    const double l = std::min({0.5 * n1, 0.5 * n2, delta * std::sin(alpha / 2) / (1.0 - std::cos(alpha / 2))});
+    const double r = l / std::tan(alpha / 2);
+    if (!(r > 1e-12)) {
+      stop[i] = true;
+      continue;
+    }
+    PathPiece b;
+    b.arc = true;
+    b.r = r;
+    b.c = w[i] + (y2 - y1).normalized() * (r / std::cos(alpha / 2));
+    b.x = (w[i] - l * y1 - b.c).normalized();
+    b.y = y1;
+    b.length = alpha * r;
+    blends[i] = std::move(b);
+    cut[i] = l;
+    max_dev = std::max(max_dev, r / std::cos(alpha / 2) - r);
+  }
+  for (std::size_t i = 0; i + 1 < m; ++i) {
+    const Eigen::VectorXd d = w[i + 1] - w[i];
+    const double n = d.norm();
+    PathPiece line;
+    line.dir = d / n;
+    line.p = w[i] + cut[i] * line.dir;
+    line.length = std::max(0.0, n - cut[i] - cut[i + 1]);
+    line.stop_after = stop[i + 1];
+    if (line.length > 0.0) pieces.push_back(std::move(line));
+    else if (stop[i + 1] && !pieces.empty()) pieces.back().stop_after = true;
+    if (i + 1 < m - 1 && cut[i + 1] > 0.0) pieces.push_back(std::move(blends[i + 1]));
+  }
+  return max_dev;
+}
+
+/// Constraint alpha * u + beta * x in [-a, a] (one joint, one end of a stage).
+struct StageConstraint {
+  double alpha, beta, a;
+};
+
+/// Feasible u interval for a given x under the constraints and x + 2 delta u in [0, hi].
+inline bool u_interval(const std::vector<StageConstraint>& cs, double x, double delta, double hi, double& ulo,
+                       double& uhi) noexcept {
+  ulo = -x / (2.0 * delta);
+  uhi = (hi - x) / (2.0 * delta);
+  for (const StageConstraint& c : cs) {
+    const double lo = -c.a - c.beta * x, up = c.a - c.beta * x;
+    if (std::abs(c.alpha) < 1e-12) {
+      if (lo > 1e-12 || up < -1e-12) return false;
+      continue;
+    }
+    double l = lo / c.alpha, h = up / c.alpha;
+    if (c.alpha < 0) std::swap(l, h);
+    ulo = std::max(ulo, l);
+    uhi = std::min(uhi, h);
+  }
+  return ulo <= uhi;
+}
+
+}  // namespace detail
+
+/// Time-parameterise the piecewise-linear `path` under per-joint `vmax` and `amax` (see file comment).
+/// @throws InputError `plankton.motion.time.limits` for non-positive/mismatched limits and
+///         `plankton.motion.time.path` for an empty path or wrong-sized waypoints,
+///         `plankton.motion.time.period` for a non-positive period.
+template <class State>
+[[nodiscard]] Trajectory<State> time_parameterize(const std::vector<State>& path, const State& vmax, const State& amax,
+                                                  const TimeParameterizationSettings& settings = {}) {
+  using plankton::detail::throw_input_error;
+  Trajectory<State> traj;
+  traj.period = settings.period;
+  if (!(settings.period > 0.0) || !std::isfinite(settings.period))
+    throw_input_error("plankton.motion.time.period", {"<time_parameterize>", 0, 0, "period"},
+                      "period must be finite and > 0, got " + std::to_string(settings.period));
+  if (path.empty())
+    throw_input_error("plankton.motion.time.path", {"<time_parameterize>", 0, 0, "path"}, "the path is empty");
+  const Eigen::Index n = path.front().size();
+  if (vmax.size() != n || amax.size() != n)
+    throw_input_error("plankton.motion.time.limits", {"<time_parameterize>", 0, 0, "vmax"},
+                      "expected " + std::to_string(n) + " velocity and acceleration limits, got " +
+                          std::to_string(vmax.size()) + " and " + std::to_string(amax.size()));
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(vmax[i] > 0.0) || !(amax[i] > 0.0) || !std::isfinite(vmax[i]) || !std::isfinite(amax[i]))
+      throw_input_error("plankton.motion.time.limits", {"<time_parameterize>", 0, 0, "joint " + std::to_string(i)},
+                        "velocity and acceleration limits must be finite and > 0");
+  // waypoints without repeats
+  std::vector<Eigen::VectorXd> w;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (path[k].size() != n || !path[k].allFinite())
+      throw_input_error("plankton.motion.time.path", {"<time_parameterize>", 0, 0, "path[" + std::to_string(k) + "]"},
+                        "waypoint has " + std::to_string(path[k].size()) + " finite values, expected " + std::to_string(n));
+    Eigen::VectorXd q = path[k];
+    if (w.empty() || (q - w.back()).norm() > 1e-12) w.push_back(std::move(q));
+  }
+  // velocity cap from the joint-step bound between samples
+  Eigen::VectorXd v = vmax, a = amax;
+  if (settings.max_joint_step > 0.0) v = v.cwiseMin(settings.max_joint_step / settings.period);
+
+  auto emit_rest = [&](const Eigen::VectorXd& q) {
+    traj.positions.push_back(q);
+    traj.velocities.push_back(State::Zero(n));
+    traj.accelerations.push_back(State::Zero(n));
+  };
+  if (w.size() < 2) {
+    emit_rest(w.front());
+    traj.status = Status::solved;
+    return traj;
+  }
+  std::vector<detail::PathPiece> pieces;
+  traj.max_deviation = detail::build_pieces(w, settings.max_deviation, pieces);
+
+  // --- grid: piece boundaries are grid points ---
+  double total = 0.0;
+  for (const auto& p : pieces) total += p.length;
+  double ds = settings.grid_step > 0.0 ? settings.grid_step : total / 1000.0;
+  ds = std::max(ds, total / static_cast<double>(std::max<std::size_t>(settings.max_grid_points, 2)));
+  std::vector<double> s_grid;           // arc length of grid point k
+  std::vector<std::uint32_t> piece_of;  // piece of stage k (grid k -> k+1)
+  std::vector<double> s_local;          // local parameter of grid point k within piece_of[k]
+  std::vector<bool> stop_at;            // x must be 0 at grid point k
+  s_grid.push_back(0.0);
+  stop_at.push_back(true);
+  double s0 = 0.0;
+  for (std::uint32_t pi = 0; pi < pieces.size(); ++pi) {
+    const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(pieces[pi].length / ds)));
+    for (std::size_t j = 0; j < steps; ++j) {
+      piece_of.push_back(pi);
+      s_local.push_back(pieces[pi].length * static_cast<double>(j) / static_cast<double>(steps));
+      s_grid.push_back(s0 + pieces[pi].length * static_cast<double>(j + 1) / static_cast<double>(steps));
+      stop_at.push_back(false);
+    }
+    s0 += pieces[pi].length;
+    if (pieces[pi].stop_after) stop_at.back() = true;
+  }
+  stop_at.back() = true;
+  const std::size_t K = s_grid.size() - 1;  // stages
+  traj.grid_points = K + 1;
+
+  // --- per-stage constraints (both ends, evaluated on the stage's piece) ---
+  std::vector<std::vector<detail::StageConstraint>> cons(K);
+  std::vector<double> xmax(K + 1, std::numeric_limits<double>::infinity());
+  Eigen::VectorXd q(n), dq(n), ddq(n), dq1(n), ddq1(n);
+  for (std::size_t k = 0; k < K; ++k) {
+    const auto& pc = pieces[piece_of[k]];
+    const double delta = s_grid[k + 1] - s_grid[k];
+    pc.eval(s_local[k], q, dq, ddq);
+    pc.eval(s_local[k] + delta, q, dq1, ddq1);
+    auto& cs = cons[k];
+    cs.reserve(static_cast<std::size_t>(2 * n));
+    for (Eigen::Index i = 0; i < n; ++i) {
+      cs.push_back({dq[i], ddq[i], a[i]});                          // at s_k: q' u + q'' x_k
+      cs.push_back({dq1[i] + 2.0 * delta * ddq1[i], ddq1[i], a[i]});  // at s_{k+1}: q' u + q'' (x_k + 2 delta u)
+      // velocity: x <= (v / |q'|)^2 at both ends, and the centripetal bound x <= a / |q''| (u = 0 feasible)
+      const double vk = std::abs(dq[i]) > 1e-12 ? v[i] / std::abs(dq[i]) : std::numeric_limits<double>::infinity();
+      const double vk1 = std::abs(dq1[i]) > 1e-12 ? v[i] / std::abs(dq1[i]) : std::numeric_limits<double>::infinity();
+      xmax[k] = std::min(xmax[k], vk * vk);
+      xmax[k + 1] = std::min(xmax[k + 1], vk1 * vk1);
+      if (std::abs(ddq[i]) > 1e-12) xmax[k] = std::min(xmax[k], a[i] / std::abs(ddq[i]));
+      if (std::abs(ddq1[i]) > 1e-12) xmax[k + 1] = std::min(xmax[k + 1], a[i] / std::abs(ddq1[i]));
+    }
+  }
+  for (std::size_t k = 0; k <= K; ++k)
+    if (stop_at[k]) xmax[k] = 0.0;
+
+  // --- backward pass: controllable sets K_k = [0, hi_k] (TOPP-RA Alg. 1) ---
+  std::vector<double> hi(K + 1, 0.0);
+  hi[K] = 0.0;
+  for (std::size_t kk = K; kk-- > 0;) {
+    const double delta = s_grid[kk + 1] - s_grid[kk];
+    double ulo, uhi;
+    double lo_x = 0.0, hi_x = xmax[kk];
+    if (std::isinf(hi_x)) hi_x = 1e12;
+    if (detail::u_interval(cons[kk], hi_x, delta, hi[kk + 1], ulo, uhi)) {
+      lo_x = hi_x;
+    } else {
+      for (int it = 0; it < 80 && hi_x - lo_x > 1e-12 * std::max(1.0, hi_x); ++it) {
+        const double mid = 0.5 * (lo_x + hi_x);
+        if (detail::u_interval(cons[kk], mid, delta, hi[kk + 1], ulo, uhi))
+          lo_x = mid;
+        else
+          hi_x = mid;
+      }
+    }
+    hi[kk] = lo_x;
+  }
+  // --- forward pass: greedy largest u staying controllable (TOPP-RA Alg. 2) ---
+  std::vector<double> x(K + 1, 0.0), u(K, 0.0);
+  for (std::size_t k = 0; k < K; ++k) {
+    const double delta = s_grid[k + 1] - s_grid[k];
+    double ulo, uhi;
+    const double xk = std::min(x[k], hi[k]);
+    x[k] = xk;
+    if (!detail::u_interval(cons[k], xk, delta, hi[k + 1], ulo, uhi)) {
+      // numerically marginal: fall back to the most decelerating admissible choice
+      uhi = std::max(-xk / (2.0 * delta), ulo);
+    }
+    u[k] = uhi;
+    x[k + 1] = std::clamp(xk + 2.0 * delta * uhi, 0.0, hi[k + 1]);
+    u[k] = (x[k + 1] - xk) / (2.0 * delta);
+  }
+  // --- stage times (constant u per stage: delta = (sqrt(x_k) + sqrt(x_k+1)) / 2 * dt) ---
+  std::vector<double> t(K + 1, 0.0);
+  for (std::size_t k = 0; k < K; ++k) {
+    const double delta = s_grid[k + 1] - s_grid[k];
+    const double sd = std::sqrt(x[k]) + std::sqrt(x[k + 1]);
+    if (!(sd > 0.0)) {
+      traj.status = Status::failed;  // cannot move (degenerate limits)
+      return traj;
+    }
+    t[k + 1] = t[k] + 2.0 * delta / sd;
+  }
+  traj.optimal_duration = t[K];
+  const auto samples = static_cast<std::size_t>(std::ceil(t[K] / settings.period - 1e-9));
+  const double scale = samples > 0 ? (static_cast<double>(samples) * settings.period) / t[K] : 1.0;  // >= 1
+  traj.duration = static_cast<double>(samples) * settings.period;
+  traj.positions.reserve(samples + 1);
+  traj.velocities.reserve(samples + 1);
+  traj.accelerations.reserve(samples + 1);
+  std::size_t k = 0;
+  for (std::size_t j = 0; j <= samples; ++j) {
+    if (j == samples) {
+      emit_rest(w.back());
+      break;
+    }
+    const double tj = static_cast<double>(j) * settings.period / scale;  // time on the optimal profile
+    while (k + 1 < K && t[k + 1] <= tj) ++k;
+    const double tau = tj - t[k];
+    const double sd0 = std::sqrt(x[k]);
+    double sl = sd0 * tau + 0.5 * u[k] * tau * tau;
+    sl = std::clamp(sl, 0.0, s_grid[k + 1] - s_grid[k]);
+    const double sdot = std::max(0.0, sd0 + u[k] * tau);
+    const auto& pc = pieces[piece_of[k]];
+    pc.eval(s_local[k] + sl, q, dq, ddq);
+    traj.positions.push_back(q);
+    traj.velocities.push_back(dq * (sdot / scale));
+    traj.accelerations.push_back((ddq * (sdot * sdot) + dq * u[k]) / (scale * scale));
+  }
+  traj.positions.front() = w.front();
+  for (std::size_t j = 1; j < traj.positions.size(); ++j)
+    traj.max_joint_step =
+        std::max(traj.max_joint_step, (traj.positions[j] - traj.positions[j - 1]).cwiseAbs().maxCoeff());
+  traj.status = Status::solved;
+  return traj;
+}
+
+/// Check a sampled trajectory with a motion validator: first sample with is_valid, then each consecutive
+/// pair with is_motion_valid. Returns the index of the first invalid sample, or size() when all are valid
+/// (blends leave the checked path by up to Trajectory::max_deviation, so re-check before executing).
+template <class Checker, class State>
+[[nodiscard]] std::size_t first_invalid_sample(Checker& checker, const Trajectory<State>& traj) {
+  if (traj.positions.empty()) return 0;
+  if (!checker.is_valid(traj.positions.front())) return 0;
+  for (std::size_t j = 1; j < traj.positions.size(); ++j)
+    if (!checker.is_motion_valid(traj.positions[j - 1], traj.positions[j])) return j;
+  return traj.positions.size();
+}
+
+}  // namespace plankton::motion
 
 #if defined(PLANKTON_WITH_FCL)
 // #include <plankton/collision.hpp>
 // SPDX-License-Identifier: MIT
 /// @file collision.hpp
-/// Umbrella header of the collision module.
+/// Umbrella header of the collision module (the only module that includes FCL).
 
+
+// #include <plankton/collision/body.hpp>
+// SPDX-License-Identifier: MIT
+/// @file collision/body.hpp
+/// A posed collision primitive (`Body`): the geometry, its shared FCL geometry, one FCL collision object and
+/// cached world-frame data (tight AABB, capsule segment), plus the narrowphase tests between two bodies.
+///
+/// Narrowphase (yes/no tests): sphere/capsule pairs ("swept spheres") use the exact segment-segment distance,
+/// swept sphere vs box the exact segment-box distance, box vs box the separating-axis test
+/// (detail/analytic.hpp); cylinders and meshes go to FCL (`fcl::collide`, libccd GJK). Distances use the
+/// closed form for swept-sphere pairs and `fcl::distance` otherwise.
+/// `Narrowphase::fcl` sends every pair to FCL (the reference; tests compare both).
+
+#include <fcl/fcl.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <utility>
+
+// #include <plankton/collision/detail/analytic.hpp>
+// SPDX-License-Identifier: MIT
+/// @file collision/detail/analytic.hpp
+/// Exact closed-form distance between swept spheres (spheres and capsules): segment-segment closest points.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+
+namespace plankton::collision::detail {
+
+/// Squared distance between segments [p1, q1] and [p2, q2] (Ericson 2005, "Real-Time Collision Detection",
+/// section 5.1.9, ClosestPtSegmentSegment). Degenerate segments (points) are handled.
+[[nodiscard]] inline double segment_segment_dist2(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2,
+                                                  Vec3* c1 = nullptr, Vec3* c2 = nullptr) noexcept {
+  constexpr double eps = 1e-12;
+  const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a <= eps && e <= eps) {
+    s = t = 0;
+  } else if (a <= eps) {
+    s = 0;
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= eps) {
+      t = 0;
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  const Vec3 x1 = p1 + d1 * s, x2 = p2 + d2 * t;
+  if (c1) *c1 = x1;
+  if (c2) *c2 = x2;
+  return (x1 - x2).squaredNorm();
+}
+
+/// Squared distance between segment [p0, p1] and the box [-h, h] (both in the box frame), exactly.
+///
+/// f(t) = dist^2(p0 + t (p1 - p0), box) is convex and piecewise quadratic in t; its pieces are separated by
+/// the (at most six) parameters where the segment crosses a face plane. On each piece every axis is either
+/// inside its slab (contributes 0) or beyond one face (contributes (p_i(t) -+ h_i)^2), so the piece's minimum
+/// is found in closed form; the smallest piece minimum is the answer.
+[[nodiscard]] inline double segment_box_dist2(const Vec3& p0, const Vec3& p1, const Vec3& h) noexcept {
+  const Vec3 d = p1 - p0;
+  double ts[8];
+  int n = 0;
+  ts[n++] = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0) continue;
+    for (double face : {-h[i], h[i]}) {
+      const double t = (face - p0[i]) / d[i];
+      if (t > 0.0 && t < 1.0) ts[n++] = t;
+    }
+  }
+  ts[n++] = 1.0;
+  for (int i = 2; i < n - 1; ++i)  // insertion sort of the (at most six) interior breakpoints
+    for (int j = i; j > 1 && ts[j - 1] > ts[j]; --j) std::swap(ts[j - 1], ts[j]);
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k + 1 < n; ++k) {
+    const double lo = ts[k], hi = ts[k + 1], mid = 0.5 * (lo + hi);
+    double A = 0, B = 0, C = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double x = p0[i] + d[i] * mid;
+      double a;
+      if (x > h[i]) a = p0[i] - h[i];
+      else if (x < -h[i]) a = p0[i] + h[i];
+      else continue;
+      A += d[i] * d[i];
+      B += 2 * a * d[i];
+      C += a * a;
+    }
+    const double t = A > 0 ? std::clamp(-B / (2 * A), lo, hi) : lo;
+    best = std::min(best, std::max(0.0, (A * t + B) * t + C));
+    if (best == 0.0) break;
+  }
+  return best;
+}
+
+/// True if the oriented boxes (poses `A`, `B`, half extents `ha`, `hb`) overlap; touching counts. Separating-axis
+/// test over the 15 candidate axes (Gottschalk, Lin & Manocha 1996, "OBBTree"; Ericson 2005, section 4.4.1,
+/// TestOBBOBB, with the same epsilon on |R| against near-parallel edge pairs).
+[[nodiscard]] inline bool obb_overlap(const Pose& A, const Vec3& ha, const Pose& B, const Vec3& hb) noexcept {
+  constexpr double eps = 1e-12;
+  const Eigen::Matrix3d R = A.linear().transpose() * B.linear();  // B's axes in A's frame
+  const Vec3 t = A.linear().transpose() * (B.translation() - A.translation());
+  const Eigen::Matrix3d AbsR = R.cwiseAbs().array() + eps;
+  for (int i = 0; i < 3; ++i)  // A's face axes
+    if (std::abs(t[i]) > ha[i] + hb.dot(AbsR.row(i))) return false;
+  for (int j = 0; j < 3; ++j)  // B's face axes
+    if (std::abs(t.dot(R.col(j))) > ha.dot(AbsR.col(j)) + hb[j]) return false;
+  for (int i = 0; i < 3; ++i) {  // edge-edge axes A_i x B_j
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double ra = ha[i1] * AbsR(i2, j) + ha[i2] * AbsR(i1, j);
+      const double rb = hb[j1] * AbsR(i, j2) + hb[j2] * AbsR(i, j1);
+      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace plankton::collision::detail
+// #include <plankton/collision/geometry.hpp>
+// SPDX-License-Identifier: MIT
+/// @file collision/geometry.hpp
+/// Collision primitives (box, capsule, cylinder, sphere, triangle mesh) as plain values, their local
+/// bounding boxes, and the conversion to shared, immutable FCL geometries.
+///
+/// A `Geometry` is a description (cheap to copy). `make_fcl_geometry` builds the FCL object once; FCL
+/// geometries are never modified after construction, so one `std::shared_ptr<fcl::CollisionGeometryd>`
+/// may be shared by any number of `fcl::CollisionObjectd` in any number of threads.
+
+#include <fcl/fcl.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::collision {
+
+/// Kind of a collision primitive. Capsules and cylinders are along their local z axis, centred.
+enum class ShapeKind : std::uint8_t {
+  box,       ///< half extents (x, y, z)
+  capsule,   ///< radius + length between the two cap centres
+  cylinder,  ///< radius + height
+  sphere,    ///< radius
+  mesh,      ///< triangle mesh (vertices + triangle indices), local frame
+};
+
+/// Stable lowercase name of a shape kind ("box", "capsule", ...), as used in scene files.
+[[nodiscard]] constexpr std::string_view to_string(ShapeKind k) noexcept {
+  switch (k) {
+    case ShapeKind::box: return "box";
+    case ShapeKind::capsule: return "capsule";
+    case ShapeKind::cylinder: return "cylinder";
+    case ShapeKind::sphere: return "sphere";
+    case ShapeKind::mesh: return "mesh";
+  }
+  return "unknown";
+}
+
+/// An indexed triangle mesh in its local frame (immutable once shared).
+struct TriangleMesh {
+  std::vector<Vec3> vertices;                     ///< vertex positions (m)
+  std::vector<std::array<int, 3>> triangles;      ///< vertex indices, counter-clockwise seen from outside
+};
+
+/// A collision primitive described by value (no FCL state).
+struct Geometry {
+  ShapeKind kind = ShapeKind::box;                ///< which primitive
+  Vec3 half_extents{0, 0, 0};                     ///< box half extents (m)
+  double radius = 0;                              ///< capsule/cylinder/sphere radius (m)
+  double length = 0;                              ///< capsule: cap-centre distance; cylinder: height (m)
+  std::shared_ptr<const TriangleMesh> mesh{};     ///< mesh data (kind == mesh)
+
+  /// Box from its full side lengths.
+  [[nodiscard]] static Geometry box(double sx, double sy, double sz) {
+    Geometry g;
+    g.kind = ShapeKind::box;
+    g.half_extents = Vec3(sx / 2, sy / 2, sz / 2);
+    return g;
+  }
+  /// Capsule of radius `r` whose cap centres are `l` apart along local z.
+  [[nodiscard]] static Geometry capsule(double r, double l) {
+    Geometry g;
+    g.kind = ShapeKind::capsule;
+    g.radius = r;
+    g.length = l;
+    return g;
+  }
+  /// Cylinder of radius `r` and height `h` along local z.
+  [[nodiscard]] static Geometry cylinder(double r, double h) {
+    Geometry g;
+    g.kind = ShapeKind::cylinder;
+    g.radius = r;
+    g.length = h;
+    return g;
+  }
+  /// Sphere of radius `r`.
+  [[nodiscard]] static Geometry sphere(double r) {
+    Geometry g;
+    g.kind = ShapeKind::sphere;
+    g.radius = r;
+    return g;
+  }
+  /// Triangle mesh (shared, not copied).
+  [[nodiscard]] static Geometry triangle_mesh(std::shared_ptr<const TriangleMesh> m) {
+    Geometry g;
+    g.kind = ShapeKind::mesh;
+    g.mesh = std::move(m);
+    return g;
+  }
+};
+
+/// Axis-aligned box (min, max corners) in some frame.
+struct Aabb {
+  Vec3 lo{0, 0, 0};  ///< minimum corner
+  Vec3 hi{0, 0, 0};  ///< maximum corner
+
+  /// True if the boxes overlap (closed intervals: touching counts).
+  [[nodiscard]] bool overlaps(const Aabb& o) const noexcept {
+    return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y() &&
+           lo.z() <= o.hi.z() && o.lo.z() <= hi.z();
+  }
+  /// The box grown by `m` on every side.
+  [[nodiscard]] Aabb inflated(double m) const noexcept { return {lo.array() - m, hi.array() + m}; }
+};
+
+/// Half extents of the local (shape-frame) bounding box of `g`.
+[[nodiscard]] inline Vec3 local_half_extents(const Geometry& g) noexcept {
+  switch (g.kind) {
+    case ShapeKind::box: return g.half_extents;
+    case ShapeKind::capsule: return Vec3(g.radius, g.radius, g.radius + g.length / 2);
+    case ShapeKind::cylinder: return Vec3(g.radius, g.radius, g.length / 2);
+    case ShapeKind::sphere: return Vec3(g.radius, g.radius, g.radius);
+    case ShapeKind::mesh: {
+      Vec3 m(0, 0, 0);
+      if (g.mesh)
+        for (const auto& v : g.mesh->vertices) m = m.cwiseMax(v.cwiseAbs());
+      return m;
+    }
+  }
+  return Vec3::Zero();
+}
+
+/// World-frame AABB of a shape with local half extents `h` (centred at its frame origin) placed at `T`:
+/// centre `T.t`, half extents `|R| h` (Arvo 1990, "Transforming axis-aligned bounding boxes").
+[[nodiscard]] inline Aabb world_aabb(const Vec3& h, const Pose& T) noexcept {
+  const Vec3 e = T.linear().cwiseAbs() * h;
+  const Vec3 c = T.translation();
+  return {c - e, c + e};
+}
+
+/// Build the (immutable, shareable) FCL geometry of `g`. Meshes become an OBBRSS bounding-volume hierarchy.
+[[nodiscard]] inline std::shared_ptr<fcl::CollisionGeometryd> make_fcl_geometry(const Geometry& g) {
+  std::shared_ptr<fcl::CollisionGeometryd> out;
+  switch (g.kind) {
+    case ShapeKind::box:
+      out = std::make_shared<fcl::Boxd>(2 * g.half_extents.x(), 2 * g.half_extents.y(), 2 * g.half_extents.z());
+      break;
+    case ShapeKind::capsule: out = std::make_shared<fcl::Capsuled>(g.radius, g.length); break;
+    case ShapeKind::cylinder: out = std::make_shared<fcl::Cylinderd>(g.radius, g.length); break;
+    case ShapeKind::sphere: out = std::make_shared<fcl::Sphered>(g.radius); break;
+    case ShapeKind::mesh: {
+      auto m = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      m->beginModel();
+      if (g.mesh)
+        for (const auto& t : g.mesh->triangles)
+          m->addTriangle(g.mesh->vertices[static_cast<std::size_t>(t[0])], g.mesh->vertices[static_cast<std::size_t>(t[1])],
+                         g.mesh->vertices[static_cast<std::size_t>(t[2])]);
+      m->endModel();
+      out = m;
+      break;
+    }
+  }
+  out->computeLocalAABB();
+  return out;
+}
+
+}  // namespace plankton::collision
+
+namespace plankton::collision {
+
+/// Which narrowphase answers a pair test.
+enum class Narrowphase : std::uint8_t {
+  analytic,  ///< closed-form swept-sphere test for sphere/capsule pairs, FCL for the rest (default)
+  fcl,       ///< FCL for every pair (reference)
+};
+
+/// A collision primitive placed in the world. Owns one `fcl::CollisionObjectd` (mutable: not thread-safe to
+/// `set_pose` concurrently); the FCL geometry is shared and immutable.
+class Body {
+ public:
+  /// Body of geometry `g` at `pose` (builds the FCL geometry).
+  explicit Body(Geometry g, const Pose& pose = Pose::Identity()) : Body(std::move(g), nullptr, pose) {}
+  /// Body that reuses an existing FCL geometry of `g` (copies of worlds/robots share geometry this way).
+  Body(Geometry g, std::shared_ptr<fcl::CollisionGeometryd> shared, const Pose& pose)
+      : geometry_(std::move(g)),
+        fcl_geometry_(shared ? std::move(shared) : make_fcl_geometry(geometry_)),
+        object_(std::make_unique<fcl::CollisionObjectd>(fcl_geometry_, Pose::Identity())),
+        half_(local_half_extents(geometry_)),
+        swept_(geometry_.kind == ShapeKind::sphere || geometry_.kind == ShapeKind::capsule) {
+    set_pose(pose);
+    sync();
+  }
+  /// Copy: shares the FCL geometry, new FCL object (user data copied).
+  Body(const Body& o) : Body(o.geometry_, o.fcl_geometry_, o.pose_) {
+    object_->setUserData(o.object_->getUserData());
+    sync();
+  }
+  /// Copy-assign (shares geometry).
+  Body& operator=(const Body& o) {
+    if (this != &o) *this = Body(o);
+    return *this;
+  }
+  /// Move (the FCL object keeps its address).
+  Body(Body&&) noexcept = default;
+  /// Move-assign.
+  Body& operator=(Body&&) noexcept = default;
+  ~Body() = default;
+
+  /// Place the body: updates the tight AABB and the capsule segment now, the FCL object's transform and AABB
+  /// lazily (on the next `fcl_object()` call), since the analytic narrowphase never needs them.
+  void set_pose(const Pose& T) noexcept {
+    pose_ = T;
+    fcl_dirty_ = true;
+    aabb_ = world_aabb(half_, T);
+    if (swept_) {
+      const Vec3 axis = T.linear().col(2) * (geometry_.kind == ShapeKind::capsule ? geometry_.length / 2 : 0.0);
+      p0_ = T.translation() - axis;
+      p1_ = T.translation() + axis;
+    }
+  }
+
+  /// The geometry description.
+  [[nodiscard]] const Geometry& geometry() const noexcept { return geometry_; }
+  /// Current pose (world/base frame).
+  [[nodiscard]] const Pose& pose() const noexcept { return pose_; }
+  /// Tight world-frame AABB.
+  [[nodiscard]] const Aabb& aabb() const noexcept { return aabb_; }
+  /// The FCL object, brought in sync with the pose first (so a body is not safe to share between threads
+  /// right after `set_pose`; call `sync()` once before sharing).
+  [[nodiscard]] const fcl::CollisionObjectd& fcl_object() const noexcept {
+    sync();
+    return *object_;
+  }
+  /// Mutable FCL object (for FCL broadphase queries), in sync with the pose.
+  [[nodiscard]] fcl::CollisionObjectd& fcl_object() noexcept {
+    sync();
+    return *object_;
+  }
+  /// Push the pose into the FCL object (transform + FCL AABB) if it changed.
+  void sync() const noexcept {
+    if (!fcl_dirty_) return;
+    object_->setTransform(pose_);
+    object_->computeAABB();
+    fcl_dirty_ = false;
+  }
+  /// The shared FCL geometry.
+  [[nodiscard]] const std::shared_ptr<fcl::CollisionGeometryd>& fcl_geometry() const noexcept { return fcl_geometry_; }
+  /// True for spheres and capsules (segment + radius).
+  [[nodiscard]] bool swept_sphere() const noexcept { return swept_; }
+  /// Capsule segment start (sphere: centre).
+  [[nodiscard]] const Vec3& segment_start() const noexcept { return p0_; }
+  /// Capsule segment end (sphere: centre).
+  [[nodiscard]] const Vec3& segment_end() const noexcept { return p1_; }
+  /// Swept-sphere radius.
+  [[nodiscard]] double radius() const noexcept { return geometry_.radius; }
+
+ private:
+  Geometry geometry_;
+  std::shared_ptr<fcl::CollisionGeometryd> fcl_geometry_;
+  std::unique_ptr<fcl::CollisionObjectd> object_;
+  Vec3 half_;
+  bool swept_;
+  Pose pose_ = Pose::Identity();
+  Aabb aabb_{};
+  Vec3 p0_{0, 0, 0}, p1_{0, 0, 0};
+  mutable bool fcl_dirty_ = true;
+};
+
+namespace detail {
+/// Squared distance between a swept sphere's segment and a box body (exact, box frame).
+[[nodiscard]] inline double swept_box_dist2(const Body& s, const Body& box) noexcept {
+  const Pose inv = box.pose().inverse(Eigen::Isometry);
+  return segment_box_dist2(inv * s.segment_start(), inv * s.segment_end(), box.geometry().half_extents);
+}
+}  // namespace detail
+
+/// True if the two bodies intersect (touching counts). Tight-AABB rejection first, then the narrowphase:
+/// exact closed forms for sphere/capsule vs sphere/capsule/box and box vs box (analytic mode), FCL for the rest
+/// (cylinders, meshes).
+[[nodiscard]] inline bool intersect(const Body& a, const Body& b, Narrowphase mode = Narrowphase::analytic) noexcept {
+  if (!a.aabb().overlaps(b.aabb())) return false;
+  if (mode == Narrowphase::analytic && a.swept_sphere()) {
+    const double r = a.radius() + (b.swept_sphere() ? b.radius() : 0.0);
+    if (b.swept_sphere())
+      return detail::segment_segment_dist2(a.segment_start(), a.segment_end(), b.segment_start(), b.segment_end()) <=
+             r * r;
+    if (b.geometry().kind == ShapeKind::box) return detail::swept_box_dist2(a, b) <= r * r;
+  } else if (mode == Narrowphase::analytic && a.geometry().kind == ShapeKind::box) {
+    if (b.swept_sphere()) return detail::swept_box_dist2(b, a) <= b.radius() * b.radius();
+    if (b.geometry().kind == ShapeKind::box)
+      return detail::obb_overlap(a.pose(), a.geometry().half_extents, b.pose(), b.geometry().half_extents);
+  }
+  fcl::CollisionRequestd req;  // one contact, no contact points: a yes/no answer
+  fcl::CollisionResultd res;
+  return fcl::collide(&a.fcl_object(), &b.fcl_object(), req, res) > 0;
+}
+
+/// Result of a distance query between two bodies.
+struct PairDistance {
+  double distance = std::numeric_limits<double>::infinity();  ///< >= 0 separation; <= 0 in contact (see below)
+  Vec3 point_a{0, 0, 0};                                       ///< closest point on a (world frame)
+  Vec3 point_b{0, 0, 0};                                       ///< closest point on b (world frame)
+};
+
+/// Separation distance between two bodies. Swept spheres (analytic mode): exact, negative = penetration depth.
+/// Other pairs: FCL's distance; FCL reports a non-positive value for intersecting pairs, which we clamp to 0.
+[[nodiscard]] inline PairDistance distance(const Body& a, const Body& b, Narrowphase mode = Narrowphase::analytic) noexcept {
+  PairDistance out;
+  if (mode == Narrowphase::analytic && a.swept_sphere() && b.swept_sphere()) {
+    Vec3 ca, cb;
+    const double d = std::sqrt(
+        detail::segment_segment_dist2(a.segment_start(), a.segment_end(), b.segment_start(), b.segment_end(), &ca, &cb));
+    out.distance = d - a.radius() - b.radius();
+    const Vec3 n = d > 1e-12 ? Vec3((cb - ca) / d) : Vec3(Vec3::UnitZ());
+    out.point_a = ca + n * a.radius();
+    out.point_b = cb - n * b.radius();
+    return out;
+  }
+  fcl::DistanceRequestd req(true);
+  fcl::DistanceResultd res;
+  fcl::distance(&a.fcl_object(), &b.fcl_object(), req, res);
+  out.distance = std::max(0.0, res.min_distance);
+  if (res.min_distance <= 0) {
+    out.distance = 0;
+  }
+  out.point_a = res.nearest_points[0];
+  out.point_b = res.nearest_points[1];
+  return out;
+}
+
+}  // namespace plankton::collision
+// #include <plankton/collision/checker.hpp>
+// SPDX-License-Identifier: MIT
+/// @file collision/checker.hpp
+/// `RobotChecker<R>`: collision geometry of a `kinematics::Robot` bound to its FK, a world of obstacles and
+/// attached (held) objects, as a state validity checker + motion validator for the motion layer
+/// (`motion::StateValidityChecker`, `motion::MotionValidator`, `motion::CountingChecker`).
+///
+/// `is_valid(q)`: joint limits, then one `fk` call places every link body, then robot-vs-world (FCL dynamic
+/// AABB tree + tight AABBs + narrowphase), self-collision over the pairs that can change (not allowed by the
+/// robot's ACM, not rigidly attached to each other), then held objects vs world and robot (minus the gripper).
+/// `is_motion_valid(a, b)`: `b` first, then the interior states of the segment discretised at `resolution`
+/// (L-infinity joint step, `motion::segment_steps`) in bisection order (`motion::for_each_bisection_index`),
+/// as OMPL's DiscreteMotionValidator and VAMP do; `a` is assumed valid (motion/checker.hpp convention).
+///
+/// Speed: no allocation per check (bodies, workspace and FCL objects are built once); links whose pose does
+/// not depend on the configuration (YuMi's body and the tucked arm) are placed once and their world check
+/// is cached per `World::version()`; link pairs whose relative pose is constant are never tested.
+///
+/// **Thread safety:** a checker is mutable per query (FCL objects, workspace): use one per thread. Copying
+/// is cheap-ish (shares FCL geometries, rebuilds the world's tree).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+// #include <plankton/collision/world.hpp>
+// SPDX-License-Identifier: MIT
+/// @file collision/world.hpp
+/// The collision world: static objects with string ids in an FCL dynamic AABB tree
+/// (`fcl::DynamicAABBTreeCollisionManagerd`), with add / remove / pose updates and queries against a `Body`.
+///
+/// **Thread safety.** `const` queries (`collides`, `first_hit`, `distance`, ...) only read the tree and
+/// the objects, so any number of threads may query one `World` while nobody mutates it. Mutating calls
+/// (`add`, `remove`, `set_pose`) need exclusive access. A copy (`World w2 = w;`) shares every FCL *geometry*
+/// (immutable) and rebuilds the FCL objects and the tree: O(n log n), no geometry is rebuilt.
+
+#include <fcl/fcl.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::collision {
+
+/// One static object of a world.
+struct WorldObject {
+  std::string id;  ///< unique id ("work_table", "plank_3")
+  Body body;       ///< geometry + pose + FCL object
+};
+
+/// Closest pair found by a distance query.
+struct DistanceReport {
+  double distance = std::numeric_limits<double>::infinity();  ///< separation (<= 0: contact); inf if nothing
+  std::string a;                                               ///< first id (query side)
+  std::string b;                                               ///< second id (world side)
+  Vec3 point_a{0, 0, 0};                                       ///< closest point on a
+  Vec3 point_b{0, 0, 0};                                       ///< closest point on b
+};
+
+/// Static obstacles with ids, kept in an FCL dynamic AABB tree.
+class World {
+ public:
+  /// Worlds with at most this many objects are scanned linearly (tight AABBs); larger ones use the FCL tree.
+  static constexpr std::size_t linear_threshold = 16;
+
+  World() = default;
+  /// Copy: shares FCL geometries, rebuilds objects and the broadphase tree.
+  World(const World& o) { copy_from(o); }
+  /// Copy-assign (see copy constructor).
+  World& operator=(const World& o) {
+    if (this != &o) {
+      manager_.clear();
+      objects_.clear();
+      copy_from(o);
+    }
+    return *this;
+  }
+  /// Move: the tree keeps pointing at the same (heap-allocated) objects.
+  World(World&& o) noexcept { *this = std::move(o); }
+  /// Move-assign.
+  World& operator=(World&& o) noexcept {
+    if (this != &o) {
+      manager_.clear();
+      objects_ = std::move(o.objects_);
+      o.manager_.clear();
+      rebuild();
+    }
+    return *this;
+  }
+  ~World() { manager_.clear(); }
+
+  /// Add an object; throws `InputError` `plankton.collision.duplicate_id` / `plankton.collision.invalid_geometry`.
+  void add(std::string id, const Geometry& g, const Pose& pose) {
+    if (find_index(id)) throw InputError("plankton.collision.duplicate_id", {"", 0, 0, id}, "object id '" + id + "' already exists");
+    validate(g, id);
+    add_body(std::move(id), Body(g, pose));
+  }
+  /// Add an already built body (its FCL geometry is reused).
+  void add(std::string id, Body body) {
+    if (find_index(id)) throw InputError("plankton.collision.duplicate_id", {"", 0, 0, id}, "object id '" + id + "' already exists");
+    validate(body.geometry(), id);
+    add_body(std::move(id), std::move(body));
+  }
+  /// Remove an object; returns false if the id is unknown.
+  bool remove(std::string_view id) {
+    auto i = find_index(id);
+    if (!i) return false;
+    manager_.unregisterObject(&objects_[*i]->body.fcl_object());
+    objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(*i));
+    ++version_;
+    return true;
+  }
+  /// Remove and return an object (e.g. a plank being picked up); nullopt if unknown.
+  std::optional<WorldObject> take(std::string_view id) {
+    auto i = find_index(id);
+    if (!i) return std::nullopt;
+    manager_.unregisterObject(&objects_[*i]->body.fcl_object());
+    WorldObject out = std::move(*objects_[*i]);
+    objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(*i));
+    out.body.fcl_object().setUserData(nullptr);
+    ++version_;
+    return out;
+  }
+  /// Move an object; throws `InputError` `plankton.collision.unknown_id`.
+  void set_pose(std::string_view id, const Pose& pose) {
+    auto i = find_index(id);
+    if (!i) throw InputError("plankton.collision.unknown_id", {"", 0, 0, std::string(id)}, "no object '" + std::string(id) + "'");
+    objects_[*i]->body.set_pose(pose);
+    objects_[*i]->body.sync();
+    manager_.update(&objects_[*i]->body.fcl_object());
+    ++version_;
+  }
+  /// Remove every object.
+  void clear() {
+    manager_.clear();
+    objects_.clear();
+    ++version_;
+  }
+  /// Incremented by every mutation (add/remove/take/set_pose/clear): lets users cache per-world results.
+  [[nodiscard]] std::uint64_t version() const noexcept { return version_; }
+
+  /// Number of objects.
+  [[nodiscard]] std::size_t size() const noexcept { return objects_.size(); }
+  /// True if there is no object.
+  [[nodiscard]] bool empty() const noexcept { return objects_.empty(); }
+  /// True if an object has this id.
+  [[nodiscard]] bool contains(std::string_view id) const noexcept { return find_index(id).has_value(); }
+  /// The object with this id, or nullptr.
+  [[nodiscard]] const WorldObject* find(std::string_view id) const noexcept {
+    auto i = find_index(id);
+    return i ? objects_[*i].get() : nullptr;
+  }
+  /// The i-th object (insertion order).
+  [[nodiscard]] const WorldObject& object(std::size_t i) const noexcept { return *objects_[i]; }
+  /// Ids in insertion order.
+  [[nodiscard]] std::vector<std::string> ids() const {
+    std::vector<std::string> out;
+    for (const auto& o : objects_) out.push_back(o->id);
+    return out;
+  }
+
+  /// The first world object intersecting `query`, or nullptr. `narrow_tests` (optional) counts narrowphase calls;
+  /// objects whose id is in `skip` (optional) are ignored. Broadphase: FCL dynamic AABB tree, then tight AABBs.
+  [[nodiscard]] const WorldObject* first_hit(const Body& query, Narrowphase mode = Narrowphase::analytic,
+                                             std::uint64_t* narrow_tests = nullptr,
+                                             const std::vector<std::string>* skip = nullptr) const noexcept {
+    if (objects_.empty()) return nullptr;
+    HitData d{&query, mode, nullptr, narrow_tests, skip && !skip->empty() ? skip : nullptr};
+    if (objects_.size() <= linear_threshold) {  // a flat scan of tight AABBs beats the tree for small worlds
+      for (const auto& o : objects_)
+        if (test(d, o.get())) return d.hit;
+      return nullptr;
+    }
+    manager_.collide(const_cast<fcl::CollisionObjectd*>(&query.fcl_object()), &d, &hit_callback);
+    return d.hit;
+  }
+  /// True if `query` intersects any object.
+  [[nodiscard]] bool collides(const Body& query, Narrowphase mode = Narrowphase::analytic) const noexcept {
+    return first_hit(query, mode) != nullptr;
+  }
+  /// Every object intersecting `query` (ids, insertion order); for reports, not for hot loops.
+  [[nodiscard]] std::vector<std::string> all_hits(const Body& query, Narrowphase mode = Narrowphase::analytic,
+                                                  const std::vector<std::string>* skip = nullptr) const {
+    std::vector<std::string> out;
+    for (const auto& o : objects_)
+      if ((!skip || std::find(skip->begin(), skip->end(), o->id) == skip->end()) && intersect(query, o->body, mode))
+        out.push_back(o->id);
+    return out;
+  }
+  /// Closest world object to `query` (named `query_id` in the report). Exhaustive over objects (exact).
+  [[nodiscard]] DistanceReport distance(const Body& query, std::string_view query_id = "",
+                                        Narrowphase mode = Narrowphase::analytic) const {
+    DistanceReport best;
+    for (const auto& o : objects_) {
+      const PairDistance d = collision::distance(query, o->body, mode);
+      if (d.distance < best.distance) {
+        best.distance = d.distance;
+        best.a = std::string(query_id);
+        best.b = o->id;
+        best.point_a = d.point_a;
+        best.point_b = d.point_b;
+      }
+    }
+    return best;
+  }
+
+ private:
+  struct HitData {
+    const Body* query;
+    Narrowphase mode;
+    const WorldObject* hit;
+    std::uint64_t* narrow_tests;
+    const std::vector<std::string>* skip;
+  };
+  static bool hit_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+    auto* d = static_cast<HitData*>(data);
+    fcl::CollisionObjectd* mine = o1 == &d->query->fcl_object() ? o2 : o1;
+    return test(*d, static_cast<const WorldObject*>(mine->getUserData()));
+  }
+  static bool test(HitData& dd, const WorldObject* obj) noexcept {
+    HitData* d = &dd;
+    if (!obj) return false;
+    if (!obj->body.aabb().overlaps(d->query->aabb())) return false;
+    if (d->skip && std::find(d->skip->begin(), d->skip->end(), obj->id) != d->skip->end()) return false;
+    if (d->narrow_tests) ++*d->narrow_tests;
+    if (intersect(*d->query, obj->body, d->mode)) {
+      d->hit = obj;
+      return true;  // stop
+    }
+    return false;
+  }
+  static void validate(const Geometry& g, const std::string& id) {
+    auto bad = [&](const std::string& what) {
+      throw InputError("plankton.collision.invalid_geometry", {"", 0, 0, id}, what);
+    };
+    switch (g.kind) {
+      case ShapeKind::box:
+        if (!(g.half_extents.minCoeff() > 0) || !g.half_extents.allFinite()) bad("box sizes must be positive");
+        break;
+      case ShapeKind::capsule:
+      case ShapeKind::cylinder:
+        if (!(g.radius > 0) || !(g.length >= 0) || !std::isfinite(g.radius) || !std::isfinite(g.length))
+          bad("radius must be positive and length non-negative");
+        break;
+      case ShapeKind::sphere:
+        if (!(g.radius > 0) || !std::isfinite(g.radius)) bad("radius must be positive");
+        break;
+      case ShapeKind::mesh:
+        if (!g.mesh || g.mesh->triangles.empty()) bad("mesh has no triangles");
+        for (const auto& t : g.mesh->triangles)
+          for (int v : t)
+            if (v < 0 || static_cast<std::size_t>(v) >= g.mesh->vertices.size()) bad("mesh triangle index out of range");
+        break;
+    }
+  }
+  [[nodiscard]] std::optional<std::size_t> find_index(std::string_view id) const noexcept {
+    for (std::size_t i = 0; i < objects_.size(); ++i)
+      if (objects_[i]->id == id) return i;
+    return std::nullopt;
+  }
+  void add_body(std::string id, Body body) {
+    auto o = std::make_unique<WorldObject>(WorldObject{std::move(id), std::move(body)});
+    o->body.fcl_object().setUserData(o.get());
+    manager_.registerObject(&o->body.fcl_object());
+    manager_.setup();
+    objects_.push_back(std::move(o));
+    ++version_;
+  }
+  void copy_from(const World& o) {
+    for (const auto& obj : o.objects_) {
+      auto c = std::make_unique<WorldObject>(WorldObject{obj->id, obj->body});
+      c->body.fcl_object().setUserData(c.get());
+      objects_.push_back(std::move(c));
+    }
+    rebuild();
+  }
+  void rebuild() {
+    manager_.clear();
+    std::vector<fcl::CollisionObjectd*> v;
+    v.reserve(objects_.size());
+    for (auto& obj : objects_) v.push_back(&obj->body.fcl_object());
+    if (!v.empty()) manager_.registerObjects(v);
+    manager_.setup();
+  }
+
+  std::vector<std::unique_ptr<WorldObject>> objects_;
+  std::uint64_t version_ = 0;
+  fcl::DynamicAABBTreeCollisionManagerd manager_;
+};
+
+}  // namespace plankton::collision
+
+namespace plankton::collision {
+
+/// Settings of a robot checker.
+struct CheckerSettings {
+  double resolution = 0.02;                     ///< joint-space step (rad / m, L-infinity) for motion checks
+  Narrowphase narrowphase = Narrowphase::analytic;  ///< analytic swept spheres + FCL, or FCL only
+  bool check_limits = true;                     ///< reject configurations outside [lower, upper]
+  bool self_collision = true;                   ///< check robot self-collision
+  /// Drop link pairs that collide in at least `always_fraction` of `always_samples` random configurations
+  /// (the MoveIt Setup Assistant's "always in collision" rule, whose default fraction is 95%): such pairs are
+  /// artefacts of conservative link fits, and keeping them would make (almost) every state invalid.
+  bool drop_always_colliding = true;
+  int always_samples = 200;                     ///< random configurations used for that test
+  double always_fraction = 0.95;                ///< collision fraction from which a pair counts as "always"
+  /// Extra link pairs (by name) never checked against each other, on top of the robot's own ACM (a runtime
+  /// allowed-collision-matrix edit, as MoveIt's planning scene allows). Unknown names are an InputError.
+  std::vector<std::pair<std::string, std::string>> allowed_pairs{};
+};
+
+/// Counters of the work a checker did (reset with `reset_counters`).
+struct CheckCounters {
+  std::uint64_t states = 0;             ///< state checks (is_valid calls, including those of motion checks)
+  std::uint64_t motions = 0;            ///< motion (segment) checks
+  std::uint64_t motion_rejections = 0;  ///< motion checks that found an invalid state
+  std::uint64_t narrowphase = 0;        ///< narrowphase pair tests
+  std::uint64_t invalid_states = 0;     ///< state checks that failed
+};
+
+/// Why a configuration is invalid.
+enum class Violation : std::uint8_t {
+  none,            ///< valid
+  joint_limits,    ///< a joint is outside its limits (or not finite)
+  world,           ///< a robot link touches a world object
+  self,            ///< two robot links touch
+  attached,        ///< a held object touches the world or the robot
+};
+
+/// Stable name of a violation ("joint_limits", "world", ...).
+[[nodiscard]] constexpr std::string_view to_string(Violation v) noexcept {
+  switch (v) {
+    case Violation::none: return "none";
+    case Violation::joint_limits: return "joint_limits";
+    case Violation::world: return "world";
+    case Violation::self: return "self";
+    case Violation::attached: return "attached";
+  }
+  return "unknown";
+}
+
+/// Diagnosis of one configuration (for error messages: "start in collision: yumi_link_5_l vs work_table").
+struct StateReport {
+  Violation violation = Violation::none;  ///< what is wrong (none: valid)
+  std::string a;                          ///< first name (robot link, held object or joint)
+  std::string b;                          ///< second name (world object, robot link; empty for limits)
+  double value = 0;                       ///< joint value (joint_limits)
+
+  /// True when the configuration is valid.
+  [[nodiscard]] bool valid() const noexcept { return violation == Violation::none; }
+  /// One-line description: "yumi_link_5_l vs work_table", "joint yumi_joint_1_l = 3.2 outside [-2.9, 2.9]".
+  [[nodiscard]] std::string describe() const {
+    switch (violation) {
+      case Violation::none: return "valid";
+      case Violation::joint_limits: return "joint " + a + " = " + std::to_string(value) + " outside its limits " + b;
+      case Violation::world:
+      case Violation::self:
+      case Violation::attached: return a + " vs " + b;
+    }
+    return "unknown";
+  }
+};
+
+/// An object held by the robot: rigid in the TCP frame.
+struct AttachedObject {
+  std::string id;                          ///< object id (as in the world it came from)
+  Body body;                               ///< geometry + current pose
+  Pose tcp_T_object = Pose::Identity();    ///< object pose in the TCP frame
+  std::vector<std::string> ignore_world;   ///< world ids it may touch (e.g. the support it is lifted from)
+};
+
+/// Collision checker of robot `R` (a kinematics::Robot) against a world and attached objects.
+template <kinematics::Robot R>
+class RobotChecker {
+ public:
+  /// Configuration type.
+  using Config = typename R::Config;
+
+  /// Bind `robot` (copied) and `world` (moved in; edit it through `world()`).
+  /// @throws InputError `plankton.collision.resolution` when the resolution is not finite and > 0.
+  explicit RobotChecker(R robot, World world = {}, CheckerSettings settings = {})
+      : robot_(std::move(robot)), world_(std::move(world)), settings_(settings), ws_(robot_.make_workspace()) {
+    if (!(settings_.resolution > 0) || !std::isfinite(settings_.resolution))
+      plankton::detail::throw_input_error("plankton.collision.resolution", {"<RobotChecker>", 0, 0, "resolution"},
+                                          "resolution must be finite and > 0");
+    build();
+  }
+
+  /// Copy: independent checker (shares FCL geometries).
+  RobotChecker(const RobotChecker& o)
+      : robot_(o.robot_), world_(o.world_), settings_(o.settings_), ws_(robot_.make_workspace()) {
+    build();
+    attached_ = o.attached_;
+    counters_ = o.counters_;
+  }
+  RobotChecker& operator=(const RobotChecker&) = delete;
+
+  // ---- model, world, attachments -----------------------------------------------------------------------
+
+  /// The robot model.
+  [[nodiscard]] const R& robot() const noexcept { return robot_; }
+  /// Replace the robot model (e.g. a different tuck pose or gripper opening): rebuilds the link bodies.
+  void set_robot(R robot) {
+    robot_ = std::move(robot);
+    ws_ = robot_.make_workspace();
+    build();
+  }
+  /// The world of obstacles (mutable: add/remove/move objects as a plan proceeds).
+  [[nodiscard]] World& world() noexcept { return world_; }
+  /// The world of obstacles.
+  [[nodiscard]] const World& world() const noexcept { return world_; }
+  /// Settings.
+  [[nodiscard]] const CheckerSettings& settings() const noexcept { return settings_; }
+  /// Change the motion resolution (ignored unless finite and > 0).
+  void set_resolution(double r) noexcept {
+    if (r > 0 && std::isfinite(r)) settings_.resolution = r;
+  }
+  /// Change the narrowphase.
+  void set_narrowphase(Narrowphase n) noexcept { settings_.narrowphase = n; }
+
+  /// TCP pose at `q` (tcp link pose * tcp offset), via the checker's workspace.
+  [[nodiscard]] Pose tcp_pose(const Config& q) noexcept {
+    robot_.fk(q, ws_);
+    return ws_.link_pose(robot_.tcp_link()) * robot_.tcp_offset();
+  }
+
+  /// Attach a new object held at `tcp_T_object` (its pose in the TCP frame). Throws
+  /// `plankton.collision.duplicate_id` if an attached object already has this id.
+  void attach(std::string id, const Geometry& g, const Pose& tcp_T_object, std::vector<std::string> ignore_world = {}) {
+    for (const auto& a : attached_)
+      if (a.id == id) throw InputError("plankton.collision.duplicate_id", {"", 0, 0, id}, "'" + id + "' is already attached");
+    attached_.push_back({std::move(id), Body(g), tcp_T_object, std::move(ignore_world)});
+  }
+  /// Pick world object `id` up at configuration `q`: it leaves the world and keeps its current pose relative
+  /// to the TCP. Throws `plankton.collision.unknown_id` if the world has no such object.
+  void attach_from_world(std::string_view id, const Config& q, std::vector<std::string> ignore_world = {}) {
+    auto obj = world_.take(id);
+    if (!obj) throw InputError("plankton.collision.unknown_id", {"", 0, 0, std::string(id)}, "no world object '" + std::string(id) + "'");
+    const Pose tcp = tcp_pose(q);
+    const Pose rel = tcp.inverse() * obj->body.pose();
+    attached_.push_back({std::move(obj->id), std::move(obj->body), rel, std::move(ignore_world)});
+  }
+  /// Release attached object `id` at configuration `q`: it becomes a world obstacle at its current pose.
+  /// Returns false if nothing with that id is attached.
+  bool detach(std::string_view id, const Config& q) {
+    auto it = std::find_if(attached_.begin(), attached_.end(), [&](const AttachedObject& a) { return a.id == id; });
+    if (it == attached_.end()) return false;
+    const Pose pose = tcp_pose(q) * it->tcp_T_object;
+    it->body.set_pose(pose);
+    AttachedObject a = std::move(*it);
+    attached_.erase(it);
+    world_.add(std::move(a.id), std::move(a.body));
+    return true;
+  }
+  /// Drop attached object `id` without putting it into the world. Returns false if unknown.
+  bool remove_attached(std::string_view id) {
+    auto it = std::find_if(attached_.begin(), attached_.end(), [&](const AttachedObject& a) { return a.id == id; });
+    if (it == attached_.end()) return false;
+    attached_.erase(it);
+    return true;
+  }
+  /// Objects currently held.
+  [[nodiscard]] const std::vector<AttachedObject>& attached() const noexcept { return attached_; }
+
+  // ---- the checker concept -----------------------------------------------------------------------------
+
+  /// True if `q` is within limits and collision-free (self, world, attached). Counted.
+  [[nodiscard]] bool is_valid(const Config& q) noexcept {
+    ++counters_.states;
+    const bool ok = evaluate(q, nullptr);
+    counters_.invalid_states += !ok;
+    return ok;
+  }
+
+  /// True if every state of the segment a -> b except `a` is valid: `b` first, then the interior in
+  /// bisection order at the configured resolution.
+  [[nodiscard]] bool is_motion_valid(const Config& a, const Config& b) noexcept {
+    ++counters_.motions;
+    if (!is_valid(b)) {
+      ++counters_.motion_rejections;
+      return false;
+    }
+    const std::int64_t n = motion::segment_steps(a, b, settings_.resolution);
+    const double inv = 1.0 / static_cast<double>(n);
+    const bool ok = motion::for_each_bisection_index(n, [&](std::int64_t i) noexcept {
+      tmp_ = a + (b - a) * (static_cast<double>(i) * inv);
+      return is_valid(tmp_);
+    });
+    if (!ok) ++counters_.motion_rejections;
+    return ok;
+  }
+
+  /// State checks made so far (motion::CountingChecker).
+  [[nodiscard]] std::uint64_t checks() const noexcept { return counters_.states; }
+  /// All counters.
+  [[nodiscard]] const CheckCounters& counters() const noexcept { return counters_; }
+  /// Zero the counters.
+  void reset_counters() noexcept { counters_ = {}; }
+
+  // ---- diagnostics and distances -----------------------------------------------------------------------
+
+  /// What is wrong with `q` (first violation found, named), for error messages. Not counted.
+  [[nodiscard]] StateReport explain(const Config& q) {
+    StateReport r;
+    (void)evaluate(q, &r);
+    return r;
+  }
+
+  /// Smallest distance between the robot (and held objects) and the world at `q`, with the pair of names
+  /// (`a` = link or held object, `b` = world object). <= 0 means contact; infinity for an empty world.
+  [[nodiscard]] DistanceReport clearance(const Config& q) {
+    place(q);
+    DistanceReport best;
+    for (const auto& lb : bodies_) {
+      auto d = world_.distance(lb.body, lb.name, settings_.narrowphase);
+      if (d.distance < best.distance) best = std::move(d);
+    }
+    for (const auto& a : attached_) {
+      auto d = world_.distance(a.body, a.id, settings_.narrowphase);
+      if (d.distance < best.distance) best = std::move(d);
+    }
+    return best;
+  }
+
+  /// Smallest distance between two robot links that are checked for self-collision at `q`.
+  [[nodiscard]] DistanceReport self_clearance(const Config& q) {
+    place(q);
+    DistanceReport best;
+    for (const auto& [i, j] : self_pairs_) {
+      const PairDistance d = collision::distance(bodies_[i].body, bodies_[j].body, settings_.narrowphase);
+      if (d.distance < best.distance) {
+        best.distance = d.distance;
+        best.a = bodies_[i].name;
+        best.b = bodies_[j].name;
+        best.point_a = d.point_a;
+        best.point_b = d.point_b;
+      }
+    }
+    return best;
+  }
+
+  /// Number of link bodies (robot collision primitives).
+  [[nodiscard]] std::size_t body_count() const noexcept { return bodies_.size(); }
+  /// Number of self-collision pairs tested per state.
+  [[nodiscard]] std::size_t self_pair_count() const noexcept { return self_pairs_.size(); }
+  /// Pairs of links that are rigid w.r.t. each other and intersect in every configuration (never tested;
+  /// listed for diagnosis of robot models).
+  [[nodiscard]] const std::vector<std::pair<std::string, std::string>>& static_collisions() const noexcept {
+    return static_collisions_;
+  }
+  /// Moving link pairs dropped because they collided in every sampled configuration (see CheckerSettings).
+  [[nodiscard]] const std::vector<std::pair<std::string, std::string>>& always_colliding() const noexcept {
+    return always_colliding_;
+  }
+
+ private:
+  struct LinkBody {
+    int link;
+    Pose origin;
+    Body body;
+    std::string name;
+    bool moving;
+  };
+
+  static Geometry to_geometry(const kinematics::Shape& s) {
+    switch (s.type) {
+      case kinematics::ShapeType::box: return Geometry::box(2 * s.half_extents.x(), 2 * s.half_extents.y(), 2 * s.half_extents.z());
+      case kinematics::ShapeType::capsule: return Geometry::capsule(s.radius, s.length);
+      case kinematics::ShapeType::sphere: return Geometry::sphere(s.radius);
+      case kinematics::ShapeType::cylinder: return Geometry::cylinder(s.radius, s.length);
+    }
+    return Geometry::sphere(s.radius);
+  }
+
+  // Sample configurations to find which links move and which link pairs are rigid relative to each other.
+  void build() {
+    bodies_.clear();
+    self_pairs_.clear();
+    static_collisions_.clear();
+    always_colliding_.clear();
+    const int nl = robot_.link_count();
+    Config lo = robot_.lower(), hi = robot_.upper();
+    tmp_ = lo;
+    for (Eigen::Index i = 0; i < lo.size(); ++i) {
+      if (!std::isfinite(lo[i])) lo[i] = -3.14159;
+      if (!std::isfinite(hi[i])) hi[i] = 3.14159;
+    }
+    constexpr int samples = 12;
+    std::vector<std::vector<Pose>> poses(samples, std::vector<Pose>(static_cast<std::size_t>(nl)));
+    Rng rng(0x5eedc0111de);
+    for (int s = 0; s < samples; ++s) {
+      Config q = lo;
+      for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = rng.uniform(lo[i], hi[i]);
+      robot_.fk(q, ws_);
+      for (int l = 0; l < nl; ++l) poses[static_cast<std::size_t>(s)][static_cast<std::size_t>(l)] = ws_.link_pose(l);
+    }
+    auto same = [](const Pose& a, const Pose& b) { return a.isApprox(b, 1e-9) || (a.matrix() - b.matrix()).cwiseAbs().maxCoeff() < 1e-9; };
+    std::vector<char> moving(static_cast<std::size_t>(nl), 0);
+    for (int l = 0; l < nl; ++l)
+      for (int s = 1; s < samples; ++s)
+        if (!same(poses[0][static_cast<std::size_t>(l)], poses[static_cast<std::size_t>(s)][static_cast<std::size_t>(l)])) moving[static_cast<std::size_t>(l)] = 1;
+    auto rigid = [&](int a, int b) {
+      const Pose rel0 = poses[0][static_cast<std::size_t>(a)].inverse() * poses[0][static_cast<std::size_t>(b)];
+      for (int s = 1; s < samples; ++s) {
+        const Pose rel = poses[static_cast<std::size_t>(s)][static_cast<std::size_t>(a)].inverse() * poses[static_cast<std::size_t>(s)][static_cast<std::size_t>(b)];
+        if (!same(rel0, rel)) return false;
+      }
+      return true;
+    };
+    for (int l = 0; l < nl; ++l) {
+      const auto& info = robot_.link(l);
+      for (const auto& sh : info.shapes)
+        bodies_.push_back({l, sh.origin, Body(to_geometry(sh)), std::string(info.name), moving[static_cast<std::size_t>(l)] != 0});
+    }
+    // moving bodies first (they are re-placed every query), static ones last
+    std::stable_partition(bodies_.begin(), bodies_.end(), [](const LinkBody& b) { return b.moving; });
+    moving_count_ = static_cast<std::size_t>(
+        std::count_if(bodies_.begin(), bodies_.end(), [](const LinkBody& b) { return b.moving; }));
+    // place the static bodies once
+    robot_.fk(tmp_, ws_);
+    for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+    std::vector<char> extra(static_cast<std::size_t>(nl) * static_cast<std::size_t>(nl), 0);
+    auto link_named = [&](const std::string& n) {
+      for (int l = 0; l < nl; ++l)
+        if (robot_.link(l).name == n) return l;
+      throw InputError("plankton.collision.unknown_link", {"<CheckerSettings>", 0, 0, "allowed_pairs"},
+                       "no robot link named '" + n + "'");
+    };
+    for (const auto& [a, b] : settings_.allowed_pairs) {
+      const auto la = static_cast<std::size_t>(link_named(a)), lb = static_cast<std::size_t>(link_named(b));
+      extra[la * static_cast<std::size_t>(nl) + lb] = extra[lb * static_cast<std::size_t>(nl) + la] = 1;
+    }
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      for (std::size_t j = i + 1; j < bodies_.size(); ++j) {
+        const int li = bodies_[i].link, lj = bodies_[j].link;
+        if (li == lj || robot_.allowed_collision(li, lj)) continue;
+        if (extra[static_cast<std::size_t>(li) * static_cast<std::size_t>(nl) + static_cast<std::size_t>(lj)]) continue;
+        if (rigid(li, lj)) {
+          if (intersect(bodies_[i].body, bodies_[j].body, Narrowphase::fcl))
+            static_collisions_.emplace_back(bodies_[i].name, bodies_[j].name);
+          continue;
+        }
+        self_pairs_.emplace_back(i, j);
+      }
+    }
+    if (settings_.drop_always_colliding && settings_.always_samples > 0 && !self_pairs_.empty()) {
+      std::vector<int> hits(self_pairs_.size(), 0);
+      for (int k = 0; k < settings_.always_samples; ++k) {
+        Config q = lo;
+        for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = rng.uniform(lo[i], hi[i]);
+        place(q);
+        for (std::size_t p = 0; p < self_pairs_.size(); ++p)
+          hits[p] += intersect(bodies_[self_pairs_[p].first].body, bodies_[self_pairs_[p].second].body, Narrowphase::fcl);
+      }
+      std::vector<std::pair<std::size_t, std::size_t>> kept;
+      for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+        if (hits[p] >= settings_.always_fraction * settings_.always_samples)
+          always_colliding_.emplace_back(bodies_[self_pairs_[p].first].name, bodies_[self_pairs_[p].second].name);
+        else
+          kept.push_back(self_pairs_[p]);
+      }
+      self_pairs_ = std::move(kept);
+    }
+    // held objects ignore the gripper links and the link the TCP is fixed to
+    ignore_for_attached_.assign(static_cast<std::size_t>(nl), 0);
+    for (int g : robot_.gripper_links())
+      if (g >= 0 && g < nl) ignore_for_attached_[static_cast<std::size_t>(g)] = 1;
+    if (robot_.tcp_link() >= 0 && robot_.tcp_link() < nl) ignore_for_attached_[static_cast<std::size_t>(robot_.tcp_link())] = 1;
+    static_world_version_ = std::numeric_limits<std::uint64_t>::max();
+  }
+
+  void place(const Config& q) noexcept {
+    robot_.fk(q, ws_);
+    for (std::size_t k = 0; k < moving_count_; ++k) {
+      auto& b = bodies_[k];
+      b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+    }
+    if (!attached_.empty()) {
+      const Pose tcp = ws_.link_pose(robot_.tcp_link()) * robot_.tcp_offset();
+      for (auto& a : attached_) a.body.set_pose(tcp * a.tcp_T_object);
+    }
+  }
+
+  bool world_hit(const Body& b, std::string* name, const std::vector<std::string>* skip = nullptr) noexcept {
+    const WorldObject* o = world_.first_hit(b, settings_.narrowphase, &counters_.narrowphase, skip);
+    if (o && name) *name = o->id;
+    return o != nullptr;
+  }
+
+  // The full check; fills `report` (if given) with the first violation.
+  bool evaluate(const Config& q, StateReport* report) noexcept {
+    if (settings_.check_limits) {
+      const Config& lo = robot_.lower();
+      const Config& hi = robot_.upper();
+      for (Eigen::Index i = 0; i < q.size(); ++i) {
+        if (!(q[i] >= lo[i] - 1e-9 && q[i] <= hi[i] + 1e-9)) {
+          if (report) {
+            report->violation = Violation::joint_limits;
+            report->a = std::string(robot_.joint_names()[static_cast<std::size_t>(i)]);
+            report->b = "[" + std::to_string(lo[i]) + ", " + std::to_string(hi[i]) + "]";
+            report->value = q[i];
+          }
+          return false;
+        }
+      }
+    }
+    place(q);
+    std::string name;
+    // robot vs world: moving links every time, static links once per world version
+    const bool check_static = report || static_world_version_ != world_.version();
+    const std::size_t nworld = check_static ? bodies_.size() : moving_count_;
+    bool static_ok = true;
+    for (std::size_t k = 0; k < nworld; ++k) {
+      if (world_hit(bodies_[k].body, report ? &name : nullptr)) {
+        if (k >= moving_count_) static_ok = false;
+        if (report) {
+          *report = {Violation::world, bodies_[k].name, name, 0};
+          return false;
+        }
+        if (k < moving_count_) return false;
+        break;
+      }
+    }
+    if (check_static && !report) {
+      static_world_version_ = world_.version();
+      static_world_ok_ = static_ok;
+    }
+    if (!static_world_ok_ && !report) return false;
+    // self-collision
+    if (settings_.self_collision) {
+      for (const auto& [i, j] : self_pairs_) {
+        if (!bodies_[i].body.aabb().overlaps(bodies_[j].body.aabb())) continue;
+        ++counters_.narrowphase;
+        if (intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) {
+          if (report) *report = {Violation::self, bodies_[i].name, bodies_[j].name, 0};
+          return false;
+        }
+      }
+    }
+    // held objects vs world, vs robot (minus gripper and TCP link), vs each other
+    for (std::size_t k = 0; k < attached_.size(); ++k) {
+      const auto& a = attached_[k];
+      if (world_hit(a.body, report ? &name : nullptr, &a.ignore_world)) {
+        if (report) *report = {Violation::attached, a.id, name, 0};
+        return false;
+      }
+      for (const auto& lb : bodies_) {
+        if (ignore_for_attached_[static_cast<std::size_t>(lb.link)]) continue;
+        if (!a.body.aabb().overlaps(lb.body.aabb())) continue;
+        ++counters_.narrowphase;
+        if (intersect(a.body, lb.body, settings_.narrowphase)) {
+          if (report) *report = {Violation::attached, a.id, lb.name, 0};
+          return false;
+        }
+      }
+      for (std::size_t m = k + 1; m < attached_.size(); ++m) {
+        if (intersect(a.body, attached_[m].body, settings_.narrowphase)) {
+          if (report) *report = {Violation::attached, a.id, attached_[m].id, 0};
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  R robot_;
+  World world_;
+  CheckerSettings settings_;
+  typename R::Workspace ws_;
+  std::vector<LinkBody> bodies_;
+  std::size_t moving_count_ = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> self_pairs_;
+  std::vector<std::pair<std::string, std::string>> static_collisions_;
+  std::vector<std::pair<std::string, std::string>> always_colliding_;
+  std::vector<char> ignore_for_attached_;
+  std::vector<AttachedObject> attached_;
+  std::uint64_t static_world_version_ = std::numeric_limits<std::uint64_t>::max();
+  bool static_world_ok_ = true;
+  CheckCounters counters_{};
+  Config tmp_;
+};
+
+}  // namespace plankton::collision
+// #include <plankton/collision/presets.hpp>
+// SPDX-License-Identifier: MIT
+/// @file collision/presets.hpp
+/// Checker presets for the robots plankton ships (YuMi single-arm views, Fetch): the tuck pose of the idle
+/// YuMi arm and the allowed-collision additions the compiled collision fits need.
+///
+/// **YuMi tuck pose.** ABB's calibration pose (kinematics::yumi_calibration_pose) puts the arm's link 3 and 4
+/// into the body's fitted boxes, so the idle arm is held at the nearest collision-free configuration on a
+/// 0.05 rad grid around it (found by a seeded search; 1.2 mm self-clearance with the fits of `48679a4`):
+/// left (0.05, -2.2, 2.3, 0.5, 0, 0.7, 0), right (0, -2.25, -2.35, 0.5, 0, 0.7, 0), chain order.
+///
+/// **Allowed pairs (a workaround for conservative fits, not a property of the robot).** With the compiled
+/// capsule/box fits, three pairs per arm that the MoveIt SRDF checks with the real meshes collide far more
+/// often than the robot does (first violation over 5000 random left-arm configurations): `yumi_body` vs
+/// `yumi_link_2_*` 65% (the body's top box covers the shoulder; includes the calibration pose), `yumi_link_5_*`
+/// vs `gripper_*_base` 42% (across the two short wrist links), `yumi_link_2_*` vs `yumi_link_4_*` 16% (across
+/// link 3). With them checked, RRT-Connect failed 8 of 10 random queries in 2 s: the free space falls apart
+/// into thin slices. They are not checked until the fits are tightened (docs/collision.md).
+
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::collision {
+
+/// The configuration (chain order) at which plankton holds an idle YuMi arm.
+[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_pose(kinematics::Arm arm) noexcept {
+  Eigen::Matrix<double, 7, 1> q;
+  if (arm == kinematics::Arm::left)
+    q << 0.05, -2.2, 2.3, 0.5, 0.0, 0.7, 0.0;
+  else
+    q << 0.0, -2.25, -2.35, 0.5, 0.0, 0.7, 0.0;
+  return q;
+}
+
+/// Checker settings for YuMi models (adds the shoulder/body pairs to the allowed-collision matrix).
+[[nodiscard]] inline CheckerSettings yumi_checker_settings(CheckerSettings s = {}) {
+  for (const char* side : {"l", "r"}) {
+    const std::string x(side);
+    s.allowed_pairs.emplace_back("yumi_body", "yumi_link_2_" + x);
+    s.allowed_pairs.emplace_back("yumi_link_2_" + x, "yumi_link_4_" + x);
+    s.allowed_pairs.emplace_back("yumi_link_5_" + x, "gripper_" + x + "_base");
+  }
+  return s;
+}
+
+/// Single-arm YuMi planning view with the other arm at its tuck pose.
+[[nodiscard]] inline kinematics::YumiArm yumi_planning_arm(kinematics::Arm arm, double gripper_opening = 0.0) {
+  kinematics::YumiArm y(arm, gripper_opening);
+  y.set_other_arm(yumi_tuck_pose(arm == kinematics::Arm::left ? kinematics::Arm::right : kinematics::Arm::left));
+  return y;
+}
+
+/// A checker for one YuMi arm (other arm tucked) in `world`.
+[[nodiscard]] inline RobotChecker<kinematics::YumiArm> yumi_checker(kinematics::Arm arm, World world,
+                                                                     CheckerSettings s = {}) {
+  return RobotChecker<kinematics::YumiArm>(yumi_planning_arm(arm), std::move(world), yumi_checker_settings(std::move(s)));
+}
+
+/// A checker for Fetch (8 DOF: torso + arm) in `world`.
+[[nodiscard]] inline RobotChecker<kinematics::Fetch> fetch_checker(World world, CheckerSettings s = {}) {
+  return RobotChecker<kinematics::Fetch>(kinematics::Fetch(), std::move(world), std::move(s));
+}
+
+}  // namespace plankton::collision
+// #include <plankton/collision/scene.hpp>
+// SPDX-License-Identifier: MIT
+/// @file collision/scene.hpp
+/// Scene files: the JSON obstacle format shared by `plankton motion --scene` and `plankton build --scene`.
+///
+/// ```json
+/// {"objects": [
+///   {"id": "table", "shape": "box", "size": [sx, sy, sz], "pose": [x, y, z, qx, qy, qz, qw]},
+///   {"id": "c", "shape": "cylinder", "radius": r, "length": l, "pose": [...]},   // also "capsule"
+///   {"id": "s", "shape": "sphere", "radius": r, "pose": [...]}
+/// ]}
+/// ```
+/// Poses are in the robot base frame (metres, quaternion x y z w, normalised on load); cylinders and capsules
+/// lie along their local z (capsule `length` = distance between the cap centres). Every malformed input throws
+/// `InputError` with the field path (`objects[2].size`) and a stable id:
+/// `plankton.scene.parse` (not JSON; line:col), `plankton.scene.io`, `plankton.scene.missing_field`,
+/// `plankton.scene.type` (wrong JSON type or array length), `plankton.scene.unknown_shape`,
+/// `plankton.scene.unknown_field`, `plankton.scene.value` (non-positive size, non-finite number,
+/// zero quaternion), `plankton.scene.duplicate_id`.
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::collision {
+
+/// One object of a scene file.
+struct SceneObject {
+  std::string id;     ///< unique id
+  Geometry geometry;  ///< primitive (box, capsule, cylinder, sphere)
+  Pose pose;          ///< pose in the robot base frame
+};
+
+/// A parsed scene: objects in file order.
+struct Scene {
+  std::vector<SceneObject> objects;  ///< the obstacles
+
+  /// A collision world holding every object of the scene.
+  [[nodiscard]] World to_world() const {
+    World w;
+    for (const auto& o : objects) w.add(o.id, o.geometry, o.pose);
+    return w;
+  }
+};
+
+namespace detail {
+
+struct SceneReader {
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& id, const std::string& field, const std::string& msg) const {
+    plankton::detail::throw_input_error("plankton.scene." + id, {file, 0, 0, field}, msg);
+  }
+  const nlohmann::json& require(const nlohmann::json& o, const char* key, const std::string& path) const {
+    auto it = o.find(key);
+    if (it == o.end()) fail("missing_field", path + "." + key, std::string("missing field '") + key + "'");
+    return *it;
+  }
+  double number(const nlohmann::json& v, const std::string& path) const {
+    if (!v.is_number()) fail("type", path, "expected a number, got " + std::string(v.type_name()));
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail("value", path, "number is not finite");
+    return x;
+  }
+  double positive(const nlohmann::json& v, const std::string& path) const {
+    const double x = number(v, path);
+    if (!(x > 0)) fail("value", path, "must be > 0, got " + nlohmann::json(x).dump());
+    return x;
+  }
+  template <std::size_t N>
+  std::array<double, N> numbers(const nlohmann::json& v, const std::string& path) const {
+    if (!v.is_array() || v.size() != N)
+      fail("type", path, "expected an array of " + std::to_string(N) + " numbers, got " +
+                             (v.is_array() ? std::to_string(v.size()) + " elements" : std::string(v.type_name())));
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = number(v[i], path + "[" + std::to_string(i) + "]");
+    return out;
+  }
+  Pose pose(const nlohmann::json& v, const std::string& path) const {
+    const auto a = numbers<7>(v, path);
+    const double qn = std::sqrt(a[3] * a[3] + a[4] * a[4] + a[5] * a[5] + a[6] * a[6]);
+    if (!(qn > 1e-9)) fail("value", path, "quaternion (elements 3..6) has zero norm");
+    return pose_from_array(a);
+  }
+  SceneObject object(const nlohmann::json& o, const std::string& path) const {
+    if (!o.is_object()) fail("type", path, "expected an object, got " + std::string(o.type_name()));
+    SceneObject out;
+    const auto& id = require(o, "id", path);
+    if (!id.is_string() || id.get<std::string>().empty()) fail("type", path + ".id", "id must be a non-empty string");
+    out.id = id.get<std::string>();
+    const auto& shape = require(o, "shape", path);
+    if (!shape.is_string()) fail("type", path + ".shape", "shape must be a string");
+    const std::string kind = shape.get<std::string>();
+    std::set<std::string> allowed{"id", "shape", "pose"};
+    if (kind == "box") {
+      const auto s = numbers<3>(require(o, "size", path), path + ".size");
+      for (int i = 0; i < 3; ++i)
+        if (!(s[static_cast<std::size_t>(i)] > 0)) fail("value", path + ".size[" + std::to_string(i) + "]", "box sizes must be > 0");
+      out.geometry = Geometry::box(s[0], s[1], s[2]);
+      allowed.insert("size");
+    } else if (kind == "capsule" || kind == "cylinder") {
+      const double r = positive(require(o, "radius", path), path + ".radius");
+      const double l = number(require(o, "length", path), path + ".length");
+      if (kind == "cylinder" ? !(l > 0) : !(l >= 0)) fail("value", path + ".length", kind == "cylinder" ? "must be > 0" : "must be >= 0");
+      out.geometry = kind == "capsule" ? Geometry::capsule(r, l) : Geometry::cylinder(r, l);
+      allowed.insert({"radius", "length"});
+    } else if (kind == "sphere") {
+      out.geometry = Geometry::sphere(positive(require(o, "radius", path), path + ".radius"));
+      allowed.insert("radius");
+    } else {
+      fail("unknown_shape", path + ".shape", "unknown shape '" + kind + "' (expected box, capsule, cylinder or sphere)");
+    }
+    out.pose = pose(require(o, "pose", path), path + ".pose");
+    for (auto it = o.begin(); it != o.end(); ++it)
+      if (!allowed.count(it.key()))
+        fail("unknown_field", path + "." + it.key(), "unknown field '" + it.key() + "' for shape '" + kind + "'");
+    return out;
+  }
+};
+
+/// 1-based line and column of byte offset `byte` (nlohmann reports the offset just past the bad token).
+inline std::pair<int, int> line_column(std::string_view text, std::size_t byte) noexcept {
+  int line = 1, col = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return {line, col};
+}
+
+}  // namespace detail
+
+/// Parse a scene from JSON text; `file` names the source in error messages.
+/// @throws InputError with an id `plankton.scene.*` and the field path of the problem.
+[[nodiscard]] inline Scene parse_scene(std::string_view text, const std::string& file = "<string>") {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    const auto [line, col] = detail::line_column(text, e.byte);
+    std::string msg = e.what();
+    if (auto p = msg.find("parse error"); p != std::string::npos) msg = msg.substr(p);
+    throw InputError("plankton.scene.parse", {file, line, col, ""}, "invalid JSON: " + msg);
+  }
+  detail::SceneReader r{file};
+  if (!j.is_object()) r.fail("type", "", "the scene must be a JSON object with an \"objects\" array");
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key() != "objects") r.fail("unknown_field", it.key(), "unknown top-level field '" + it.key() + "'");
+  const auto& objs = r.require(j, "objects", "");
+  if (!objs.is_array()) r.fail("type", "objects", "\"objects\" must be an array");
+  Scene scene;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    const std::string path = "objects[" + std::to_string(i) + "]";
+    SceneObject o = r.object(objs[i], path);
+    if (!seen.insert(o.id).second) r.fail("duplicate_id", path + ".id", "duplicate object id '" + o.id + "'");
+    scene.objects.push_back(std::move(o));
+  }
+  return scene;
+}
+
+/// Read and parse a scene file. @throws InputError `plankton.scene.io` when it cannot be read.
+[[nodiscard]] inline Scene load_scene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("plankton.scene.io", {path, 0, 0, ""}, "cannot open scene file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path);
+}
+
+/// The JSON text of a scene (the format parse_scene reads; meshes are not representable and are skipped).
+[[nodiscard]] inline std::string scene_to_json(const Scene& s, int indent = 2) {
+  nlohmann::json objs = nlohmann::json::array();
+  for (const auto& o : s.objects) {
+    nlohmann::json j;
+    j["id"] = o.id;
+    j["shape"] = std::string(to_string(o.geometry.kind));
+    switch (o.geometry.kind) {
+      case ShapeKind::box: {
+        const Vec3 sz = 2 * o.geometry.half_extents;
+        j["size"] = {sz.x(), sz.y(), sz.z()};
+        break;
+      }
+      case ShapeKind::capsule:
+      case ShapeKind::cylinder:
+        j["radius"] = o.geometry.radius;
+        j["length"] = o.geometry.length;
+        break;
+      case ShapeKind::sphere: j["radius"] = o.geometry.radius; break;
+      case ShapeKind::mesh: continue;
+    }
+    const auto p = pose_to_array(o.pose);
+    j["pose"] = std::vector<double>(p.begin(), p.end());
+    objs.push_back(std::move(j));
+  }
+  return nlohmann::json{{"objects", objs}}.dump(indent);
+}
+
+/// The scene of a world's current objects (for saving placed planks; meshes are skipped).
+[[nodiscard]] inline Scene scene_of(const World& w) {
+  Scene s;
+  for (std::size_t i = 0; i < w.size(); ++i)
+    if (w.object(i).body.geometry().kind != ShapeKind::mesh)
+      s.objects.push_back({w.object(i).id, w.object(i).body.geometry(), w.object(i).body.pose()});
+  return s;
+}
+
+}  // namespace plankton::collision
 #endif
 
 #if defined(PLANKTON_WITH_KEVA)
 // #include <plankton/keva.hpp>
 // SPDX-License-Identifier: MIT
 /// @file keva.hpp
-/// Umbrella header of the keva module.
+/// Umbrella header of the keva module: planks, structures (JSON / Collada), the parametric library,
+/// physical validation (contacts, supports, static stability) and the abstract symbolic model.
 
+// #include <plankton/keva/plank.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/plank.hpp
+/// Plank sizes (default lab size, KAPLA, KEVA, user sizes), the three abstract orientations of the thesis
+/// (horizontal, vertical, sideways) and their classification from a pose, with an angular tolerance.
+///
+/// A plank's local frame: x along its length, y along its width, z along its thickness, origin at the centre.
+
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+namespace plankton::keva {
+
+/// Plank dimensions in metres (length >= width >= thickness > 0).
+struct PlankSize {
+  double length = 0.11768;    ///< along the local x axis
+  double width = 0.02324;     ///< along the local y axis
+  double thickness = 0.00775; ///< along the local z axis
+
+  /// Half extents (x, y, z) of the box.
+  [[nodiscard]] Vec3 half_extents() const noexcept { return {length / 2, width / 2, thickness / 2}; }
+  /// Volume in m^3.
+  [[nodiscard]] double volume() const noexcept { return length * width * thickness; }
+  /// Extent along local axis i (0 length, 1 width, 2 thickness).
+  [[nodiscard]] double extent(int i) const noexcept { return i == 0 ? length : (i == 1 ? width : thickness); }
+  /// Equality of all three dimensions within `tol` metres.
+  [[nodiscard]] bool approx(const PlankSize& o, double tol = 1e-9) const noexcept {
+    return std::abs(length - o.length) <= tol && std::abs(width - o.width) <= tol &&
+           std::abs(thickness - o.thickness) <= tol;
+  }
+
+  /// The lab's reference files: 117.68 x 23.24 x 7.75 mm (half extents 0.05884 / 0.01162 / 0.003875).
+  [[nodiscard]] static PlankSize lab() noexcept { return {0.11768, 0.02324, 0.00775}; }
+  /// KAPLA planks: 117 x 23.4 x 7.8 mm.
+  [[nodiscard]] static PlankSize kapla() noexcept { return {0.117, 0.0234, 0.0078}; }
+  /// Real KEVA planks: 4.5 x 0.75 x 0.25 inch = 114.3 x 19.05 x 6.35 mm.
+  [[nodiscard]] static PlankSize keva() noexcept { return {0.1143, 0.01905, 0.00635}; }
+  /// A user size in metres; throws `plankton.keva.plank.bad_size` unless length >= width >= thickness > 0.
+  [[nodiscard]] static PlankSize custom(double length, double width, double thickness, std::string field = "plank") {
+    if (!(thickness > 0) || !(width >= thickness) || !(length >= width) || !std::isfinite(length))
+      ::plankton::detail::throw_input_error("plankton.keva.plank.bad_size", SourceLocation{"", 0, 0, std::move(field)},
+                                "plank size must satisfy length >= width >= thickness > 0 (got " +
+                                    std::to_string(length) + " x " + std::to_string(width) + " x " +
+                                    std::to_string(thickness) + " m)");
+    return {length, width, thickness};
+  }
+  /// Preset by name: "default"/"lab", "kapla", "keva"; throws `plankton.keva.plank.unknown_preset`.
+  [[nodiscard]] static PlankSize preset(std::string_view name, std::string field = "plank.preset") {
+    if (name == "default" || name == "lab") return lab();
+    if (name == "kapla") return kapla();
+    if (name == "keva") return keva();
+    ::plankton::detail::throw_input_error("plankton.keva.plank.unknown_preset", SourceLocation{"", 0, 0, std::move(field)},
+                              "unknown plank preset '" + std::string(name) + "' (valid: default, lab, kapla, keva)");
+  }
+};
+
+/// The thesis' abstract orientation of a plank (chapter 2.1).
+enum class Orientation : unsigned char {
+  horizontal,  ///< lying flat: thickness axis vertical
+  vertical,    ///< standing on its end: length axis vertical
+  sideways,    ///< standing on its long edge: width axis vertical
+};
+
+/// Stable lowercase name ("horizontal", "vertical", "sideways").
+[[nodiscard]] constexpr std::string_view to_string(Orientation o) noexcept {
+  switch (o) {
+    case Orientation::horizontal: return "horizontal";
+    case Orientation::vertical: return "vertical";
+    case Orientation::sideways: return "sideways";
+  }
+  return "horizontal";
+}
+
+/// Parse an orientation name; throws `plankton.keva.plank.unknown_orientation` naming `field`.
+[[nodiscard]] inline Orientation orientation_from_string(std::string_view s, std::string field = "orientation") {
+  if (s == "horizontal") return Orientation::horizontal;
+  if (s == "vertical") return Orientation::vertical;
+  if (s == "sideways") return Orientation::sideways;
+  ::plankton::detail::throw_input_error("plankton.keva.plank.unknown_orientation", SourceLocation{"", 0, 0, std::move(field)},
+                            "unknown orientation '" + std::string(s) + "' (valid: horizontal, vertical, sideways)");
+}
+
+/// Local axis (0 length, 1 width, 2 thickness) that is vertical in an orientation.
+[[nodiscard]] constexpr int vertical_axis(Orientation o) noexcept {
+  return o == Orientation::vertical ? 0 : (o == Orientation::sideways ? 1 : 2);
+}
+
+/// Result of classifying a pose (noexcept; `ok` false when the plank is tilted beyond the tolerance).
+struct Classification {
+  bool ok = false;                              ///< true when one axis is within the tolerance of vertical
+  Orientation orientation = Orientation::horizontal;  ///< the orientation (meaningful when ok)
+  double tilt = 0;                              ///< angle (rad) between the closest axis and the vertical
+  int axis = 2;                                 ///< local axis closest to vertical
+};
+
+/// Default angular tolerance of the classification: 5 degrees.
+inline constexpr double default_tilt_tolerance = 5.0 * 3.14159265358979323846 / 180.0;
+
+/// Classify the rotation of a plank pose: the local axis closest to the world z axis decides.
+[[nodiscard]] inline Classification classify(const Pose& pose, double tolerance = default_tilt_tolerance) noexcept {
+  const Eigen::Matrix3d R = pose.linear();
+  int best = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(R(2, i)) > std::abs(R(2, best))) best = i;
+  Classification c;
+  c.axis = best;
+  c.tilt = std::acos(std::clamp(std::abs(R(2, best)), 0.0, 1.0));
+  c.ok = c.tilt <= tolerance;
+  c.orientation = best == 0 ? Orientation::vertical : (best == 1 ? Orientation::sideways : Orientation::horizontal);
+  return c;
+}
+
+/// Orientation of a plank pose; throws `plankton.keva.plank.tilted` (naming `plank` and the angle) when tilted.
+[[nodiscard]] inline Orientation orientation_of(const Pose& pose, const std::string& plank,
+                                                double tolerance = default_tilt_tolerance) {
+  const Classification c = classify(pose, tolerance);
+  if (!c.ok) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "plank '%s' is tilted: its %s axis is %.2f deg from vertical (tolerance %.2f deg), so it is "
+                  "neither horizontal, vertical nor sideways",
+                  plank.c_str(), c.axis == 0 ? "length" : (c.axis == 1 ? "width" : "thickness"),
+                  c.tilt * 180.0 / 3.14159265358979323846, tolerance * 180.0 / 3.14159265358979323846);
+    ::plankton::detail::throw_input_error("plankton.keva.plank.tilted", SourceLocation{"", 0, 0, plank}, buf);
+  }
+  return c.orientation;
+}
+
+/// The canonical rotation of an orientation turned by `yaw` (rad) about the world z axis:
+/// horizontal = Rz(yaw); sideways = Rz(yaw) Rx(90 deg) (width up); vertical = Rz(yaw) Ry(-90 deg) (length up).
+[[nodiscard]] inline Eigen::Matrix3d canonical_rotation(Orientation o, double yaw) noexcept {
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  constexpr double half_pi = 1.57079632679489661923;
+  switch (o) {
+    case Orientation::horizontal: return Rz;
+    case Orientation::sideways: return Rz * Eigen::AngleAxisd(half_pi, Vec3::UnitX()).toRotationMatrix();
+    case Orientation::vertical: return Rz * Eigen::AngleAxisd(-half_pi, Vec3::UnitY()).toRotationMatrix();
+  }
+  return Rz;
+}
+
+/// The rotation with the classified axis made exactly vertical (its sign kept), the others made horizontal.
+/// This is how loaded planks are "snapped" before contacts are computed (a plank within the tolerance).
+[[nodiscard]] inline Eigen::Matrix3d snap_rotation(const Eigen::Matrix3d& R, int vertical) noexcept {
+  const int a = (vertical + 1) % 3, b = (vertical + 2) % 3;  // cyclic: col_b = col_vertical x col_a
+  Eigen::Matrix3d S;
+  const double s = R(2, vertical) >= 0 ? 1.0 : -1.0;
+  S.col(vertical) = Vec3(0, 0, s);
+  Vec3 h(R(0, a), R(1, a), 0.0);
+  if (h.norm() < 1e-12) {  // cannot happen within the tolerance; keep a valid frame regardless
+    h = Vec3(R(0, b), R(1, b), 0.0).cross(Vec3(0, 0, s));
+  }
+  S.col(a) = h.normalized();
+  S.col(b) = S.col(vertical).cross(S.col(a));
+  return S;
+}
+
+/// A named plank: the pose of its centre (local axes: length, width, thickness) in the structure frame.
+struct Plank {
+  std::string name;            ///< unique within a structure
+  Pose pose = Pose::Identity();  ///< T_structure_plank
+};
+
+}  // namespace plankton::keva
+// #include <plankton/keva/structure.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/structure.hpp
+/// A target structure: named planks of one size with poses in the structure frame (z = 0 is the table
+/// surface, z up), plus the per-plank geometry queries the validation and the abstract model need.
+
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace plankton::keva {
+
+/// A 2-D point (x, y) in the table plane.
+using Vec2 = Eigen::Vector2d;
+
+/// Axis-aligned bounding box of a structure in metres.
+struct Bounds {
+  Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());   ///< lower corner
+  Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());  ///< upper corner
+  /// Grow to include `p`.
+  void add(const Vec3& p) noexcept {
+    min = min.cwiseMin(p);
+    max = max.cwiseMax(p);
+  }
+  /// Extent (max - min), zero for an empty box.
+  [[nodiscard]] Vec3 size() const noexcept { return (max - min).cwiseMax(Vec3::Zero()); }
+};
+
+/// Named planks of one size; the planks' order is their index everywhere (support graphs, orders, PDDL).
+struct Structure {
+  std::string name = "structure";  ///< free text (library name, file stem)
+  PlankSize size{};                ///< the plank model every plank uses
+  std::vector<Plank> planks;       ///< the planks, poses of their centres
+
+  /// Number of planks.
+  [[nodiscard]] std::size_t count() const noexcept { return planks.size(); }
+  /// Index of the plank called `name`, if any.
+  [[nodiscard]] std::optional<std::size_t> find(std::string_view plank) const noexcept {
+    for (std::size_t i = 0; i < planks.size(); ++i)
+      if (planks[i].name == plank) return i;
+    return std::nullopt;
+  }
+  /// Add a plank (the caller keeps names unique; `validate_names` checks).
+  Structure& add(std::string plank, const Pose& pose) {
+    planks.push_back(Plank{std::move(plank), pose});
+    return *this;
+  }
+  /// Add a plank by orientation, yaw (rad) and centre position.
+  Structure& add(std::string plank, Orientation o, double yaw, const Vec3& centre) {
+    Pose T = Pose::Identity();
+    T.linear() = canonical_rotation(o, yaw);
+    T.translation() = centre;
+    return add(std::move(plank), T);
+  }
+  /// The 8 corners of plank i in the structure frame.
+  [[nodiscard]] std::array<Vec3, 8> corners(std::size_t i) const noexcept {
+    const Vec3 h = size.half_extents();
+    std::array<Vec3, 8> c;
+    for (int k = 0; k < 8; ++k)
+      c[static_cast<std::size_t>(k)] =
+          planks[i].pose * Vec3((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y(), (k & 4) ? h.z() : -h.z());
+    return c;
+  }
+  /// Bounding box of all planks.
+  [[nodiscard]] Bounds bounds() const noexcept {
+    Bounds b;
+    for (std::size_t i = 0; i < planks.size(); ++i)
+      for (const Vec3& p : corners(i)) b.add(p);
+    return b;
+  }
+  /// Lowest point of plank i.
+  [[nodiscard]] double bottom(std::size_t i) const noexcept {
+    double z = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : corners(i)) z = std::min(z, p.z());
+    return z;
+  }
+  /// Highest point of plank i.
+  [[nodiscard]] double top(std::size_t i) const noexcept {
+    double z = -std::numeric_limits<double>::infinity();
+    for (const Vec3& p : corners(i)) z = std::max(z, p.z());
+    return z;
+  }
+  /// Orientation of plank i (throws `plankton.keva.plank.tilted` if it is tilted beyond `tolerance`).
+  [[nodiscard]] Orientation orientation(std::size_t i, double tolerance = default_tilt_tolerance) const {
+    return orientation_of(planks[i].pose, planks[i].name, tolerance);
+  }
+  /// Throws `plankton.keva.structure.empty` for zero planks, `.duplicate_name` / `.empty_name` for bad names.
+  void validate_names(const std::string& file = {}) const {
+    if (planks.empty())
+      ::plankton::detail::throw_input_error("plankton.keva.structure.empty", SourceLocation{file, 0, 0, "planks"},
+                                "the structure has no planks");
+    std::unordered_map<std::string, std::size_t> seen;
+    for (std::size_t i = 0; i < planks.size(); ++i) {
+      const std::string field = "planks[" + std::to_string(i) + "].name";
+      if (planks[i].name.empty())
+        ::plankton::detail::throw_input_error("plankton.keva.structure.empty_name", SourceLocation{file, 0, 0, field},
+                                  "plank " + std::to_string(i) + " has an empty name");
+      auto [it, fresh] = seen.emplace(planks[i].name, i);
+      if (!fresh)
+        ::plankton::detail::throw_input_error("plankton.keva.structure.duplicate_name", SourceLocation{file, 0, 0, field},
+                                  "plank name '" + planks[i].name + "' is used by planks " +
+                                      std::to_string(it->second) + " and " + std::to_string(i));
+      const Vec3 t = planks[i].pose.translation();
+      if (!t.allFinite() || !planks[i].pose.linear().allFinite())
+        ::plankton::detail::throw_input_error("plankton.keva.structure.not_finite", SourceLocation{file, 0, 0, field},
+                                  "plank '" + planks[i].name + "' has a non-finite pose");
+    }
+  }
+};
+
+}  // namespace plankton::keva
+// #include <plankton/keva/contacts.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/contacts.hpp
+/// Geometric validation of a structure: orientation snapping, settling onto the table (z = 0) with layers
+/// snapped onto their supports, face-to-face contact polygons (bridging gaps up to a tolerance), the
+/// support graph, layers, and the interpenetration check.
+///
+/// Every plank is classified (one local axis within the tilt tolerance of vertical) and its rotation snapped
+/// so that axis is exactly vertical; supporting contacts are then between the bottom face of one plank and
+/// the top face of another (or the table), both horizontal rectangles, and the contact polygon is their
+/// intersection (Sutherland & Hodgman, "Reentrant polygon clipping", CACM 17(1), 1974).
+
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace plankton::keva {
+
+/// Tolerances of the geometric validation (metres, radians).
+struct ValidationOptions {
+  double gap_tolerance = 0.0015;          ///< vertical gaps up to this are bridged (contact assumed), 1.5 mm
+  double penetration_tolerance = 0.0001;  ///< overlaps deeper than this are interpenetration, 0.1 mm
+  double tilt_tolerance = default_tilt_tolerance;  ///< classification tolerance (5 deg)
+  double min_contact_area = 1e-6;         ///< contacts smaller than this (1 mm^2) are ignored
+};
+
+/// A supporting contact: the bottom face of `above` on the top face of `below` (-1 = the table).
+struct Contact {
+  int below = -1;              ///< supporting plank index, or -1 for the table
+  std::size_t above = 0;       ///< supported plank index
+  std::vector<Vec2> polygon;   ///< contact polygon (counter-clockwise) in the table plane
+  double z = 0;                ///< height of the contact plane
+  double gap = 0;              ///< bottom(above) - top(below) before bridging (m; negative = slight overlap)
+  double area = 0;             ///< polygon area (m^2)
+};
+
+/// A gap (or slight overlap) that was bridged by contact detection or closed by settling.
+struct BridgedGap {
+  std::string plank;    ///< the plank that rests
+  std::string support;  ///< the supporting plank's name, or "table"
+  double gap = 0;       ///< metres (positive: a gap; negative: an overlap within the tolerance)
+};
+
+/// Everything the geometric analysis finds: orientations, contacts, supports and layers.
+struct Analysis {
+  std::vector<Orientation> orientation;    ///< per plank
+  std::vector<Contact> contacts;           ///< all supporting contacts
+  std::vector<std::vector<int>> supports;  ///< per plank: supporting plank indices (sorted), -1 = table
+  std::vector<int> layer;                  ///< per plank: 0 on the table, else 1 + max layer of its supports
+  std::vector<std::vector<std::size_t>> layers;  ///< planks per layer
+  std::vector<BridgedGap> gaps;            ///< contacts whose gap was not exactly zero (|gap| > 1 um)
+
+  /// True if plank i rests on the table.
+  [[nodiscard]] bool on_table(std::size_t i) const noexcept {
+    return std::find(supports[i].begin(), supports[i].end(), -1) != supports[i].end();
+  }
+  /// Planks resting on plank j.
+  [[nodiscard]] std::vector<std::size_t> carried_by(std::size_t j) const {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < supports.size(); ++i)
+      if (std::find(supports[i].begin(), supports[i].end(), static_cast<int>(j)) != supports[i].end())
+        out.push_back(i);
+    return out;
+  }
+};
+
+namespace detail {
+
+/// Cheap geometry of one snapped plank.
+struct Footprint {
+  std::array<Vec2, 4> corners;  ///< counter-clockwise
+  double bottom = 0, top = 0;   ///< z range
+};
+
+inline double cross2(const Vec2& a, const Vec2& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
+
+inline double polygon_area(const std::vector<Vec2>& p) noexcept {
+  double a = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) a += cross2(p[i], p[(i + 1) % p.size()]);
+  return 0.5 * a;
+}
+
+/// Sutherland-Hodgman: clip convex `subject` by convex counter-clockwise `clip`.
+inline std::vector<Vec2> clip_convex(std::vector<Vec2> subject, const std::array<Vec2, 4>& clip) {
+  for (std::size_t e = 0; e < clip.size() && !subject.empty(); ++e) {
+    const Vec2 a = clip[e], b = clip[(e + 1) % clip.size()];
+    auto inside = [&](const Vec2& p) { return cross2(b - a, p - a) >= -1e-15; };
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < subject.size(); ++i) {
+      const Vec2 p = subject[i], q = subject[(i + 1) % subject.size()];
+      const bool ip = inside(p), iq = inside(q);
+      if (ip) out.push_back(p);
+      if (ip != iq) {
+        const double dp = cross2(b - a, p - a), dq = cross2(b - a, q - a);
+        out.push_back(p + (q - p) * (dp / (dp - dq)));
+      }
+    }
+    subject = std::move(out);
+  }
+  return subject;
+}
+
+/// Penetration depth of two convex quadrilaterals by the separating axis theorem (<= 0: separated).
+inline double sat_depth(const std::array<Vec2, 4>& A, const std::array<Vec2, 4>& B) noexcept {
+  double depth = std::numeric_limits<double>::infinity();
+  for (const auto* P : {&A, &B})
+    for (std::size_t e = 0; e < 4; ++e) {
+      const Vec2 d = (*P)[(e + 1) % 4] - (*P)[e];
+      const Vec2 n = Vec2(-d.y(), d.x()).normalized();
+      double a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
+      for (const Vec2& p : A) a0 = std::min(a0, n.dot(p)), a1 = std::max(a1, n.dot(p));
+      for (const Vec2& p : B) b0 = std::min(b0, n.dot(p)), b1 = std::max(b1, n.dot(p));
+      depth = std::min(depth, std::min(a1, b1) - std::max(a0, b0));
+    }
+  return depth;
+}
+
+inline Footprint footprint(const Structure& s, std::size_t i, int vertical) noexcept {
+  const Pose& T = s.planks[i].pose;
+  const Vec3 h = s.size.half_extents();
+  const int a = (vertical + 1) % 3, b = (vertical + 2) % 3;
+  const Vec3 c = T.translation();
+  Vec2 ua(T.linear()(0, a), T.linear()(1, a)), ub(T.linear()(0, b), T.linear()(1, b));
+  ua *= h[a];
+  ub *= h[b];
+  const Vec2 c2(c.x(), c.y());
+  Footprint f;
+  f.corners = {c2 - ua - ub, c2 + ua - ub, c2 + ua + ub, c2 - ua + ub};
+  if (cross2(f.corners[1] - f.corners[0], f.corners[2] - f.corners[1]) < 0) std::swap(f.corners[1], f.corners[3]);
+  const double hz = std::abs(T.linear()(2, vertical)) * h[vertical];
+  f.bottom = c.z() - hz;
+  f.top = c.z() + hz;
+  return f;
+}
+
+inline std::string mm(double metres) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f mm", metres * 1000.0);
+  return buf;
+}
+
+}  // namespace detail
+
+/// Snap every plank's rotation so that its classified axis is exactly vertical (throws `plankton.keva.plank.tilted`).
+inline void snap_orientations(Structure& s, double tilt_tolerance = default_tilt_tolerance) {
+  for (auto& p : s.planks) {
+    const Classification c = classify(p.pose, tilt_tolerance);
+    if (!c.ok) (void)orientation_of(p.pose, p.name, tilt_tolerance);  // throws with the angle
+    p.pose.linear() = snap_rotation(p.pose.linear(), c.axis);
+  }
+}
+
+/// What settling did: the vertical shift applied to the whole structure and each gap it closed.
+struct SettleReport {
+  double shift = 0;               ///< metres added to every z so the lowest planks rest on z = 0
+  std::vector<BridgedGap> gaps;   ///< per plank: the gap to its supports that was closed (|gap| > 1 um)
+};
+
+/// Settle a structure: snap orientations, shift it so its lowest plank rests on z = 0, then (bottom-up)
+/// lower or raise each plank onto the highest of the supports within `gap_tolerance` below it.
+/// Throws `plankton.keva.structure.floating` for a plank with nothing within the tolerance below it.
+inline SettleReport settle(Structure& s, const ValidationOptions& opt = {}) {
+  s.validate_names();
+  snap_orientations(s, opt.tilt_tolerance);
+  SettleReport rep;
+  const std::size_t n = s.planks.size();
+  std::vector<int> vert(n);
+  for (std::size_t i = 0; i < n; ++i) vert[i] = classify(s.planks[i].pose, opt.tilt_tolerance).axis;
+  std::vector<detail::Footprint> fp(n);
+  for (std::size_t i = 0; i < n; ++i) fp[i] = detail::footprint(s, i, vert[i]);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& f : fp) lowest = std::min(lowest, f.bottom);
+  rep.shift = -lowest;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.planks[i].pose.translation().z() += rep.shift;
+    fp[i].bottom += rep.shift;
+    fp[i].top += rep.shift;
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fp[a].bottom < fp[b].bottom; });
+  std::vector<bool> done(n, false);
+  const std::vector<detail::Footprint> orig = fp;  // gaps are measured in the file, not after earlier snaps
+  for (std::size_t i : order) {
+    double target = -1, nearest_below = std::numeric_limits<double>::infinity();
+    std::string support = "table";
+    if (fp[i].bottom <= opt.gap_tolerance) target = 0;
+    for (std::size_t j : order) {
+      if (!done[j]) continue;
+      const double gap = orig[i].bottom - orig[j].top;
+      std::vector<Vec2> poly(fp[i].corners.begin(), fp[i].corners.end());
+      poly = detail::clip_convex(std::move(poly), fp[j].corners);
+      if (poly.size() < 3 || detail::polygon_area(poly) < opt.min_contact_area) continue;
+      if (gap > -opt.gap_tolerance && gap < nearest_below) nearest_below = gap;
+      if (std::abs(gap) <= opt.gap_tolerance && fp[j].top > target) {
+        target = fp[j].top;
+        support = s.planks[j].name;
+      }
+    }
+    if (target < 0) {
+      const double below = std::min(nearest_below, fp[i].bottom);
+      ::plankton::detail::throw_input_error("plankton.keva.structure.floating", SourceLocation{"", 0, 0, s.planks[i].name},
+                                "plank '" + s.planks[i].name + "' floats: the nearest support below it is " +
+                                    detail::mm(below) + " away (gap tolerance " + detail::mm(opt.gap_tolerance) + ")");
+    }
+    const double delta = target - fp[i].bottom;
+    double closed = 0;  // the gap in the file between this plank and the support it was snapped onto
+    if (support == "table") closed = orig[i].bottom;
+    else closed = orig[i].bottom - orig[*s.find(support)].top;
+    if (std::abs(closed) > 1e-6) rep.gaps.push_back(BridgedGap{s.planks[i].name, support, closed});
+    s.planks[i].pose.translation().z() += delta;
+    fp[i].bottom += delta;
+    fp[i].top += delta;
+    done[i] = true;
+  }
+  return rep;
+}
+
+/// Analyse a structure (orientations, contacts, supports, layers) and check it: no interpenetration
+/// (`plankton.keva.structure.overlap`), nothing below the table (`.below_table`), every plank supported
+/// (`.floating`). The structure need not be settled; gaps within the tolerance are bridged and reported.
+[[nodiscard]] inline Analysis analyse(const Structure& s0, const ValidationOptions& opt = {}) {
+  s0.validate_names();
+  Structure s = s0;
+  snap_orientations(s, opt.tilt_tolerance);
+  const std::size_t n = s.planks.size();
+  Analysis a;
+  a.orientation.resize(n);
+  a.supports.assign(n, {});
+  std::vector<detail::Footprint> fp(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Classification c = classify(s.planks[i].pose, opt.tilt_tolerance);
+    a.orientation[i] = c.orientation;
+    fp[i] = detail::footprint(s, i, c.axis);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (fp[i].bottom < -opt.gap_tolerance)
+      ::plankton::detail::throw_input_error("plankton.keva.structure.below_table", SourceLocation{"", 0, 0, s.planks[i].name},
+                                "plank '" + s.planks[i].name + "' reaches " + detail::mm(-fp[i].bottom) +
+                                    " below the table surface (z = 0)");
+    if (std::abs(fp[i].bottom) <= opt.gap_tolerance) {
+      Contact c;
+      c.below = -1;
+      c.above = i;
+      c.polygon.assign(fp[i].corners.begin(), fp[i].corners.end());
+      c.z = 0;
+      c.gap = fp[i].bottom;
+      c.area = detail::polygon_area(c.polygon);
+      if (std::abs(c.gap) > 1e-6) a.gaps.push_back(BridgedGap{s.planks[i].name, "table", c.gap});
+      a.contacts.push_back(std::move(c));
+      a.supports[i].push_back(-1);
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double gap = fp[i].bottom - fp[j].top;
+      if (j > i) {  // interpenetration, once per pair
+        const double dz = std::min(fp[i].top, fp[j].top) - std::max(fp[i].bottom, fp[j].bottom);
+        if (dz > opt.penetration_tolerance) {
+          const double d2 = detail::sat_depth(fp[i].corners, fp[j].corners);
+          const double depth = std::min(dz, d2);
+          if (depth > opt.penetration_tolerance)
+            ::plankton::detail::throw_input_error(
+                "plankton.keva.structure.overlap", SourceLocation{"", 0, 0, s.planks[i].name},
+                "planks '" + s.planks[i].name + "' and '" + s.planks[j].name + "' interpenetrate by " +
+                    detail::mm(depth) + " (tolerance " + detail::mm(opt.penetration_tolerance) + ")");
+        }
+      }
+      if (std::abs(gap) > opt.gap_tolerance) continue;
+      if (fp[j].bottom >= fp[i].bottom) continue;  // a support lies below
+      std::vector<Vec2> poly(fp[i].corners.begin(), fp[i].corners.end());
+      poly = detail::clip_convex(std::move(poly), fp[j].corners);
+      if (poly.size() < 3) continue;
+      const double area = detail::polygon_area(poly);
+      if (area < opt.min_contact_area) continue;
+      Contact c;
+      c.below = static_cast<int>(j);
+      c.above = i;
+      c.polygon = std::move(poly);
+      c.z = fp[j].top;
+      c.gap = gap;
+      c.area = area;
+      if (std::abs(gap) > 1e-6) a.gaps.push_back(BridgedGap{s.planks[i].name, s.planks[j].name, gap});
+      a.contacts.push_back(std::move(c));
+      a.supports[i].push_back(static_cast<int>(j));
+    }
+    std::sort(a.supports[i].begin(), a.supports[i].end());
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (a.supports[i].empty())
+      ::plankton::detail::throw_input_error("plankton.keva.structure.floating", SourceLocation{"", 0, 0, s.planks[i].name},
+                                "plank '" + s.planks[i].name + "' rests on nothing: its bottom is " +
+                                    detail::mm(fp[i].bottom) + " above the table and no plank top lies within " +
+                                    detail::mm(opt.gap_tolerance) + " below it");
+  // layers: supports are strictly lower, so process by bottom height
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return fp[x].bottom < fp[y].bottom; });
+  a.layer.assign(n, 0);
+  for (std::size_t i : order) {
+    int l = 0;
+    for (int j : a.supports[i])
+      if (j >= 0) l = std::max(l, a.layer[static_cast<std::size_t>(j)] + 1);
+    a.layer[i] = l;
+  }
+  const int top = n ? *std::max_element(a.layer.begin(), a.layer.end()) : -1;
+  a.layers.assign(static_cast<std::size_t>(top + 1), {});
+  for (std::size_t i = 0; i < n; ++i) a.layers[static_cast<std::size_t>(a.layer[i])].push_back(i);
+  return a;
+}
+
+}  // namespace plankton::keva
+// #include <plankton/keva/stability.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/stability.hpp
+/// Static stability of a plank assembly (the finished structure or any intermediate stage of a build order).
+///
+/// Model: rigid planks of uniform density under gravity, unilateral contact forces with Coulomb friction at
+/// the vertices of each contact polygon, the friction cone linearised by an inscribed pyramid of `cone_sides`
+/// generators (conservative). The assembly is stable iff the contact forces can balance every plank's weight
+/// (force and moment equilibrium): a linear feasibility problem in the generator weights lambda >= 0,
+///   sum_c sum_l +-lambda_cl (n + mu t_l) = w_b e_z,  sum_c sum_l +-(p_c - g_b) x lambda_cl (n + mu t_l) = 0
+/// for every plank b, solved with GLPK's simplex (the formulation of Whiting, Ochsendorf and Durand,
+/// "Procedural modeling of structurally-sound masonry buildings", SIGGRAPH Asia 2009, eq. 1-3; the pyramid
+/// linearisation as in Trinkle et al. 1997). A centre-of-mass-over-support-polygon test runs first as a fast
+/// necessary check: for every plank whose "carried set" (itself and everything resting on it, transitively)
+/// touches the rest only through that plank's own bottom contacts, the set's centre of mass must project into
+/// the convex hull of those contacts.
+
+
+#include <glpk.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace plankton::keva {
+
+/// Parameters of the stability test.
+struct StabilityOptions {
+  double friction = 0.5;   ///< Coulomb coefficient (wood on wood: 0.3 - 0.6)
+  int cone_sides = 4;      ///< generators of the inscribed friction pyramid (>= 3)
+  bool com_check = true;   ///< run the centre-of-mass test first (a fast necessary condition)
+  bool lp = true;          ///< solve the contact-force LP (false: only the necessary centre-of-mass test)
+};
+
+/// Why an assembly is unstable.
+enum class Instability : unsigned char {
+  none,            ///< stable
+  unsupported,     ///< a plank's supports are missing (intermediate stage out of support order)
+  com_outside,     ///< a carried set's centre of mass lies outside its support polygon
+  no_equilibrium,  ///< the contact-force LP is infeasible
+};
+
+/// Verdict of one stability check.
+struct StabilityResult {
+  bool stable = true;                      ///< true when static equilibrium is possible
+  Instability reason = Instability::none;  ///< why not
+  std::optional<std::size_t> plank;        ///< the plank blamed (unsupported / COM test), if known
+  double com_excess = 0;                   ///< COM test: distance (m) outside the support polygon
+  std::string message;                     ///< human-readable explanation (empty when stable)
+  int lp_rows = 0, lp_cols = 0;            ///< size of the LP that was solved (0 if not reached)
+};
+
+namespace detail {
+
+inline std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  if (p.size() < 3) return p;
+  std::vector<Vec2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross2(h[k - 1] - h[k - 2], p[i] - h[k - 2]) <= 1e-18) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross2(h[k - 1] - h[k - 2], p[i - 1] - h[k - 2]) <= 1e-18) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+/// Signed distance-like measure of `q` outside a counter-clockwise convex polygon (<= 0 inside).
+inline double outside(const std::vector<Vec2>& hull, const Vec2& q) noexcept {
+  double d = -1e300;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    const double len = (b - a).norm();
+    if (len <= 0) continue;
+    d = std::max(d, -cross2(b - a, q - a) / len);
+  }
+  return d;
+}
+
+struct GlpkProblem {
+  glp_prob* p = glp_create_prob();
+  GlpkProblem() = default;
+  GlpkProblem(const GlpkProblem&) = delete;
+  GlpkProblem& operator=(const GlpkProblem&) = delete;
+  ~GlpkProblem() { glp_delete_prob(p); }
+};
+
+}  // namespace detail
+
+/// Stability of the sub-assembly `present` (one flag per plank) of an analysed structure.
+[[nodiscard]] inline StabilityResult check_stability(const Structure& s, const Analysis& a,
+                                                     const std::vector<char>& present,
+                                                     const StabilityOptions& opt = {}) {
+  const std::size_t n = s.planks.size();
+  StabilityResult r;
+  auto is = [&](int j) { return j < 0 || (static_cast<std::size_t>(j) < n && present[static_cast<std::size_t>(j)]); };
+  // 1. every present plank has a present support
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!present[i]) continue;
+    bool any = false;
+    for (int j : a.supports[i]) any = any || is(j);
+    if (!any) {
+      r.stable = false;
+      r.reason = Instability::unsupported;
+      r.plank = i;
+      r.message = "plank '" + s.planks[i].name + "' is placed before any of its supports";
+      return r;
+    }
+  }
+  std::vector<Vec3> com(n);
+  for (std::size_t i = 0; i < n; ++i) com[i] = s.planks[i].pose.translation();
+  const double w = 1.0;  // one size, uniform density: every plank weighs one unit
+  // 2. centre of mass over the support polygon (necessary)
+  if (opt.com_check) {
+    std::vector<std::vector<std::size_t>> carried(n);
+    for (std::size_t i = 0; i < n; ++i)
+      if (present[i])
+        for (int j : a.supports[i])
+          if (j >= 0 && is(j)) carried[static_cast<std::size_t>(j)].push_back(i);
+    auto check_set = [&](const std::vector<char>& in, const std::vector<Vec2>& support_pts,
+                         std::optional<std::size_t> root) -> bool {
+      Vec2 g(0, 0);
+      double m = 0;
+      for (std::size_t k = 0; k < n; ++k)
+        if (in[k]) g += w * Vec2(com[k].x(), com[k].y()), m += w;
+      if (m == 0) return true;
+      g /= m;
+      const auto hull = detail::convex_hull(support_pts);
+      if (hull.size() < 3) return true;  // degenerate: leave it to the LP
+      const double d = detail::outside(hull, g);
+      if (d > 1e-9) {
+        r.stable = false;
+        r.reason = Instability::com_outside;
+        r.plank = root;
+        r.com_excess = d;
+        const std::size_t cnt = static_cast<std::size_t>(m / w + 0.5);
+        r.message = root ? "the centre of mass of plank '" + s.planks[*root].name + "' and the " +
+                               std::to_string(cnt - 1) + " plank(s) it carries lies " + detail::mm(d) +
+                               " outside its support polygon"
+                         : "the centre of mass of the assembly lies " + detail::mm(d) +
+                               " outside its footprint on the table";
+        return false;
+      }
+      return true;
+    };
+    {  // whole assembly on the table
+      std::vector<Vec2> pts;
+      for (const auto& c : a.contacts)
+        if (c.below < 0 && present[c.above]) pts.insert(pts.end(), c.polygon.begin(), c.polygon.end());
+      if (!check_set(present, pts, std::nullopt)) return r;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!present[i] || a.on_table(i)) continue;
+      std::vector<char> in(n, 0);
+      std::vector<std::size_t> stack{i};
+      in[i] = 1;
+      while (!stack.empty()) {
+        const std::size_t k = stack.back();
+        stack.pop_back();
+        for (std::size_t c : carried[k])
+          if (!in[c]) in[c] = 1, stack.push_back(c);
+      }
+      bool closed = true;  // members other than i rest only on members
+      for (std::size_t k = 0; k < n && closed; ++k)
+        if (in[k] && k != i)
+          for (int j : a.supports[k])
+            if (is(j) && (j < 0 || !in[static_cast<std::size_t>(j)])) closed = false;
+      if (!closed) continue;
+      std::vector<Vec2> pts;
+      for (const auto& c : a.contacts)
+        if (c.above == i && is(c.below)) pts.insert(pts.end(), c.polygon.begin(), c.polygon.end());
+      if (!check_set(in, pts, i)) return r;
+    }
+  }
+  if (!opt.lp) return r;
+  // 3. contact-force LP
+  std::vector<int> row_of(n, -1);
+  int rows = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (present[i]) row_of[i] = rows, rows += 6;
+  const int L = std::max(3, opt.cone_sides);
+  std::vector<Vec3> dirs(static_cast<std::size_t>(L));
+  for (int l = 0; l < L; ++l) {
+    const double t = 2.0 * 3.14159265358979323846 * l / L;
+    dirs[static_cast<std::size_t>(l)] = Vec3(opt.friction * std::cos(t), opt.friction * std::sin(t), 1.0);
+  }
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  int cols = 0;
+  auto put = [&](int row, int col, double v) {
+    if (std::abs(v) < 1e-15) return;
+    ia.push_back(row + 1);
+    ja.push_back(col);
+    ar.push_back(v);
+  };
+  constexpr double mm_per_m = 1000.0;  // moments in unit-weight x mm keeps the LP well scaled
+  for (const auto& c : a.contacts) {
+    if (!present[c.above] || !is(c.below)) continue;
+    for (const Vec2& v : c.polygon) {
+      const Vec3 p(v.x(), v.y(), c.z);
+      for (const Vec3& d : dirs) {
+        ++cols;
+        const int ra = row_of[c.above];
+        const Vec3 ma = ((p - com[c.above]) * mm_per_m).cross(d);
+        for (int k = 0; k < 3; ++k) put(ra + k, cols, d[k]), put(ra + 3 + k, cols, ma[k]);
+        if (c.below >= 0) {
+          const int rb = row_of[static_cast<std::size_t>(c.below)];
+          const Vec3 mb = ((p - com[static_cast<std::size_t>(c.below)]) * mm_per_m).cross(-d);
+          for (int k = 0; k < 3; ++k) put(rb + k, cols, -d[k]), put(rb + 3 + k, cols, mb[k]);
+        }
+      }
+    }
+  }
+  r.lp_rows = rows;
+  r.lp_cols = cols;
+  if (rows == 0) return r;
+  glp_term_out(GLP_OFF);
+  detail::GlpkProblem lp;
+  glp_set_obj_dir(lp.p, GLP_MIN);
+  glp_add_rows(lp.p, rows);
+  for (std::size_t i = 0; i < n; ++i)
+    if (present[i])
+      for (int k = 0; k < 6; ++k) {
+        const double rhs = (k == 2) ? w : 0.0;
+        glp_set_row_bnds(lp.p, row_of[i] + k + 1, GLP_FX, rhs, rhs);
+      }
+  if (cols > 0) {
+    glp_add_cols(lp.p, cols);
+    for (int j = 1; j <= cols; ++j) {
+      glp_set_col_bnds(lp.p, j, GLP_LO, 0.0, 0.0);
+      glp_set_obj_coef(lp.p, j, 0.0);  // pure feasibility: every basis is dual feasible
+    }
+    glp_load_matrix(lp.p, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  }
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_OFF;
+  parm.meth = GLP_DUALP;  // with a zero objective the dual simplex only repairs primal infeasibility
+  const int ret = cols > 0 ? glp_simplex(lp.p, &parm) : GLP_ENOPFS;
+  const int st = cols > 0 ? glp_get_status(lp.p) : GLP_NOFEAS;
+  const bool feasible = ret == 0 && (st == GLP_OPT || st == GLP_FEAS);
+  if (!feasible) {
+    r.stable = false;
+    r.reason = Instability::no_equilibrium;
+    r.message = "no contact forces within the friction cones (mu = " + std::to_string(opt.friction) +
+                ") hold every plank in equilibrium";
+  }
+  return r;
+}
+
+/// Stability of the whole analysed structure.
+[[nodiscard]] inline StabilityResult check_stability(const Structure& s, const Analysis& a,
+                                                     const StabilityOptions& opt = {}) {
+  return check_stability(s, a, std::vector<char>(s.planks.size(), 1), opt);
+}
+
+/// Result of checking every intermediate assembly of a build order.
+struct OrderCheck {
+  bool stable = true;                        ///< every stage is stable
+  std::optional<std::size_t> first_unstable; ///< 0-based stage k: the assembly order[0..k] is the first unstable one
+  StabilityResult result;                    ///< the verdict at that stage
+};
+
+/// Incremental stage checker: planks are added one at a time and the contact-force LP is extended by the new
+/// plank's six equilibrium rows and its contacts' columns, then re-solved from the previous basis (dual simplex,
+/// warm start), so checking all n stages of an order costs far less than n independent LPs.
+class StageChecker {
+ public:
+  /// Prepare for `s` and its analysis `a` (both must outlive the checker).
+  StageChecker(const Structure& s, const Analysis& a, const StabilityOptions& opt = {})
+      : s_(s), a_(a), opt_(opt), present_(s.planks.size(), 0), row_of_(s.planks.size(), -1) {
+    glp_term_out(GLP_OFF);
+    glp_set_obj_dir(lp_.p, GLP_MIN);
+    const int L = std::max(3, opt.cone_sides);
+    for (int l = 0; l < L; ++l) {
+      const double t = 2.0 * 3.14159265358979323846 * l / L;
+      dirs_.emplace_back(opt.friction * std::cos(t), opt.friction * std::sin(t), 1.0);
+    }
+  }
+  /// Add plank `p` and return the verdict for the assembly placed so far.
+  StabilityResult add(std::size_t p) {
+    const std::size_t n = s_.planks.size();
+    present_[p] = 1;
+    StabilityOptions screen = opt_;
+    screen.lp = false;
+    StabilityResult r = check_stability(s_, a_, present_, screen);  // support + centre-of-mass tests
+    // extend the LP even when the screen failed, so later stages stay consistent
+    const int row0 = glp_get_num_rows(lp_.p);
+    glp_add_rows(lp_.p, 6);
+    row_of_[p] = row0;
+    for (int k = 0; k < 6; ++k) glp_set_row_bnds(lp_.p, row0 + k + 1, GLP_FX, k == 2 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
+    auto is = [&](int j) { return j < 0 || present_[static_cast<std::size_t>(j)]; };
+    for (const auto& c : a_.contacts) {
+      const bool mine = (c.above == p && is(c.below)) || (c.below == static_cast<int>(p) && present_[c.above]);
+      if (!mine) continue;
+      for (const Vec2& v : c.polygon) {
+        const Vec3 q(v.x(), v.y(), c.z);
+        for (const Vec3& d : dirs_) {
+          std::vector<int> idx{0};
+          std::vector<double> val{0.0};
+          auto put = [&](int row, double x) {
+            if (std::abs(x) > 1e-15) idx.push_back(row + 1), val.push_back(x);
+          };
+          const int ra = row_of_[c.above];
+          const Vec3 ma = ((q - s_.planks[c.above].pose.translation()) * 1000.0).cross(d);
+          for (int k = 0; k < 3; ++k) put(ra + k, d[k]), put(ra + 3 + k, ma[k]);
+          if (c.below >= 0) {
+            const std::size_t b = static_cast<std::size_t>(c.below);
+            const Vec3 mb = ((q - s_.planks[b].pose.translation()) * 1000.0).cross(-d);
+            for (int k = 0; k < 3; ++k) put(row_of_[b] + k, -d[k]), put(row_of_[b] + 3 + k, mb[k]);
+          }
+          const int col = glp_add_cols(lp_.p, 1);
+          glp_set_col_bnds(lp_.p, col, GLP_LO, 0.0, 0.0);
+          glp_set_mat_col(lp_.p, col, static_cast<int>(idx.size()) - 1, idx.data(), val.data());
+        }
+      }
+    }
+    if (!r.stable) return r;
+    (void)n;
+    r.lp_rows = glp_get_num_rows(lp_.p);
+    r.lp_cols = glp_get_num_cols(lp_.p);
+    bool feasible = false;
+    if (r.lp_cols > 0) {
+      glp_smcp parm;
+      glp_init_smcp(&parm);
+      parm.msg_lev = GLP_MSG_OFF;
+      parm.presolve = GLP_OFF;
+      parm.meth = GLP_DUALP;
+      int ret = glp_simplex(lp_.p, &parm);
+      if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND) {
+        glp_std_basis(lp_.p);
+        ret = glp_simplex(lp_.p, &parm);
+      }
+      const int st = glp_get_status(lp_.p);
+      feasible = ret == 0 && (st == GLP_OPT || st == GLP_FEAS);
+    }
+    if (!feasible) {
+      r.stable = false;
+      r.reason = Instability::no_equilibrium;
+      r.message = "no contact forces within the friction cones (mu = " + std::to_string(opt_.friction) +
+                  ") hold every plank in equilibrium";
+    }
+    return r;
+  }
+
+ private:
+  const Structure& s_;
+  const Analysis& a_;
+  StabilityOptions opt_;
+  std::vector<char> present_;
+  std::vector<int> row_of_;
+  std::vector<Vec3> dirs_;
+  detail::GlpkProblem lp_;
+};
+
+/// Check the assemblies order[0..k] for k = 0, 1, ... (stops at the first unstable stage).
+[[nodiscard]] inline OrderCheck check_order(const Structure& s, const Analysis& a,
+                                            const std::vector<std::size_t>& order,
+                                            const StabilityOptions& opt = {}) {
+  OrderCheck out;
+  StageChecker checker(s, a, opt);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    StabilityResult r = checker.add(order[k]);
+    if (!r.stable) {
+      out.stable = false;
+      out.first_unstable = k;
+      out.result = std::move(r);
+      return out;
+    }
+  }
+  return out;
+}
+
+/// The naive build order: by layer, then by index (what a support-only planner may produce).
+[[nodiscard]] inline std::vector<std::size_t> layer_order(const Analysis& a) {
+  std::vector<std::size_t> order;
+  for (const auto& l : a.layers) order.insert(order.end(), l.begin(), l.end());
+  return order;
+}
+
+/// Repair a build order so that every intermediate assembly is stable: walk the order and, whenever the
+/// next plank would make the assembly unstable (or is not yet supported), postpone it and try the following
+/// planks first (greedy, stable as possible to the given order). Returns nullopt when no plank can be added
+/// to some stable stage (the structure needs temporary support: scaffolding or two planks placed at once).
+[[nodiscard]] inline std::optional<std::vector<std::size_t>> repair_order(const Structure& s, const Analysis& a,
+                                                                          std::vector<std::size_t> order,
+                                                                          const StabilityOptions& opt = {}) {
+  const std::size_t n = s.planks.size();
+  std::vector<char> present(n, 0);
+  std::vector<std::size_t> out;
+  while (!order.empty()) {
+    bool progressed = false;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const std::size_t p = order[k];
+      bool supported = true;  // the abstract model puts a plank down only once all its supports are placed
+      for (int j : a.supports[p]) supported = supported && (j < 0 || present[static_cast<std::size_t>(j)]);
+      if (!supported) continue;
+      present[p] = 1;
+      if (check_stability(s, a, present, opt).stable) {
+        out.push_back(p);
+        order.erase(order.begin() + static_cast<std::ptrdiff_t>(k));
+        progressed = true;
+        break;
+      }
+      present[p] = 0;
+    }
+    if (!progressed) return std::nullopt;
+  }
+  return out;
+}
+
+}  // namespace plankton::keva
+// #include <plankton/keva/scene.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/scene.hpp
+/// What the structure loaders return besides the structure: options, the non-structure objects found in a
+/// file (tables, plank stations, stock planks) and what settling changed.
+
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace plankton::keva {
+
+/// Options shared by the JSON and Collada loaders.
+struct LoadOptions {
+  bool settle = true;                 ///< settle the structure onto z = 0 and snap layers onto supports
+  ValidationOptions validation{};     ///< tolerances used by settling and classification
+  std::optional<PlankSize> plank;     ///< plank model to use (JSON: overrides the file; Collada: recognition size)
+  double size_tolerance = 0.12;       ///< Collada: relative tolerance per dimension for recognising a plank
+  std::string structure_nodes;        ///< Collada: ECMAScript regex on node names/ids; matching planks form the
+                                      ///< structure (empty: automatic, see keva.md)
+};
+
+/// A node of a scene file that is not part of the structure.
+struct IgnoredNode {
+  std::string name;      ///< node name (or id)
+  std::string kind;      ///< "table", "station", "stock", "plank" (deselected), "object"
+  Vec3 size = Vec3::Zero();    ///< extents of its oriented bounding box (m)
+  Vec3 centre = Vec3::Zero();  ///< centre of that box in the file's frame (m, z up)
+};
+
+/// What a loader reports besides the structure.
+struct LoadReport {
+  std::string source;                 ///< file name or "<string>"
+  std::string format;                 ///< "json", "collada" or "library"
+  std::vector<IgnoredNode> ignored;   ///< non-structure objects
+  SettleReport settle;                ///< the shift and the gaps closed by settling (empty when not settled)
+  double unit_meter = 1.0;            ///< Collada: the file's unit in metres
+  std::string up_axis = "Z_UP";       ///< Collada: the file's up axis
+  std::vector<Vec3> measured;         ///< Collada: per structure plank, its measured extents (m, descending)
+};
+
+/// A loaded structure and its report.
+struct Loaded {
+  Structure structure;  ///< the planks
+  LoadReport report;    ///< what else was found / changed
+};
+
+}  // namespace plankton::keva
+// #include <plankton/keva/json_io.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/json_io.hpp
+/// The JSON structure format (schema: docs/structure.schema.json, description: docs/keva.md): reader and writer.
+///
+/// ```json
+/// {"format": "plankton-structure", "version": 1, "name": "pi", "units": "m", "plank": "default",
+///  "planks": [{"name": "leg1", "position": [0, 0, 0.05884], "orientation": "vertical", "yaw_deg": 90},
+///             {"name": "top", "position": [0, 0, 0.1215], "quaternion": [0, 0, 0, 1]}]}
+/// ```
+
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace plankton::keva {
+
+namespace detail {
+
+[[noreturn]] inline void json_error(const std::string& file, const std::string& field, const std::string& what,
+                                    const std::string& id = "plankton.keva.json.field") {
+  ::plankton::detail::throw_input_error(id, SourceLocation{file, 0, 0, field}, what);
+}
+
+inline double json_number(const nlohmann::json& j, const std::string& file, const std::string& field) {
+  if (!j.is_number()) json_error(file, field, "expected a number, got " + std::string(j.type_name()));
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) json_error(file, field, "expected a finite number");
+  return v;
+}
+
+inline std::vector<double> json_numbers(const nlohmann::json& j, std::size_t n, const std::string& file,
+                                        const std::string& field) {
+  if (!j.is_array() || j.size() != n)
+    json_error(file, field, "expected an array of " + std::to_string(n) + " numbers");
+  std::vector<double> v;
+  for (std::size_t k = 0; k < n; ++k) v.push_back(json_number(j[k], file, field + "[" + std::to_string(k) + "]"));
+  return v;
+}
+
+inline double unit_scale(const std::string& u, const std::string& file) {
+  if (u == "m") return 1.0;
+  if (u == "mm") return 0.001;
+  if (u == "cm") return 0.01;
+  if (u == "inch" || u == "in") return 0.0254;
+  json_error(file, "units", "unknown unit '" + u + "' (valid: m, cm, mm, inch)", "plankton.keva.json.unknown_unit");
+}
+
+}  // namespace detail
+
+/// Read a structure from parsed JSON (`file` names the source in errors). Settles unless `opt.settle` is false.
+[[nodiscard]] inline Loaded structure_from_json(const nlohmann::json& j, const std::string& file = "<string>",
+                                                const LoadOptions& opt = {}) {
+  using detail::json_error;
+  if (!j.is_object()) json_error(file, "", "a structure must be a JSON object");
+  if (j.contains("format") && j["format"] != "plankton-structure")
+    json_error(file, "format", "expected \"plankton-structure\"");
+  if (j.contains("version") && j["version"] != 1)
+    json_error(file, "version", "unsupported version (this reader knows version 1)", "plankton.keva.json.version");
+  double scale = 1.0;
+  if (j.contains("units")) {
+    if (!j["units"].is_string()) json_error(file, "units", "expected a string");
+    scale = detail::unit_scale(j["units"].get<std::string>(), file);
+  }
+  Loaded out;
+  out.report.source = file;
+  out.report.format = "json";
+  Structure& s = out.structure;
+  if (j.contains("name")) {
+    if (!j["name"].is_string()) json_error(file, "name", "expected a string");
+    s.name = j["name"].get<std::string>();
+  }
+  if (j.contains("plank")) {
+    const auto& p = j["plank"];
+    if (p.is_string()) {
+      s.size = PlankSize::preset(p.get<std::string>(), "plank");
+    } else if (p.is_object()) {
+      for (const char* k : {"length", "width", "thickness"})
+        if (!p.contains(k)) json_error(file, std::string("plank.") + k, "missing plank dimension");
+      s.size = PlankSize::custom(detail::json_number(p["length"], file, "plank.length") * scale,
+                                 detail::json_number(p["width"], file, "plank.width") * scale,
+                                 detail::json_number(p["thickness"], file, "plank.thickness") * scale, "plank");
+    } else {
+      json_error(file, "plank", "expected a preset name or {length, width, thickness}");
+    }
+  }
+  if (opt.plank) s.size = *opt.plank;
+  if (!j.contains("planks")) json_error(file, "planks", "missing the planks array");
+  const auto& arr = j["planks"];
+  if (!arr.is_array()) json_error(file, "planks", "expected an array");
+  if (arr.empty()) json_error(file, "planks", "the structure has no planks", "plankton.keva.structure.empty");
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const std::string f = "planks[" + std::to_string(i) + "]";
+    const auto& e = arr[i];
+    if (!e.is_object()) json_error(file, f, "expected an object");
+    if (!e.contains("name") || !e["name"].is_string()) json_error(file, f + ".name", "missing or non-string name");
+    if (!e.contains("position")) json_error(file, f + ".position", "missing position");
+    const auto pos = detail::json_numbers(e["position"], 3, file, f + ".position");
+    Pose T = Pose::Identity();
+    T.translation() = Vec3(pos[0], pos[1], pos[2]) * scale;
+    const bool has_q = e.contains("quaternion"), has_r = e.contains("rotation"), has_o = e.contains("orientation");
+    if (has_q + has_r > 1) json_error(file, f, "give either quaternion or rotation, not both");
+    if (has_q) {
+      const auto q = detail::json_numbers(e["quaternion"], 4, file, f + ".quaternion");
+      const Quat qq(q[3], q[0], q[1], q[2]);
+      if (std::abs(qq.norm() - 1.0) > 1e-6)
+        json_error(file, f + ".quaternion", "quaternion is not unit length (norm " + std::to_string(qq.norm()) + ")");
+      T.linear() = qq.normalized().toRotationMatrix();
+    } else if (has_r) {
+      const auto& r = e["rotation"];
+      if (!r.is_array() || r.size() != 3) json_error(file, f + ".rotation", "expected a 3x3 array (rows)");
+      Eigen::Matrix3d R;
+      for (int a = 0; a < 3; ++a) {
+        const auto row = detail::json_numbers(r[static_cast<std::size_t>(a)], 3, file, f + ".rotation[" + std::to_string(a) + "]");
+        for (int b = 0; b < 3; ++b) R(a, b) = row[static_cast<std::size_t>(b)];
+      }
+      if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0)
+        json_error(file, f + ".rotation", "not a rotation matrix");
+      T.linear() = R;
+    } else if (has_o) {
+      if (!e["orientation"].is_string()) json_error(file, f + ".orientation", "expected a string");
+      double yaw = 0;
+      if (e.contains("yaw_deg")) yaw = detail::json_number(e["yaw_deg"], file, f + ".yaw_deg") * 3.14159265358979323846 / 180.0;
+      T.linear() = canonical_rotation(orientation_from_string(e["orientation"].get<std::string>(), f + ".orientation"), yaw);
+    } else {
+      json_error(file, f, "a plank needs quaternion, rotation or orientation");
+    }
+    if (has_o && (has_q || has_r)) {  // the orientation is informative: it must agree with the rotation
+      if (!e["orientation"].is_string()) json_error(file, f + ".orientation", "expected a string");
+      const Orientation want = orientation_from_string(e["orientation"].get<std::string>(), f + ".orientation");
+      const Classification c = classify(T, opt.validation.tilt_tolerance);
+      if (!c.ok || c.orientation != want)
+        json_error(file, f + ".orientation", "the rotation is not " + std::string(to_string(want)),
+                   "plankton.keva.json.inconsistent_orientation");
+    }
+    s.add(e["name"].get<std::string>(), T);
+  }
+  try {
+    s.validate_names(file);
+    if (opt.settle) out.report.settle = settle(s, opt.validation);
+    else
+      for (std::size_t i = 0; i < s.planks.size(); ++i) (void)s.orientation(i, opt.validation.tilt_tolerance);
+  } catch (const InputError& e) {  // add the file name to errors raised without one
+    if (!e.location().file.empty()) throw;
+    SourceLocation loc = e.location();
+    loc.file = file;
+    throw InputError(e.id(), loc, e.message());
+  }
+  return out;
+}
+
+/// Parse JSON text; syntax errors are `plankton.keva.json.parse` with line and column.
+[[nodiscard]] inline Loaded load_json_string(const std::string& text, const std::string& file = "<string>",
+                                             const LoadOptions& opt = {}) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    int line = 1, col = 1;
+    for (std::size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) {
+      if (text[k] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    std::string msg = e.what();
+    if (auto p = msg.find("parse error"); p != std::string::npos) msg = msg.substr(p);
+    ::plankton::detail::throw_input_error("plankton.keva.json.parse", SourceLocation{file, line, col, ""}, msg);
+  }
+  return structure_from_json(j, file, opt);
+}
+
+/// Read a text file; `plankton.keva.io.open` if it cannot be read.
+[[nodiscard]] inline std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) ::plankton::detail::throw_input_error("plankton.keva.io.open", SourceLocation{path, 0, 0, ""}, "cannot open the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Load a JSON structure file.
+[[nodiscard]] inline Loaded load_json_file(const std::string& path, const LoadOptions& opt = {}) {
+  return load_json_string(read_text_file(path), path, opt);
+}
+
+/// The structure as JSON (units m, full double precision, quaternion plus the informative orientation).
+[[nodiscard]] inline nlohmann::json to_json(const Structure& s) {
+  nlohmann::json j;
+  j["format"] = "plankton-structure";
+  j["version"] = 1;
+  j["name"] = s.name;
+  j["units"] = "m";
+  j["plank"] = {{"length", s.size.length}, {"width", s.size.width}, {"thickness", s.size.thickness}};
+  j["planks"] = nlohmann::json::array();
+  for (const auto& p : s.planks) {
+    const auto a = pose_to_array(p.pose);
+    nlohmann::json e;
+    e["name"] = p.name;
+    e["position"] = {a[0], a[1], a[2]};
+    e["quaternion"] = {a[3], a[4], a[5], a[6]};
+    const Classification c = classify(p.pose);
+    if (c.ok) e["orientation"] = std::string(to_string(c.orientation));
+    j["planks"].push_back(std::move(e));
+  }
+  return j;
+}
+
+/// The structure as pretty-printed JSON text.
+[[nodiscard]] inline std::string to_json_string(const Structure& s, int indent = 2) { return to_json(s).dump(indent) + "\n"; }
+
+}  // namespace plankton::keva
+// #include <plankton/keva/collada.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/collada.hpp
+/// Collada 1.4 / 1.5 structures (pugixml): reader and writer.
+///
+/// The reader walks the `visual_scene` node hierarchy (`matrix`, `translate`, `rotate`, `scale`, `instance_node`,
+/// `instance_geometry`), honours `<unit meter=...>` and `<up_axis>`, and measures every object's oriented
+/// bounding box from its geometry: an analytic box (OpenRAVE's `<box><half_extents>` in a geometry's `extra`)
+/// or the vertices of a triangle mesh (axes from the largest faces; principal axes as a fallback). Objects
+/// whose box matches a plank model are planks; the rest (tables, ...) are reported. Among the planks, stock
+/// planks (several at one pose, or stored inside a table) and plank stations (a separate group with four or
+/// more parallel planks side by side at its base, wider than the gripper rule allows in a structure) are
+/// reported too, unless `LoadOptions::structure_nodes` selects the structure by name.
+
+
+#include <Eigen/Eigenvalues>
+#include <pugixml.hpp>
+
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace plankton::keva {
+
+namespace detail {
+
+struct XmlCtx {
+  std::string file;
+  const std::string* text = nullptr;
+  std::map<std::string, pugi::xml_node> ids;
+
+  SourceLocation where(const pugi::xml_node& n, const std::string& field) const {
+    SourceLocation loc{file, 0, 0, field};
+    if (text && n) {
+      const auto off = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, n.offset_debug()));
+      loc.line = 1;
+      loc.column = 1;
+      for (std::size_t k = 0; k < off && k < text->size(); ++k) {
+        if ((*text)[k] == '\n') ++loc.line, loc.column = 1;
+        else ++loc.column;
+      }
+    }
+    return loc;
+  }
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& id, const std::string& field,
+                         const std::string& msg) const {
+    ::plankton::detail::throw_input_error(id, where(n, field), msg);
+  }
+  std::vector<double> numbers(const pugi::xml_node& n, const std::string& field) const {
+    std::vector<double> v;
+    const char* s = n.child_value();
+    while (*s) {
+      while (*s && std::isspace(static_cast<unsigned char>(*s))) ++s;
+      if (!*s) break;
+      char* end = nullptr;
+      const double x = std::strtod(s, &end);
+      if (end == s || !std::isfinite(x))
+        fail(n, "plankton.keva.collada.bad_number", field, "<" + std::string(n.name()) + "> holds a non-number");
+      v.push_back(x);
+      s = end;
+    }
+    return v;
+  }
+  pugi::xml_node deref(const pugi::xml_node& at, const char* attr, const std::string& field) const {
+    std::string url = at.attribute(attr).value();
+    if (url.empty()) fail(at, "plankton.keva.collada.bad_reference", field, "missing '" + std::string(attr) + "'");
+    if (url[0] == '#') url = url.substr(1);
+    auto it = ids.find(url);
+    if (it == ids.end())
+      fail(at, "plankton.keva.collada.bad_reference", field, "reference '" + url + "' names no element");
+    return it->second;
+  }
+};
+
+/// Local transform of a node: its transformation elements composed in document order.
+inline Eigen::Matrix4d node_transform(const XmlCtx& x, const pugi::xml_node& node, const std::string& field) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  for (auto c : node.children()) {
+    const std::string tag = c.name();
+    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+    if (tag == "matrix") {
+      const auto v = x.numbers(c, field + "/matrix");
+      if (v.size() != 16) x.fail(c, "plankton.keva.collada.bad_transform", field + "/matrix", "<matrix> needs 16 numbers");
+      for (int r = 0; r < 4; ++r)
+        for (int k = 0; k < 4; ++k) M(r, k) = v[static_cast<std::size_t>(4 * r + k)];
+    } else if (tag == "translate") {
+      const auto v = x.numbers(c, field + "/translate");
+      if (v.size() != 3) x.fail(c, "plankton.keva.collada.bad_transform", field + "/translate", "<translate> needs 3 numbers");
+      M.block<3, 1>(0, 3) = Vec3(v[0], v[1], v[2]);
+    } else if (tag == "rotate") {
+      const auto v = x.numbers(c, field + "/rotate");
+      if (v.size() != 4) x.fail(c, "plankton.keva.collada.bad_transform", field + "/rotate", "<rotate> needs axis and angle");
+      const Vec3 axis(v[0], v[1], v[2]);
+      if (axis.norm() < 1e-12) {
+        if (std::abs(v[3]) > 1e-12)
+          x.fail(c, "plankton.keva.collada.bad_transform", field + "/rotate", "<rotate> has a zero axis");
+      } else {
+        M.block<3, 3>(0, 0) = Eigen::AngleAxisd(v[3] * 3.14159265358979323846 / 180.0, axis.normalized()).toRotationMatrix();
+      }
+    } else if (tag == "scale") {
+      const auto v = x.numbers(c, field + "/scale");
+      if (v.size() != 3) x.fail(c, "plankton.keva.collada.bad_transform", field + "/scale", "<scale> needs 3 numbers");
+      M.diagonal().head<3>() = Vec3(v[0], v[1], v[2]);
+    } else if (tag == "lookat" || tag == "skew") {
+      x.fail(c, "plankton.keva.collada.unsupported_transform", field, "<" + tag + "> is not supported");
+    } else {
+      continue;
+    }
+    T = T * M;
+  }
+  return T;
+}
+
+/// Geometry gathered for one object, in the (unit- and up-axis-corrected) file frame.
+struct ObjectGeometry {
+  std::vector<Vec3> points;
+  std::vector<std::pair<Vec3, double>> normals;  // triangle normal, area
+  std::vector<Eigen::Matrix3d> box_axes;         // analytic boxes: their axes (columns) after transformation
+  int geometries = 0;
+};
+
+inline void add_geometry(const XmlCtx& x, const pugi::xml_node& geom, const Eigen::Matrix4d& T, ObjectGeometry& og,
+                         const std::string& field) {
+  ++og.geometries;
+  auto xf = [&](const Vec3& p) { return Vec3((T * p.homogeneous()).head<3>()); };
+  // analytic box (OpenRAVE writes it next to the mesh in <extra><technique profile="OpenRAVE">)
+  for (auto extra : geom.children("extra"))
+    for (auto tech : extra.children("technique")) {
+      auto box = tech.child("box");
+      if (!box) continue;
+      const auto he = x.numbers(box.child("half_extents"), field + "/box/half_extents");
+      if (he.size() != 3 || !(he[0] > 0 && he[1] > 0 && he[2] > 0))
+        x.fail(box, "plankton.keva.collada.bad_box", field + "/box/half_extents", "<half_extents> needs 3 positive numbers");
+      const Eigen::Matrix4d L = T * node_transform(x, tech, field + "/box");
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 p((k & 1) ? he[0] : -he[0], (k & 2) ? he[1] : -he[1], (k & 4) ? he[2] : -he[2]);
+        og.points.push_back((L * p.homogeneous()).head<3>());
+      }
+      og.box_axes.push_back(L.block<3, 3>(0, 0));
+      return;
+    }
+  auto mesh = geom.child("mesh");
+  if (!mesh) return;  // splines, convex meshes, ...: nothing to measure
+  std::map<std::string, pugi::xml_node> sources;
+  for (auto s : mesh.children("source")) sources[s.attribute("id").value()] = s;
+  auto positions_of = [&](const pugi::xml_node& vertices) -> std::vector<Vec3> {
+    for (auto in : vertices.children("input")) {
+      if (std::string(in.attribute("semantic").value()) != "POSITION") continue;
+      std::string src = in.attribute("source").value();
+      if (!src.empty() && src[0] == '#') src = src.substr(1);
+      auto it = sources.find(src);
+      if (it == sources.end())
+        x.fail(in, "plankton.keva.collada.bad_reference", field + "/mesh", "POSITION source '" + src + "' not found");
+      const auto fa = x.numbers(it->second.child("float_array"), field + "/mesh/float_array");
+      int stride = it->second.child("technique_common").child("accessor").attribute("stride").as_int(3);
+      if (stride < 3 || stride > 64) stride = 3;
+      std::vector<Vec3> pts;
+      for (std::size_t k = 0; k + 2 < fa.size(); k += static_cast<std::size_t>(stride))
+        pts.push_back(xf(Vec3(fa[k], fa[k + 1], fa[k + 2])));
+      return pts;
+    }
+    return {};
+  };
+  const auto pts = positions_of(mesh.child("vertices"));
+  og.points.insert(og.points.end(), pts.begin(), pts.end());
+  for (auto prim : mesh.children()) {
+    const std::string tag = prim.name();
+    if (tag != "triangles" && tag != "polylist" && tag != "polygons") continue;
+    int stride = 0, voff = -1;
+    for (auto in : prim.children("input")) {
+      const int off = in.attribute("offset").as_int(0);
+      if (off < 0 || off > 64)
+        x.fail(in, "plankton.keva.collada.bad_index", field + "/mesh/" + tag, "input offset out of range");
+      stride = std::max(stride, off + 1);
+      if (std::string(in.attribute("semantic").value()) == "VERTEX") voff = off;
+    }
+    if (voff < 0 || stride == 0) continue;
+    std::vector<std::vector<std::size_t>> polys;
+    auto read_p = [&](const pugi::xml_node& p) {
+      std::vector<std::size_t> idx;
+      for (double d : x.numbers(p, field + "/mesh/p"))  // out-of-range values fail the index check below
+        idx.push_back(d >= 0 && d < 1e15 ? static_cast<std::size_t>(d) : std::numeric_limits<std::size_t>::max());
+      return idx;
+    };
+    if (tag == "triangles") {
+      const auto idx = read_p(prim.child("p"));
+      const std::size_t per = static_cast<std::size_t>(stride) * 3;
+      for (std::size_t k = 0; k + per <= idx.size(); k += per)
+        polys.push_back({idx[k + static_cast<std::size_t>(voff)], idx[k + static_cast<std::size_t>(stride + voff)],
+                         idx[k + static_cast<std::size_t>(2 * stride + voff)]});
+    } else if (tag == "polylist") {
+      const auto idx = read_p(prim.child("p"));
+      std::size_t k = 0;
+      for (double vc : x.numbers(prim.child("vcount"), field + "/mesh/vcount")) {
+        std::vector<std::size_t> poly;
+        const int count = vc > 0 && vc < 1e6 ? static_cast<int>(vc) : 0;
+        for (int v = 0; v < count && k + static_cast<std::size_t>(voff) < idx.size(); ++v, k += static_cast<std::size_t>(stride))
+          poly.push_back(idx[k + static_cast<std::size_t>(voff)]);
+        polys.push_back(std::move(poly));
+      }
+    } else {
+      for (auto p : prim.children("p")) {
+        const auto idx = read_p(p);
+        std::vector<std::size_t> poly;
+        for (std::size_t k = static_cast<std::size_t>(voff); k < idx.size(); k += static_cast<std::size_t>(stride)) poly.push_back(idx[k]);
+        polys.push_back(std::move(poly));
+      }
+    }
+    for (const auto& poly : polys)
+      for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
+        if (poly[0] >= pts.size() || poly[k] >= pts.size() || poly[k + 1] >= pts.size())
+          x.fail(prim, "plankton.keva.collada.bad_index", field + "/mesh/" + tag, "a vertex index is out of range");
+        const Vec3 n = (pts[poly[k]] - pts[poly[0]]).cross(pts[poly[k + 1]] - pts[poly[0]]);
+        const double area = 0.5 * n.norm();
+        if (area > 0) og.normals.emplace_back(n.normalized(), area);
+      }
+  }
+}
+
+inline void gather(const XmlCtx& x, const pugi::xml_node& node, const Eigen::Matrix4d& T, ObjectGeometry& og,
+                   const std::string& field, int depth) {
+  if (depth > 64) x.fail(node, "plankton.keva.collada.instance_cycle", field, "instance_node references form a cycle");
+  for (auto c : node.children()) {
+    const std::string tag = c.name();
+    if (tag == "instance_geometry") {
+      add_geometry(x, x.deref(c, "url", field), T, og, field);
+    } else if (tag == "instance_node") {
+      const auto target = x.deref(c, "url", field);
+      gather(x, target, T * node_transform(x, target, field), og, field, depth + 1);
+    } else if (tag == "node") {
+      gather(x, c, T * node_transform(x, c, field), og, field, depth + 1);
+    }
+  }
+}
+
+/// An object: a node with geometry.
+struct SceneObject {
+  std::string name, id;
+  ObjectGeometry geom;
+  Vec3 centre = Vec3::Zero();
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: box axes sorted by extent, descending
+  Vec3 extents = Vec3::Zero();                         // descending
+};
+
+inline void find_objects(const XmlCtx& x, const pugi::xml_node& node, const Eigen::Matrix4d& parent,
+                         const std::string& inherited, std::vector<SceneObject>& out, int depth) {
+  if (depth > 64) x.fail(node, "plankton.keva.collada.instance_cycle", inherited, "node nesting is too deep (cycle?)");
+  std::string own = node.attribute("name").value();
+  if (own.empty()) own = node.attribute("id").value();
+  const std::string name = inherited.empty() ? own : inherited;
+  const Eigen::Matrix4d T = parent * node_transform(x, node, name);
+  if (node.child("instance_geometry")) {
+    SceneObject o;
+    o.name = name.empty() ? "node" + std::to_string(out.size()) : name;
+    o.id = node.attribute("id").value();
+    gather(x, node, T, o.geom, o.name, depth);
+    out.push_back(std::move(o));
+    return;
+  }
+  std::vector<pugi::xml_node> kids;
+  for (auto c : node.children())
+    if (std::string(c.name()) == "node" || std::string(c.name()) == "instance_node") kids.push_back(c);
+  for (auto c : kids) {
+    const std::string pass = kids.size() == 1 ? name : std::string();
+    if (std::string(c.name()) == "node") {
+      find_objects(x, c, T, pass, out, depth + 1);
+    } else {
+      const auto target = x.deref(c, "url", name);
+      std::string nm = pass;
+      if (nm.empty()) nm = c.attribute("name").value();
+      find_objects(x, target, T, nm, out, depth + 1);
+    }
+  }
+}
+
+/// Oriented bounding box of an object's geometry.
+inline void measure(SceneObject& o) {
+  const auto& g = o.geom;
+  if (g.points.empty()) return;
+  Eigen::Matrix3d A;
+  if (g.box_axes.size() == 1 && g.geometries == 1) {
+    A = g.box_axes[0];
+    for (int k = 0; k < 3; ++k) A.col(k).normalize();
+  } else if (!g.normals.empty()) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < g.normals.size(); ++k)
+      if (g.normals[k].second > g.normals[best].second) best = k;
+    const Vec3 n1 = g.normals[best].first;
+    Vec3 n2 = Vec3::Zero();
+    double area = -1;
+    for (const auto& [n, a] : g.normals)
+      if (std::abs(n.dot(n1)) < 1e-3 && a > area) n2 = n, area = a;
+    if (area < 0) n2 = n1.unitOrthogonal();
+    A.col(0) = n1;
+    A.col(1) = (n2 - n2.dot(n1) * n1).normalized();
+    A.col(2) = A.col(0).cross(A.col(1));
+  } else {
+    Vec3 mean = Vec3::Zero();
+    for (const auto& p : g.points) mean += p;
+    mean /= static_cast<double>(g.points.size());
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for (const auto& p : g.points) C += (p - mean) * (p - mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    A = es.eigenvectors();
+  }
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const auto& p : g.points) {
+    const Vec3 q = A.transpose() * p;
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const Vec3 ext = hi - lo;
+  std::array<int, 3> ord{0, 1, 2};
+  std::sort(ord.begin(), ord.end(), [&](int a, int b) { return ext[a] > ext[b]; });
+  for (int k = 0; k < 3; ++k) {
+    o.axes.col(k) = A.col(ord[static_cast<std::size_t>(k)]);
+    o.extents[k] = ext[ord[static_cast<std::size_t>(k)]];
+  }
+  if (o.axes.determinant() < 0) o.axes.col(2) = -o.axes.col(2);
+  o.centre = A * (0.5 * (lo + hi));
+}
+
+inline std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace detail
+
+/// Load a structure from Collada text (`file` names the source in errors and in the report).
+[[nodiscard]] inline Loaded load_collada_string(const std::string& text, const std::string& file = "<string>",
+                                                const LoadOptions& opt = {}) {
+  detail::XmlCtx x;
+  x.file = file;
+  x.text = &text;
+  pugi::xml_document doc;
+  const pugi::xml_parse_result pr = doc.load_buffer(text.data(), text.size());
+  if (!pr) {
+    SourceLocation loc{file, 1, 1, ""};
+    for (std::ptrdiff_t k = 0; k < pr.offset && static_cast<std::size_t>(k) < text.size(); ++k) {
+      if (text[static_cast<std::size_t>(k)] == '\n') ++loc.line, loc.column = 1;
+      else ++loc.column;
+    }
+    ::plankton::detail::throw_input_error("plankton.keva.collada.parse", loc, std::string("malformed XML: ") + pr.description());
+  }
+  const pugi::xml_node root = doc.child("COLLADA");
+  if (!root) ::plankton::detail::throw_input_error("plankton.keva.collada.not_collada", SourceLocation{file, 1, 1, ""},
+                                       "the document's root element is not <COLLADA>");
+  Loaded out;
+  out.report.source = file;
+  out.report.format = "collada";
+  // units and up axis
+  double unit = 1.0;
+  if (auto u = root.child("asset").child("unit")) {
+    const std::string meter = u.attribute("meter").value(), uname = detail::lower(u.attribute("name").value());
+    if (!meter.empty()) {
+      char* end = nullptr;
+      unit = std::strtod(meter.c_str(), &end);
+      if (end == meter.c_str() || *end != '\0' || !(unit > 0) || !std::isfinite(unit))
+        x.fail(u, "plankton.keva.collada.bad_unit", "asset/unit@meter", "unit meter='" + meter + "' is not a positive number");
+    } else if (!uname.empty()) {
+      static const std::map<std::string, double> known{{"meter", 1.0},     {"metre", 1.0},     {"centimeter", 0.01},
+                                                       {"centimetre", 0.01}, {"millimeter", 0.001}, {"millimetre", 0.001},
+                                                       {"inch", 0.0254},   {"foot", 0.3048}};
+      auto it = known.find(uname);
+      if (it == known.end())
+        x.fail(u, "plankton.keva.collada.unknown_unit", "asset/unit@name",
+               "unknown unit '" + uname + "' without a meter attribute (known: meter, centimeter, millimeter, inch, foot)");
+      unit = it->second;
+    }
+  }
+  out.report.unit_meter = unit;
+  Eigen::Matrix4d up = Eigen::Matrix4d::Identity();
+  if (auto ua = root.child("asset").child("up_axis")) {
+    std::string a = ua.child_value();
+    a.erase(0, a.find_first_not_of(" \t\r\n"));
+    a.erase(a.find_last_not_of(" \t\r\n") + 1);
+    if (a == "Y_UP") up.block<3, 3>(0, 0) = Eigen::AngleAxisd(1.57079632679489661923, Vec3::UnitX()).toRotationMatrix();
+    else if (a == "X_UP") up.block<3, 3>(0, 0) = Eigen::AngleAxisd(-1.57079632679489661923, Vec3::UnitY()).toRotationMatrix();
+    else if (a != "Z_UP") x.fail(ua, "plankton.keva.collada.bad_up_axis", "asset/up_axis", "up_axis '" + a + "' (valid: X_UP, Y_UP, Z_UP)");
+    out.report.up_axis = a;
+  }
+  Eigen::Matrix4d base = up;
+  base.block<3, 3>(0, 0) *= unit;
+  // index ids, pick the visual scene
+  for (auto n : root.select_nodes("//*[@id]")) x.ids[n.node().attribute("id").value()] = n.node();
+  pugi::xml_node vs;
+  if (auto ivs = root.child("scene").child("instance_visual_scene")) vs = x.deref(ivs, "url", "scene/instance_visual_scene");
+  if (!vs) vs = root.child("library_visual_scenes").child("visual_scene");
+  if (!vs) ::plankton::detail::throw_input_error("plankton.keva.collada.no_visual_scene", SourceLocation{file, 0, 0, "library_visual_scenes"},
+                                     "the file has no <visual_scene>");
+  std::vector<detail::SceneObject> objs;
+  for (auto n : vs.children("node")) detail::find_objects(x, n, base, "", objs, 0);
+  for (auto& o : objs) detail::measure(o);
+  // recognise planks
+  std::vector<PlankSize> candidates = opt.plank ? std::vector<PlankSize>{*opt.plank}
+                                                : std::vector<PlankSize>{PlankSize::lab(), PlankSize::kapla(), PlankSize::keva()};
+  if (!opt.plank)  // plankton's writer records the plank model, so user sizes survive a round trip
+    for (auto extra : root.children("extra"))
+      for (auto tech : extra.children("technique"))
+        if (std::string(tech.attribute("profile").value()) == "plankton" && tech.child("plank_size")) {
+          const auto v = x.numbers(tech.child("plank_size"), "extra/plank_size");
+          if (v.size() != 3) x.fail(tech, "plankton.keva.collada.bad_box", "extra/plank_size", "<plank_size> needs 3 numbers");
+          candidates.insert(candidates.begin(), PlankSize::custom(v[0] * unit, v[1] * unit, v[2] * unit, "extra/plank_size"));
+        }
+  std::vector<int> match(objs.size(), -1);
+  std::vector<int> votes(candidates.size(), 0);
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    double best = opt.size_tolerance;
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      double err = 0;
+      for (int k = 0; k < 3; ++k)
+        err = std::max(err, std::abs(objs[i].extents[k] - candidates[c].extent(k)) / candidates[c].extent(k));
+      if (err <= best) best = err, match[i] = static_cast<int>(c);
+    }
+    if (match[i] >= 0) ++votes[static_cast<std::size_t>(match[i])];
+  }
+  const std::size_t chosen = static_cast<std::size_t>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  const PlankSize size = candidates[chosen];
+  auto ignore = [&](std::size_t i, const std::string& kind) {
+    out.report.ignored.push_back(IgnoredNode{objs[i].name, kind, objs[i].extents, objs[i].centre});
+  };
+  std::vector<std::size_t> planks;
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    if (match[i] >= 0) {
+      planks.push_back(i);
+      continue;
+    }
+    const std::string nm = detail::lower(objs[i].name);
+    const bool flat = objs[i].extents[0] > 3 * size.length;
+    ignore(i, nm.find("table") != std::string::npos || flat ? "table" : "object");
+  }
+  std::vector<std::size_t> selected;
+  if (!opt.structure_nodes.empty()) {
+    std::regex re;
+    try {
+      re = std::regex(opt.structure_nodes, std::regex::ECMAScript);
+    } catch (const std::regex_error& e) {
+      ::plankton::detail::throw_input_error("plankton.keva.collada.bad_selection", SourceLocation{file, 0, 0, "structure_nodes"},
+                                "invalid regular expression '" + opt.structure_nodes + "': " + e.what());
+    }
+    for (std::size_t i : planks) {
+      if (std::regex_match(objs[i].name, re) || (!objs[i].id.empty() && std::regex_match(objs[i].id, re))) selected.push_back(i);
+      else ignore(i, "plank");
+    }
+  } else {
+    // stock planks: several at one pose, or stored inside / under a table
+    std::vector<char> stock(objs.size(), 0);
+    for (std::size_t a = 0; a < planks.size(); ++a)
+      for (std::size_t b = a + 1; b < planks.size(); ++b) {
+        const auto &A = objs[planks[a]], &B = objs[planks[b]];
+        if ((A.centre - B.centre).norm() < 1e-3) stock[planks[a]] = stock[planks[b]] = 1;
+      }
+    for (std::size_t i : planks)
+      for (std::size_t t = 0; t < objs.size(); ++t) {
+        if (match[t] >= 0 || objs[t].geom.points.empty()) continue;
+        Bounds tb;
+        for (const auto& p : objs[t].geom.points) tb.add(p);
+        const Vec3 c = objs[i].centre;
+        if (c.x() > tb.min.x() && c.x() < tb.max.x() && c.y() > tb.min.y() && c.y() < tb.max.y() && c.z() < tb.max.z() - 0.5 * size.width &&
+            detail::lower(objs[t].name).find("table") != std::string::npos)
+          stock[i] = 1;
+      }
+    std::vector<std::size_t> rest;
+    for (std::size_t i : planks) (stock[i] ? ignore(i, "stock") : rest.push_back(i));
+    // groups: planks whose bounding boxes come within the gap tolerance of each other
+    std::vector<Bounds> bb(objs.size());
+    for (std::size_t i : rest)
+      for (const auto& p : objs[i].geom.points) bb[i].add(p);
+    std::vector<int> group(objs.size(), -1);
+    int groups = 0;
+    const double tol = opt.validation.gap_tolerance;
+    for (std::size_t i : rest) {
+      if (group[i] >= 0) continue;
+      std::vector<std::size_t> st{i};
+      group[i] = groups;
+      while (!st.empty()) {
+        const std::size_t k = st.back();
+        st.pop_back();
+        for (std::size_t j : rest)
+          if (group[j] < 0 && (bb[k].min.array() - tol <= bb[j].max.array()).all() &&
+              (bb[j].min.array() - tol <= bb[k].max.array()).all())
+            group[j] = groups, st.push_back(j);
+      }
+      ++groups;
+    }
+    std::vector<char> station(static_cast<std::size_t>(groups), 0);
+    if (groups > 1)
+      for (int g = 0; g < groups; ++g) {
+        double zmin = 1e300;
+        for (std::size_t i : rest)
+          if (group[i] == g) zmin = std::min(zmin, bb[i].min.z());
+        std::vector<std::size_t> base;
+        for (std::size_t i : rest)
+          if (group[i] == g && bb[i].min.z() < zmin + 1e-3) base.push_back(i);
+        int parallel = 0;
+        for (std::size_t i : base) {
+          int cnt = 0;
+          for (std::size_t j : base)
+            if (std::abs(objs[i].axes.col(0).dot(objs[j].axes.col(0))) > 0.999) ++cnt;
+          parallel = std::max(parallel, cnt);
+        }
+        bool named = false;
+        for (std::size_t i : rest)
+          if (group[i] == g && detail::lower(objs[i].name).find("station") != std::string::npos) named = true;
+        station[static_cast<std::size_t>(g)] = named || parallel >= 4;
+      }
+    for (std::size_t i : rest) (station[static_cast<std::size_t>(group[i])] ? ignore(i, "station") : selected.push_back(i));
+  }
+  if (selected.empty()) {
+    std::string what = "no structure planks found (" + std::to_string(planks.size()) + " plank-shaped node(s), " +
+                       std::to_string(objs.size() - planks.size()) + " other node(s)";
+    std::map<std::string, int> kinds;
+    for (const auto& ig : out.report.ignored) ++kinds[ig.kind];
+    for (const auto& [k, v] : kinds) what += "; " + std::to_string(v) + " " + k;
+    what += "); select the structure with structure_nodes (--nodes REGEX)";
+    ::plankton::detail::throw_input_error("plankton.keva.structure.empty", SourceLocation{file, 0, 0, "visual_scene"}, what);
+  }
+  Structure& s = out.structure;
+  s.size = size;
+  s.name = vs.attribute("name").value();
+  if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
+  std::map<std::string, int> used;
+  for (std::size_t i : selected) {
+    std::string nm = objs[i].name;
+    if (used[nm]++ > 0) nm = objs[i].id.empty() ? nm + "#" + std::to_string(used[nm]) : objs[i].id;
+    Pose T = Pose::Identity();
+    T.linear() = objs[i].axes;
+    T.translation() = objs[i].centre;
+    s.add(nm, T);
+    out.report.measured.push_back(objs[i].extents);
+  }
+  try {
+    s.validate_names(file);
+    if (opt.settle) out.report.settle = settle(s, opt.validation);
+    else
+      for (std::size_t i = 0; i < s.planks.size(); ++i) (void)s.orientation(i, opt.validation.tilt_tolerance);
+  } catch (const InputError& e) {
+    if (!e.location().file.empty()) throw;
+    SourceLocation loc = e.location();
+    loc.file = file;
+    throw InputError(e.id(), loc, e.message());
+  }
+  return out;
+}
+
+/// Load a Collada file.
+[[nodiscard]] inline Loaded load_collada_file(const std::string& path, const LoadOptions& opt = {}) {
+  return load_collada_string(read_text_file(path), path, opt);
+}
+
+/// A Collada 1.4.1 document of the structure: one box mesh per plank size (Blender and MeshLab read it), one
+/// visual-scene node per plank with its full-precision `<matrix>`, plus OpenRAVE's analytic `<box>` so plankton
+/// reads back the exact pose. Units metres, Z up.
+[[nodiscard]] inline std::string to_collada(const Structure& s) {
+  std::ostringstream os;
+  os.precision(17);
+  const Vec3 h = s.size.half_extents();
+  auto esc = [](const std::string& in) {
+    std::string o;
+    for (char c : in) {
+      switch (c) {
+        case '&': o += "&amp;"; break;
+        case '<': o += "&lt;"; break;
+        case '>': o += "&gt;"; break;
+        case '"': o += "&quot;"; break;
+        default: o += c;
+      }
+    }
+    return o;
+  };
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+     << "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+     << "  <asset>\n    <contributor><authoring_tool>plankton</authoring_tool></contributor>\n"
+     << "    <created>2000-01-01T00:00:00Z</created>\n    <modified>2000-01-01T00:00:00Z</modified>\n"
+     << "    <unit name=\"meter\" meter=\"1\"/>\n    <up_axis>Z_UP</up_axis>\n  </asset>\n"
+     << "  <library_effects>\n    <effect id=\"wood-effect\"><profile_COMMON><technique sid=\"common\"><lambert>"
+     << "<diffuse><color>0.85 0.7 0.45 1</color></diffuse></lambert></technique></profile_COMMON></effect>\n"
+     << "  </library_effects>\n  <library_materials>\n"
+     << "    <material id=\"wood\" name=\"wood\"><instance_effect url=\"#wood-effect\"/></material>\n"
+     << "  </library_materials>\n  <library_geometries>\n    <geometry id=\"plank-mesh\" name=\"plank\">\n      <mesh>\n"
+     << "        <source id=\"plank-positions\">\n          <float_array id=\"plank-positions-array\" count=\"24\">";
+  for (int k = 0; k < 8; ++k)
+    os << ((k & 1) ? h.x() : -h.x()) << ' ' << ((k & 2) ? h.y() : -h.y()) << ' ' << ((k & 4) ? h.z() : -h.z()) << (k < 7 ? " " : "");
+  os << "</float_array>\n          <technique_common><accessor source=\"#plank-positions-array\" count=\"8\" stride=\"3\">"
+     << "<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/>"
+     << "</accessor></technique_common>\n        </source>\n"
+     << "        <vertices id=\"plank-vertices\"><input semantic=\"POSITION\" source=\"#plank-positions\"/></vertices>\n"
+     << "        <triangles material=\"wood\" count=\"12\"><input semantic=\"VERTEX\" source=\"#plank-vertices\" offset=\"0\"/>"
+     << "<p>0 2 3 0 3 1 4 5 7 4 7 6 0 1 5 0 5 4 2 6 7 2 7 3 0 4 6 0 6 2 1 3 7 1 7 5</p></triangles>\n      </mesh>\n"
+     << "      <extra><technique profile=\"OpenRAVE\"><box><half_extents>" << h.x() << ' ' << h.y() << ' ' << h.z()
+     << "</half_extents></box></technique></extra>\n    </geometry>\n  </library_geometries>\n"
+     << "  <library_visual_scenes>\n    <visual_scene id=\"scene\" name=\"" << esc(s.name) << "\">\n";
+  for (std::size_t i = 0; i < s.planks.size(); ++i) {
+    const Eigen::Matrix4d M = s.planks[i].pose.matrix();
+    os << "      <node id=\"plank-" << i << "\" name=\"" << esc(s.planks[i].name) << "\" type=\"NODE\">\n        <matrix>";
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) os << M(r, c) << ((r == 3 && c == 3) ? "" : " ");
+    os << "</matrix>\n        <instance_geometry url=\"#plank-mesh\"><bind_material><technique_common>"
+       << "<instance_material symbol=\"wood\" target=\"#wood\"/></technique_common></bind_material></instance_geometry>\n"
+       << "      </node>\n";
+  }
+  os << "    </visual_scene>\n  </library_visual_scenes>\n  <scene><instance_visual_scene url=\"#scene\"/></scene>\n"
+     << "  <extra><technique profile=\"plankton\"><plank_size>" << s.size.length << ' ' << s.size.width << ' '
+     << s.size.thickness << "</plank_size></technique></extra>\n</COLLADA>\n";
+  return os.str();
+}
+
+}  // namespace plankton::keva
+// #include <plankton/keva/library.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/library.hpp
+/// The parametric structure library, addressable by name with parameters: `tower:12`, `pi`, `double-pi`,
+/// `triple-pi`, `spiral-tower:24:7.5deg`, `bridge:11`, `wall:3:4`, `house`, `stairs:4`, `pyramid:3`.
+/// Each builder places planks exactly (settled, resting on z = 0); docs/keva.md sketches them.
+
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace plankton::keva {
+
+/// One library entry: name, parameter syntax, summary.
+struct LibraryEntry {
+  std::string name;       ///< e.g. "tower"
+  std::string syntax;     ///< e.g. "tower[:N]"
+  std::string summary;    ///< one line
+};
+
+/// All library entries, in documentation order.
+[[nodiscard]] inline const std::vector<LibraryEntry>& library_entries() {
+  static const std::vector<LibraryEntry> e{
+      {"tower", "tower[:N]", "log-cabin tower of sideways pairs, N planks (default 12, lab tower)"},
+      {"pi", "pi", "two vertical legs and a horizontal top (3 planks)"},
+      {"double-pi", "double-pi", "a pi on a pi (6 planks)"},
+      {"triple-pi", "triple-pi", "three stacked pis (9 planks)"},
+      {"spiral-tower", "spiral-tower[:N[:ANGLEdeg]]", "sideways pairs, each layer turned 90 deg + ANGLE (default 24, 7.5deg)"},
+      {"bridge", "bridge[:N]", "sideways corbel bridge: two stepped piers and a top plank, N odd (default 11)"},
+      {"wall", "wall[:W[:H]]", "wall of sideways planks end to end, W per row, H rows, rows staggered by 1/3 (default 3:4)"},
+      {"house", "house", "four vertical posts, two beams, three roof planks, a ridge (10 planks)"},
+      {"stairs", "stairs[:N]", "N steps of flat planks, step k is k planks high (default 4: 10 planks)"},
+      {"pyramid", "pyramid[:N]", "crossed sideways levels of N, N-1, ..., 1 planks (N <= 4, default 3)"},
+  };
+  return e;
+}
+
+namespace detail {
+
+[[noreturn]] inline void library_error(const std::string& spec, const std::string& id, const std::string& what) {
+  std::string valid;
+  for (const auto& e : library_entries()) valid += (valid.empty() ? "" : ", ") + e.syntax;
+  ::plankton::detail::throw_input_error(id, SourceLocation{"", 0, 0, spec}, what + " (valid: " + valid + ")");
+}
+
+inline std::vector<std::string> split_spec(std::string_view s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ':') out.push_back(cur), cur.clear();
+    else cur += c;
+  }
+  out.push_back(cur);
+  return out;
+}
+
+inline long parse_count(const std::string& spec, const std::string& v, long lo, long hi) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || n < lo || n > hi)
+    library_error(spec, "plankton.keva.library.bad_parameter",
+                  "parameter '" + v + "' of '" + spec + "' must be an integer in [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "]");
+  return n;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// "p<k>" (snprintf: GCC 12 warns falsely on `"p" + std::to_string(k)` under -O2).
+inline std::string pid(int k) {
+  char b[24];
+  std::snprintf(b, sizeof b, "p%d", k);
+  return b;
+}
+
+}  // namespace detail
+
+/// Log-cabin tower: layer k holds two parallel sideways planks 90 mm apart, turned 90 deg from layer k-1
+/// (an odd N ends with one plank centred on top).
+[[nodiscard]] inline Structure make_tower(int n, const PlankSize& P = {}, double turn = 0.5 * detail::kPi,
+                                          double separation = 0.09, const std::string& name = "tower") {
+  Structure s;
+  s.name = name;
+  s.size = P;
+  for (int k = 0; 2 * k < n; ++k) {
+    const double yaw = k * turn;
+    const Vec3 across(-std::sin(yaw), std::cos(yaw), 0);
+    const double z = P.width / 2 + k * P.width;
+    const bool single = 2 * k + 1 == n;
+    for (int j = 0; j < (single ? 1 : 2); ++j) {
+      const double off = single ? 0.0 : (j == 0 ? -0.5 : 0.5) * separation;
+      s.add(detail::pid(2 * k + j + 1), Orientation::sideways, yaw, across * off + Vec3(0, 0, z));
+    }
+  }
+  return s;
+}
+
+/// Pi structures: `storeys` pis stacked (legs vertical, 77.5 mm apart as in the lab's file, top horizontal).
+[[nodiscard]] inline Structure make_pi(int storeys, const PlankSize& P = {}, const std::string& name = "pi") {
+  Structure s;
+  s.name = name;
+  s.size = P;
+  const double d = 0.0775;
+  double z0 = 0;
+  int id = 1;
+  for (int k = 0; k < storeys; ++k) {
+    for (double y : {-d / 2, d / 2})
+      s.add(detail::pid(id++), Orientation::vertical, 0.5 * detail::kPi, Vec3(0, y, z0 + P.length / 2));
+    s.add(detail::pid(id++), Orientation::horizontal, 0.5 * detail::kPi, Vec3(0, 0, z0 + P.length + P.thickness / 2));
+    z0 += P.length + P.thickness;
+  }
+  return s;
+}
+
+/// Corbel bridge of sideways planks along y: two piers of (n-1)/2 planks, each step 15 mm further in,
+/// and one top plank that overlaps each pier's top plank by a third of its length.
+[[nodiscard]] inline Structure make_bridge(int n, const PlankSize& P = {}, double step = 0.015) {
+  Structure s;
+  s.name = "bridge:" + std::to_string(n);
+  s.size = P;
+  const int k = (n - 1) / 2;
+  const double gap = P.length / 3;  // between the inner ends of the piers' top planks
+  const double top_centre = gap / 2 + P.length / 2;  // |y| of each pier's top plank
+  int id = 1;
+  for (int l = 0; l < k; ++l) {
+    const double y = top_centre + (k - 1 - l) * step;
+    const double z = P.width / 2 + l * P.width;
+    s.add(detail::pid(id++), Orientation::sideways, 0.5 * detail::kPi, Vec3(0, -y, z));
+    s.add(detail::pid(id++), Orientation::sideways, 0.5 * detail::kPi, Vec3(0, y, z));
+  }
+  s.add(detail::pid(id), Orientation::sideways, 0.5 * detail::kPi, Vec3(0, 0, P.width / 2 + k * P.width));
+  return s;
+}
+
+/// Wall of sideways planks end to end along x: W per row, H rows, odd rows shifted by a third of a length.
+[[nodiscard]] inline Structure make_wall(int w, int h, const PlankSize& P = {}) {
+  Structure s;
+  s.name = "wall:" + std::to_string(w) + ":" + std::to_string(h);
+  s.size = P;
+  int id = 1;
+  for (int r = 0; r < h; ++r) {
+    const double shift = (r % 2) ? P.length / 3 : 0.0;
+    for (int c = 0; c < w; ++c)
+      s.add(detail::pid(id++), Orientation::sideways, 0.0,
+            Vec3((c - 0.5 * (w - 1)) * P.length + shift, 0, P.width / 2 + r * P.width));
+  }
+  return s;
+}
+
+/// House: four vertical posts, two horizontal beams (each on two posts), three roof planks across the beams,
+/// a sideways ridge plank on the middle roof plank.
+[[nodiscard]] inline Structure make_house(const PlankSize& P = {}) {
+  Structure s;
+  s.name = "house";
+  s.size = P;
+  const double dx = 0.04, dy = 0.0775 / 2;
+  int id = 1;
+  for (double x : {-dx, dx})
+    for (double y : {-dy, dy}) s.add(detail::pid(id++), Orientation::vertical, 0.5 * detail::kPi, Vec3(x, y, P.length / 2));
+  for (double x : {-dx, dx})
+    s.add(detail::pid(id++), Orientation::horizontal, 0.5 * detail::kPi, Vec3(x, 0, P.length + P.thickness / 2));
+  const double zr = P.length + P.thickness + P.thickness / 2;
+  for (int k = -1; k <= 1; ++k)
+    s.add(detail::pid(id++), Orientation::horizontal, 0.0, Vec3(0, k * (P.width + 0.002), zr));
+  s.add(detail::pid(id), Orientation::sideways, 0.0, Vec3(0, 0, zr + P.thickness / 2 + P.width / 2));
+  return s;
+}
+
+/// Stairs: N columns of flat planks (length along y) side by side along x, column k is k + 1 planks high.
+[[nodiscard]] inline Structure make_stairs(int n, const PlankSize& P = {}) {
+  Structure s;
+  s.name = "stairs:" + std::to_string(n);
+  s.size = P;
+  int id = 1;
+  for (int c = 0; c < n; ++c)
+    for (int h = 0; h <= c; ++h)
+      s.add(detail::pid(id++), Orientation::horizontal, 0.5 * detail::kPi,
+            Vec3((c - 0.5 * (n - 1)) * (P.width + 0.001), 0, P.thickness / 2 + h * P.thickness));
+  return s;
+}
+
+/// Pyramid: level l holds N - l parallel sideways planks, crossing the level below (turned 90 deg).
+[[nodiscard]] inline Structure make_pyramid(int n, const PlankSize& P = {}) {
+  Structure s;
+  s.name = "pyramid:" + std::to_string(n);
+  s.size = P;
+  const double pitch = n > 1 ? std::min(0.05, (P.length - 2 * P.thickness) / (n - 1)) : 0.0;
+  int id = 1;
+  for (int l = 0; l < n; ++l) {
+    const int m = n - l;
+    const double yaw = (l % 2) ? 0.5 * detail::kPi : 0.0;
+    const Vec3 across(-std::sin(yaw), std::cos(yaw), 0);
+    for (int k = 0; k < m; ++k)
+      s.add(detail::pid(id++), Orientation::sideways, yaw,
+            across * ((k - 0.5 * (m - 1)) * pitch) + Vec3(0, 0, P.width / 2 + l * P.width));
+  }
+  return s;
+}
+
+/// Build a library structure from its spec ("tower:12", "spiral-tower:24:7.5deg", ...); throws
+/// `plankton.keva.library.unknown` (listing the valid names) or `plankton.keva.library.bad_parameter`.
+[[nodiscard]] inline Structure make_structure(std::string_view spec, const PlankSize& P = {}) {
+  const std::string sp(spec);
+  const auto parts = detail::split_spec(spec);
+  const std::string& name = parts[0];
+  auto max_params = [&](std::size_t k) {
+    if (parts.size() > k + 1)
+      detail::library_error(sp, "plankton.keva.library.bad_parameter",
+                            "'" + name + "' takes at most " + std::to_string(k) + " parameter(s)");
+  };
+  auto count = [&](std::size_t i, long def, long lo, long hi) {
+    return static_cast<int>(parts.size() > i ? detail::parse_count(sp, parts[i], lo, hi) : def);
+  };
+  Structure s;
+  if (name == "tower") {
+    max_params(1);
+    const int n = count(1, 12, 1, 1000);
+    s = make_tower(n, P, 0.5 * detail::kPi, 0.09, "tower:" + std::to_string(n));
+  } else if (name == "pi" || name == "double-pi" || name == "triple-pi") {
+    max_params(0);
+    s = make_pi(name == "pi" ? 1 : (name == "double-pi" ? 2 : 3), P, name);
+  } else if (name == "spiral-tower") {
+    max_params(2);
+    const int n = count(1, 24, 1, 1000);
+    double step = 7.5;
+    if (parts.size() > 2) {
+      std::string a = parts[2];
+      if (a.size() > 3 && a.substr(a.size() - 3) == "deg") a = a.substr(0, a.size() - 3);
+      char* end = nullptr;
+      step = std::strtod(a.c_str(), &end);
+      if (a.empty() || *end != '\0' || !(step > -45 && step < 45))
+        detail::library_error(sp, "plankton.keva.library.bad_parameter",
+                              "angle '" + parts[2] + "' must be degrees in (-45, 45), e.g. 7.5deg");
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "spiral-tower:%d:%gdeg", n, step);
+    s = make_tower(n, P, (90.0 + step) * detail::kPi / 180.0, 0.05, buf);
+  } else if (name == "bridge") {
+    max_params(1);
+    const int n = count(1, 11, 3, 41);
+    if (n % 2 == 0) detail::library_error(sp, "plankton.keva.library.bad_parameter", "a bridge needs an odd plank count");
+    s = make_bridge(n, P);
+  } else if (name == "wall") {
+    max_params(2);
+    s = make_wall(count(1, 3, 1, 100), count(2, 4, 1, 100), P);
+  } else if (name == "house") {
+    max_params(0);
+    s = make_house(P);
+  } else if (name == "stairs") {
+    max_params(1);
+    s = make_stairs(count(1, 4, 1, 20), P);
+  } else if (name == "pyramid") {
+    max_params(1);
+    s = make_pyramid(count(1, 3, 1, 4), P);
+  } else {
+    detail::library_error(sp, "plankton.keva.library.unknown", "unknown structure '" + name + "'");
+  }
+  return s;
+}
+
+/// True if `spec` names a library structure (its part before the first ':').
+[[nodiscard]] inline bool is_library_name(std::string_view spec) {
+  const std::string name(spec.substr(0, spec.find(':')));
+  for (const auto& e : library_entries())
+    if (e.name == name) return true;
+  return false;
+}
+
+}  // namespace plankton::keva
+// #include <plankton/keva/abstract_model.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/abstract_model.hpp
+/// The abstract symbolic model of a structure (thesis ch. 2.1), generated as a lifted PDDL AST and written with
+/// `pddl::to_pddl`: planks are objects, orientation is a predicate with three values, a plank is put down on
+/// the table or on 1, 2 or 3 supporting planks (separate actions, placement regions abstracted away), at most
+/// three planks side by side on any plank and a capacity on the table, `human_place_plank` puts a plank at a
+/// free station, a gripper picks it and puts it down; a plank goes down only once its supports are placed.
+///
+/// The target support relations and orientations are *static* facts (`target-on2 p q1 q2`, `target-orient`),
+/// so reachability grounding keeps one put-down action per (gripper, plank, slot count). Failure hooks for
+/// geometric refinement are static predicates used as preconditions: `(obstructs ?q ?p)` (q, once placed,
+/// obstructs placing p), `(cannot-place ?g ?p)`, `(cannot-pick ?g ?s)`, and the stability hook
+/// `(must-precede ?q ?p)`, filled from the stability analysis (`stability_precedences`).
+
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace plankton::keva {
+
+/// Robot parameters the abstract model needs.
+struct RobotSpec {
+  std::string name = "yumi";  ///< robot name
+  int grippers = 2;           ///< number of grippers (YuMi 2, Fetch 1)
+  /// ABB YuMi: two grippers.
+  [[nodiscard]] static RobotSpec yumi() { return {"yumi", 2}; }
+  /// Fetch: one gripper.
+  [[nodiscard]] static RobotSpec fetch() { return {"fetch", 1}; }
+  /// By name ("yumi", "fetch"); throws `plankton.keva.model.unknown_robot`.
+  [[nodiscard]] static RobotSpec from_name(const std::string& n) {
+    if (n == "yumi") return yumi();
+    if (n == "fetch") return fetch();
+    ::plankton::detail::throw_input_error("plankton.keva.model.unknown_robot", SourceLocation{"", 0, 0, "robot"},
+                                          "unknown robot '" + n + "' (valid: yumi, fetch)");
+  }
+};
+
+/// Failure-hook facts added to the initial state (plank indices; gripper indices 0-based).
+struct Hooks {
+  std::vector<std::pair<std::size_t, std::size_t>> obstructs;   ///< (q, p): q once placed obstructs placing p
+  std::vector<std::pair<int, std::size_t>> cannot_place;        ///< (g, p): gripper g cannot place plank p
+  std::vector<std::pair<int, int>> cannot_pick;                 ///< (g, s): gripper g cannot reach station s
+  std::vector<std::pair<std::size_t, std::size_t>> must_precede;  ///< (q, p): q must be placed before p
+};
+
+/// Options of the model generator.
+struct ModelOptions {
+  RobotSpec robot{};               ///< grippers
+  int stations = 2;                ///< plank stations (>= 1)
+  int table_capacity = 0;          ///< planks on the table footprint; 0: max(3, planks on the table in the target)
+  int plank_capacity = 3;          ///< planks side by side on one plank (the thesis: 3, the gripper width rule)
+  bool stability_order = true;     ///< add `must-precede` facts from the stability analysis
+  StabilityOptions stability{};    ///< parameters of that analysis
+};
+
+/// A generated model: the lifted domain and problem, and the object name of each plank.
+struct AbstractModel {
+  pddl::Domain domain;                          ///< lifted domain (write with `domain_text()`)
+  pddl::Problem problem;                        ///< problem (write with `problem_text()`)
+  std::vector<std::string> plank_object;        ///< PDDL object name per plank index
+  std::vector<std::pair<std::size_t, std::size_t>> must_precede;  ///< stability facts that were added
+  std::vector<std::size_t> unbuildable;         ///< planks no single-plank order can place stably
+  /// The domain as PDDL text.
+  [[nodiscard]] std::string domain_text() const { return pddl::to_pddl(domain); }
+  /// The problem as PDDL text.
+  [[nodiscard]] std::string problem_text() const { return pddl::to_pddl(problem); }
+  /// Plank index of a PDDL object name.
+  [[nodiscard]] std::optional<std::size_t> plank_of(const std::string& obj) const {
+    for (std::size_t i = 0; i < plank_object.size(); ++i)
+      if (plank_object[i] == obj) return i;
+    return std::nullopt;
+  }
+};
+
+namespace detail {
+
+inline std::string pddl_name(const std::string& in, const std::string& prefix) {
+  std::string o;
+  for (char c : in) o += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : '-';
+  if (o.empty() || !std::isalpha(static_cast<unsigned char>(o[0]))) o = prefix + o;
+  return o;
+}
+
+inline std::vector<pddl::TypedName> vars(std::initializer_list<std::pair<const char*, const char*>> vs) {
+  std::vector<pddl::TypedName> out;
+  for (auto [n, t] : vs) out.push_back(pddl::TypedName{n, {t}, {}});
+  return out;
+}
+
+using F = pddl::Formula;
+using E = pddl::Effect;
+inline F atom(const char* p, std::vector<std::string> args) { return F::make_atom(p, args); }
+
+}  // namespace detail
+
+/// Stability precedences: for every plank p whose minimal assembly (p and its transitive supports) fails the
+/// centre-of-mass test (it would tip: the fast necessary check, so this screen is cheap), a plank c (with its
+/// supports, not resting on p) whose addition makes that assembly stable under the full LP test is required
+/// first: `(must-precede c p)`. Planks no such c fixes are returned in `unbuildable` (they need temporary
+/// support). Instabilities the screen misses are caught by the stage-by-stage LP check of the produced order.
+[[nodiscard]] inline std::vector<std::pair<std::size_t, std::size_t>> stability_precedences(
+    const Structure& s, const Analysis& a, const StabilityOptions& opt, std::vector<std::size_t>* unbuildable = nullptr) {
+  const std::size_t n = s.planks.size();
+  auto closure = [&](std::size_t p) {  // p and everything below it
+    std::vector<char> in(n, 0);
+    std::vector<std::size_t> st{p};
+    in[p] = 1;
+    while (!st.empty()) {
+      const std::size_t k = st.back();
+      st.pop_back();
+      for (int j : a.supports[k])
+        if (j >= 0 && !in[static_cast<std::size_t>(j)]) in[static_cast<std::size_t>(j)] = 1, st.push_back(static_cast<std::size_t>(j));
+    }
+    return in;
+  };
+  StabilityOptions screen = opt;
+  screen.com_check = true;
+  screen.lp = false;
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::vector<char> A = closure(p);
+    if (check_stability(s, a, A, screen).stable) continue;
+    bool fixed = false;
+    for (std::size_t c = 0; c < n && !fixed; ++c) {
+      if (A[c]) continue;
+      const std::vector<char> C = closure(c);
+      if (C[p]) continue;  // c rests on p: it cannot come first
+      std::vector<char> B = A;
+      for (std::size_t k = 0; k < n; ++k) B[k] = B[k] || C[k];
+      if (check_stability(s, a, B, opt).stable) {
+        out.emplace_back(c, p);
+        fixed = true;
+      }
+    }
+    if (!fixed && unbuildable) unbuildable->push_back(p);
+  }
+  return out;
+}
+
+/// Generate the abstract model of an analysed structure (throws `plankton.keva.model.*` for structures the
+/// abstraction cannot express: more than 3 supports, more planks on a plank than `plank_capacity`).
+[[nodiscard]] inline AbstractModel make_abstract_model(const Structure& s, const Analysis& a, const ModelOptions& opt = {},
+                                                       const Hooks& hooks = {}) {
+  using detail::atom;
+  using F = pddl::Formula;
+  using E = pddl::Effect;
+  const std::size_t n = s.planks.size();
+  if (opt.robot.grippers < 1 || opt.stations < 1)
+    ::plankton::detail::throw_input_error("plankton.keva.model.bad_option", SourceLocation{"", 0, 0, "robot/stations"},
+                                          "the model needs at least one gripper and one station");
+  AbstractModel m;
+  // objects
+  std::map<std::string, int> used;
+  for (const auto& p : s.planks) {
+    std::string o = detail::pddl_name(p.name, "p-");
+    if (used[o]++ > 0) o += "-" + std::to_string(used[o]);
+    m.plank_object.push_back(o);
+  }
+  std::vector<std::size_t> carried(n, 0);
+  int on_table = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    int planks_below = 0;
+    for (int j : a.supports[i]) {
+      if (j < 0) ++on_table;
+      else ++carried[static_cast<std::size_t>(j)], ++planks_below;
+    }
+    if (planks_below > 3 || (planks_below > 0 && a.on_table(i)))
+      ::plankton::detail::throw_input_error("plankton.keva.model.too_many_supports", SourceLocation{"", 0, 0, s.planks[i].name},
+                                            "plank '" + s.planks[i].name + "' rests on " + std::to_string(a.supports[i].size()) +
+                                                " supports; the abstract model places a plank on the table or on 1, 2 or 3 planks");
+  }
+  for (std::size_t j = 0; j < n; ++j)
+    if (static_cast<int>(carried[j]) > opt.plank_capacity)
+      ::plankton::detail::throw_input_error("plankton.keva.model.too_many_on_plank", SourceLocation{"", 0, 0, s.planks[j].name},
+                                            "plank '" + s.planks[j].name + "' carries " + std::to_string(carried[j]) +
+                                                " planks; at most " + std::to_string(opt.plank_capacity) + " fit side by side");
+  const int table_cap = opt.table_capacity > 0 ? opt.table_capacity : std::max(3, on_table);
+  if (table_cap < on_table)
+    ::plankton::detail::throw_input_error("plankton.keva.model.table_capacity", SourceLocation{"", 0, 0, "table_capacity"},
+                                          std::to_string(on_table) + " planks rest on the table but its capacity is " + std::to_string(table_cap));
+  const int max_count = std::max(table_cap, opt.plank_capacity);
+  auto cnt = [](int k) { return "n" + std::to_string(k); };
+
+  // ---- domain ----
+  pddl::Domain& d = m.domain;
+  d.name = "keva-abstract";
+  for (const char* r : {":strips", ":typing", ":negative-preconditions", ":conditional-effects"})
+    d.requirements.push_back(pddl::Requirement{r, {}});
+  for (const char* t : {"plank", "gripper", "station", "orient", "count"}) d.types.push_back(pddl::TypedName{t, {}, {}});
+  for (const char* c : {"horizontal", "vertical", "sideways"}) d.constants.push_back(pddl::TypedName{c, {"orient"}, {}});
+  auto pred = [&](const char* name, std::initializer_list<std::pair<const char*, const char*>> ps) {
+    d.predicates.push_back(pddl::PredicateDecl{name, detail::vars(ps), {}});
+  };
+  pred("in-stock", {{"?p", "plank"}});
+  pred("at-station", {{"?p", "plank"}, {"?s", "station"}});
+  pred("station-free", {{"?s", "station"}});
+  pred("free", {{"?g", "gripper"}});
+  pred("holding", {{"?g", "gripper"}, {"?p", "plank"}});
+  pred("placed", {{"?p", "plank"}});
+  pred("unblocked", {{"?p", "plank"}});
+  pred("oriented", {{"?p", "plank"}, {"?o", "orient"}});
+  pred("on-table", {{"?p", "plank"}});
+  pred("on", {{"?p", "plank"}, {"?q", "plank"}});
+  pred("slots", {{"?q", "plank"}, {"?n", "count"}});
+  pred("table-slots", {{"?n", "count"}});
+  pred("succ", {{"?n", "count"}, {"?m", "count"}});
+  pred("plank-slot-free", {{"?q", "plank"}, {"?n", "count"}});
+  pred("table-slot-free", {{"?n", "count"}});
+  pred("target-orient", {{"?p", "plank"}, {"?o", "orient"}});
+  pred("target-table", {{"?p", "plank"}});
+  pred("target-on1", {{"?p", "plank"}, {"?q", "plank"}});
+  pred("target-on2", {{"?p", "plank"}, {"?q1", "plank"}, {"?q2", "plank"}});
+  pred("target-on3", {{"?p", "plank"}, {"?q1", "plank"}, {"?q2", "plank"}, {"?q3", "plank"}});
+  pred("obstructs", {{"?q", "plank"}, {"?p", "plank"}});
+  pred("cannot-place", {{"?g", "gripper"}, {"?p", "plank"}});
+  pred("cannot-pick", {{"?g", "gripper"}, {"?s", "station"}});
+  pred("must-precede", {{"?q", "plank"}, {"?p", "plank"}});
+
+  {  // human_place_plank: a person puts a plank at a free station
+    pddl::ActionDecl act;
+    act.name = "human_place_plank";
+    act.params = detail::vars({{"?p", "plank"}, {"?s", "station"}});
+    act.precondition = F::make_and({atom("in-stock", {"?p"}), atom("station-free", {"?s"})});
+    act.effect = E::make_and({E::make_del("in-stock", {"?p"}), E::make_del("station-free", {"?s"}),
+                              E::make_add("at-station", {"?p", "?s"})});
+    d.actions.push_back(std::move(act));
+  }
+  {  // pick_plank: a free gripper takes a plank from a station
+    pddl::ActionDecl act;
+    act.name = "pick_plank";
+    act.params = detail::vars({{"?g", "gripper"}, {"?p", "plank"}, {"?s", "station"}});
+    act.precondition = F::make_and({atom("free", {"?g"}), atom("at-station", {"?p", "?s"}),
+                                    F::make_not(atom("cannot-pick", {"?g", "?s"}))});
+    act.effect = E::make_and({E::make_del("free", {"?g"}), E::make_del("at-station", {"?p", "?s"}),
+                              E::make_add("station-free", {"?s"}), E::make_add("holding", {"?g", "?p"})});
+    d.actions.push_back(std::move(act));
+  }
+  // Hooks without quantified preconditions (whose DNF would explode): putting p down makes every plank it
+  // obstructs, and every plank that must precede it, "blocked" (unblocked deleted); a blocked plank can never
+  // go down, so a plan places those first. The positive fluent lets delete-relaxation heuristics see the dead end.
+  auto common_pre = [&](std::vector<F> pre) {
+    pre.push_back(atom("holding", {"?g", "?p"}));
+    pre.push_back(atom("target-orient", {"?p", "?o"}));
+    pre.push_back(atom("unblocked", {"?p"}));
+    pre.push_back(F::make_not(atom("cannot-place", {"?g", "?p"})));
+    return F::make_and(std::move(pre));
+  };
+  auto common_eff = [&](std::vector<E> eff) {
+    eff.push_back(E::make_del("holding", {"?g", "?p"}));
+    eff.push_back(E::make_add("free", {"?g"}));
+    eff.push_back(E::make_add("placed", {"?p"}));
+    eff.push_back(E::make_add("oriented", {"?p", "?o"}));
+    eff.push_back(E::make_forall(detail::vars({{"?x", "plank"}}),
+                                 E::make_when(atom("obstructs", {"?p", "?x"}), E::make_del("unblocked", {"?x"}))));
+    eff.push_back(E::make_forall(detail::vars({{"?x", "plank"}}),
+                                 E::make_when(atom("must-precede", {"?x", "?p"}), E::make_del("unblocked", {"?x"}))));
+    return E::make_and(std::move(eff));
+  };
+  {
+    pddl::ActionDecl act;
+    act.name = "put_down_on_table";
+    act.params = detail::vars({{"?g", "gripper"}, {"?p", "plank"}, {"?o", "orient"}, {"?n", "count"}, {"?m", "count"}});
+    act.precondition = common_pre({atom("target-table", {"?p"}), atom("table-slots", {"?n"}), atom("table-slot-free", {"?n"}),
+                                   atom("succ", {"?n", "?m"})});
+    act.effect = common_eff({E::make_add("on-table", {"?p"}), E::make_del("table-slots", {"?n"}), E::make_add("table-slots", {"?m"})});
+    d.actions.push_back(std::move(act));
+  }
+  for (int k = 1; k <= 3; ++k) {
+    pddl::ActionDecl act;
+    act.name = "put_down_on_" + std::to_string(k);
+    act.params = detail::vars({{"?g", "gripper"}, {"?p", "plank"}, {"?o", "orient"}});
+    std::vector<std::string> target{"?p"};
+    std::vector<F> pre;
+    std::vector<E> eff;
+    for (int j = 1; j <= k; ++j) {
+      const std::string q = "?q" + std::to_string(j), nn = "?n" + std::to_string(j), mm = "?m" + std::to_string(j);
+      act.params.push_back(pddl::TypedName{q, {"plank"}, {}});
+      act.params.push_back(pddl::TypedName{nn, {"count"}, {}});
+      act.params.push_back(pddl::TypedName{mm, {"count"}, {}});
+      target.push_back(q);
+      pre.push_back(atom("placed", {q}));
+      pre.push_back(atom("slots", {q, nn}));
+      pre.push_back(atom("plank-slot-free", {q, nn}));
+      pre.push_back(atom("succ", {nn, mm}));
+      eff.push_back(E::make_add("on", {"?p", q}));
+      eff.push_back(E::make_del("slots", {q, nn}));
+      eff.push_back(E::make_add("slots", {q, mm}));
+    }
+    const std::string tp = "target-on" + std::to_string(k);
+    pre.insert(pre.begin(), F::make_atom(tp, target));
+    act.precondition = common_pre(std::move(pre));
+    act.effect = common_eff(std::move(eff));
+    d.actions.push_back(std::move(act));
+  }
+
+  // ---- problem ----
+  pddl::Problem& p = m.problem;
+  p.name = detail::pddl_name(s.name, "s-");
+  p.domain_name = d.name;
+  auto obj = [&](const std::string& name, const char* type) { p.objects.push_back(pddl::TypedName{name, {type}, {}}); };
+  for (const auto& o : m.plank_object) obj(o, "plank");
+  for (int g = 0; g < opt.robot.grippers; ++g) obj("g" + std::to_string(g + 1), "gripper");
+  for (int k = 0; k < opt.stations; ++k) obj("s" + std::to_string(k + 1), "station");
+  for (int k = 0; k <= max_count; ++k) obj(cnt(k), "count");
+  auto init = [&](const std::string& pr, std::vector<std::string> args) { p.init.push_back(F::make_atom(pr, args).atom); };
+  for (const auto& o : m.plank_object) init("in-stock", {o}), init("slots", {o, cnt(0)}), init("unblocked", {o});
+  for (int k = 0; k < opt.stations; ++k) init("station-free", {"s" + std::to_string(k + 1)});
+  for (int g = 0; g < opt.robot.grippers; ++g) init("free", {"g" + std::to_string(g + 1)});
+  init("table-slots", {cnt(0)});
+  for (int k = 0; k < max_count; ++k) init("succ", {cnt(k), cnt(k + 1)});
+  // a plank takes at most plank_capacity (3) planks side by side; the static facts stop at the number it
+  // carries in the target, which changes no plan but keeps relaxed reachability (and the grounding) tight
+  for (std::size_t j = 0; j < n; ++j)
+    for (int k = 0; k < std::min(opt.plank_capacity, static_cast<int>(carried[j])); ++k)
+      init("plank-slot-free", {m.plank_object[j], cnt(k)});
+  for (int k = 0; k < table_cap; ++k) init("table-slot-free", {cnt(k)});
+  std::vector<F> goal;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string o(to_string(a.orientation[i]));
+    init("target-orient", {m.plank_object[i], o});
+    goal.push_back(atom("oriented", {m.plank_object[i], o}));
+    if (a.on_table(i)) {
+      init("target-table", {m.plank_object[i]});
+      goal.push_back(atom("on-table", {m.plank_object[i]}));
+      continue;
+    }
+    std::vector<std::string> args{m.plank_object[i]};
+    for (int j : a.supports[i]) {
+      args.push_back(m.plank_object[static_cast<std::size_t>(j)]);
+      goal.push_back(atom("on", {m.plank_object[i], m.plank_object[static_cast<std::size_t>(j)]}));
+    }
+    init("target-on" + std::to_string(args.size() - 1), args);
+  }
+  p.goal = F::make_and(std::move(goal));
+  auto check = [&](std::size_t i, const char* what) {
+    if (i >= n)
+      ::plankton::detail::throw_input_error("plankton.keva.model.bad_hook", SourceLocation{"", 0, 0, what},
+                                            std::string(what) + " names plank index " + std::to_string(i) + " of " + std::to_string(n));
+  };
+  for (auto [q, pl] : hooks.obstructs) check(q, "obstructs"), check(pl, "obstructs"), init("obstructs", {m.plank_object[q], m.plank_object[pl]});
+  for (auto [g, pl] : hooks.cannot_place) {
+    check(pl, "cannot_place");
+    if (g < 0 || g >= opt.robot.grippers)
+      ::plankton::detail::throw_input_error("plankton.keva.model.bad_hook", SourceLocation{"", 0, 0, "cannot_place"},
+                                            "gripper index " + std::to_string(g) + " out of range");
+    init("cannot-place", {"g" + std::to_string(g + 1), m.plank_object[pl]});
+  }
+  for (auto [g, st] : hooks.cannot_pick) {
+    if (g < 0 || g >= opt.robot.grippers || st < 0 || st >= opt.stations)
+      ::plankton::detail::throw_input_error("plankton.keva.model.bad_hook", SourceLocation{"", 0, 0, "cannot_pick"},
+                                            "gripper or station index out of range");
+    init("cannot-pick", {"g" + std::to_string(g + 1), "s" + std::to_string(st + 1)});
+  }
+  auto prec = hooks.must_precede;
+  if (opt.stability_order) {
+    m.must_precede = stability_precedences(s, a, opt.stability, &m.unbuildable);
+    prec.insert(prec.end(), m.must_precede.begin(), m.must_precede.end());
+  }
+  for (auto [q, pl] : prec) check(q, "must_precede"), check(pl, "must_precede"), init("must-precede", {m.plank_object[q], m.plank_object[pl]});
+  return m;
+}
+
+/// A solved abstract problem: the plan, the placement order it implies and its stability check.
+struct BuildPlan {
+  Status status = Status::failed;         ///< the planner's status
+  symbolic::Plan plan;                    ///< ground action ids into `task`
+  std::vector<std::string> steps;         ///< action names, e.g. "(put_down_on_2 g1 p3 horizontal p1 n0 n1 p2 n0 n1)"
+  std::vector<std::size_t> order;         ///< plank indices in the order they are put down
+  std::vector<int> gripper;               ///< per plank index: the gripper (0-based) that put it down, -1 if none
+  bool valid = false;                     ///< the plan passed `symbolic::validate`
+  bool supports_first = false;            ///< every plank is put down after all its supports
+  OrderCheck stability;                   ///< stage-by-stage stability of `order`
+  bool repaired = false;                  ///< `order` was repaired after an unstable stage (see keva.md)
+  double ground_s = 0, search_s = 0;      ///< timings
+  std::size_t atoms = 0, actions = 0;     ///< grounded task size
+};
+
+/// Ground (with the pddl loader) and solve (with the symbolic planner) an abstract model, validate the plan,
+/// check that supports come first, check the stability of every stage and repair the order if needed.
+[[nodiscard]] inline BuildPlan solve_abstract(const AbstractModel& m, const Structure& s, const Analysis& a,
+                                              const symbolic::SearchOptions& sopt = {}, const StabilityOptions& stab = {},
+                                              bool check_stages = true) {
+  BuildPlan out;
+  Stopwatch sw;
+  const auto loaded = pddl::load_strings(m.domain_text(), m.problem_text(), pddl::Options{}, "<keva-domain>", "<keva-problem>");
+  out.ground_s = sw.seconds();
+  out.atoms = loaded.task.atoms.size();
+  out.actions = loaded.task.actions.size();
+  sw.reset();
+  const auto res = symbolic::plan(loaded.task, sopt);
+  out.search_s = sw.seconds();
+  out.status = res.status;
+  if (!has_solution(res.status)) return out;
+  out.plan = res.plan;
+  out.valid = symbolic::validate(loaded.task, res.plan).valid;
+  out.gripper.assign(s.planks.size(), -1);
+  for (auto id : res.plan) {
+    const auto& act = loaded.task.actions[id];
+    out.steps.push_back(loaded.task.action_name(id));
+    if (act.name.rfind("put_down_on", 0) == 0 && act.args.size() >= 2) {
+      if (auto i = m.plank_of(act.args[1])) {
+        out.order.push_back(*i);
+        out.gripper[*i] = std::stoi(act.args[0].substr(1)) - 1;
+      }
+    }
+  }
+  out.supports_first = out.order.size() == s.planks.size();
+  std::vector<char> placed(s.planks.size(), 0);
+  for (std::size_t i : out.order) {
+    for (int j : a.supports[i])
+      if (j >= 0 && !placed[static_cast<std::size_t>(j)]) out.supports_first = false;
+    placed[i] = 1;
+  }
+  if (check_stages) {
+    out.stability = check_order(s, a, out.order, stab);
+    if (!out.stability.stable) {
+      if (auto fixed = repair_order(s, a, out.order, stab)) {
+        out.order = *fixed;
+        out.repaired = true;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace plankton::keva
+// #include <plankton/keva/load.hpp>
+// SPDX-License-Identifier: MIT
+/// @file keva/load.hpp
+/// One entry point for "FILE or NAME": a JSON or Collada file (by extension, else by content), or a library
+/// structure such as `tower:12`.
+
+
+#include <filesystem>
+#include <string>
+
+namespace plankton::keva {
+
+/// Load `spec`: an existing file (`.json`, `.dae`; other extensions by their first character), or a library
+/// name. Throws `plankton.keva.io.not_found` when it is neither (the message lists the library names).
+[[nodiscard]] inline Loaded load_structure(const std::string& spec, const LoadOptions& opt = {}) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(spec, ec)) {
+    const std::string ext = std::filesystem::path(spec).extension().string();
+    if (ext == ".json") return load_json_file(spec, opt);
+    if (ext == ".dae") return load_collada_file(spec, opt);
+    const std::string text = read_text_file(spec);
+    const auto first = text.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && text[first] == '<') return load_collada_string(text, spec, opt);
+    return load_json_string(text, spec, opt);
+  }
+  if (is_library_name(spec)) {
+    Loaded out;
+    out.structure = make_structure(spec, opt.plank ? *opt.plank : PlankSize{});
+    out.report.source = spec;
+    out.report.format = "library";
+    return out;
+  }
+  std::string names;
+  for (const auto& e : library_entries()) names += (names.empty() ? "" : ", ") + e.syntax;
+  ::plankton::detail::throw_input_error("plankton.keva.io.not_found", SourceLocation{spec, 0, 0, ""},
+                                        "no such file, and not a library structure (library: " + names + ")");
+}
+
+}  // namespace plankton::keva
+#endif
+
+#if defined(PLANKTON_WITH_FCL) && defined(PLANKTON_WITH_KEVA)
+// #include <plankton/tamp.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp.hpp
+/// Umbrella header of the tamp module: work scenes, pose generators, plan refinement with backtracking and
+/// error-guided replanning, timed trajectories, result.json and its independent verification.
+
+// #include <plankton/tamp/generator.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/generator.hpp
+/// Lazy, seeded generators of continuous action parameters (thesis 2.2): the `Generator` concept and the
+/// combinators refinement uses to bind an abstract action's arguments (grasp -> IK solution -> motion).
+///
+/// A generator is pulled with `next()` and yields `std::nullopt` once exhausted. Generators are cheap to
+/// create and deterministic for a given seed, so backtracking can re-create the same candidate stream.
+
+#include <concepts>
+#include <cstddef>
+#include <numeric>
+#include <optional>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::tamp {
+
+/// A lazy source of candidates: `next()` returns the next one or `std::nullopt` when exhausted.
+template <class G>
+concept Generator = requires(G& g) {
+  typename G::value_type;
+  { g.next() } -> std::same_as<std::optional<typename G::value_type>>;
+};
+
+/// Visits a finite candidate list in a seeded random order (lazy Fisher-Yates: O(1) per draw).
+template <class T>
+class ShuffledGenerator {
+ public:
+  using value_type = T;  ///< candidate type
+  /// Candidates `items`, order drawn from `seed`; `shuffle = false` keeps the given order.
+  ShuffledGenerator(std::vector<T> items, std::uint64_t seed, bool shuffle = true)
+      : items_(std::move(items)), rng_(seed), shuffle_(shuffle) {}
+  /// Next candidate, or nullopt.
+  std::optional<T> next() {
+    if (pos_ >= items_.size()) return std::nullopt;
+    if (shuffle_) {
+      const std::size_t j = pos_ + static_cast<std::size_t>(rng_.below(items_.size() - pos_));
+      std::swap(items_[pos_], items_[j]);
+    }
+    return items_[pos_++];
+  }
+  /// Number of candidates not drawn yet.
+  [[nodiscard]] std::size_t remaining() const noexcept { return items_.size() - pos_; }
+
+ private:
+  std::vector<T> items_;
+  Rng rng_;
+  bool shuffle_;
+  std::size_t pos_ = 0;
+};
+
+/// Yields the values of an inner generator that satisfy a predicate; counts the rejected ones.
+template <Generator G, class Pred>
+class FilterGenerator {
+ public:
+  using value_type = typename G::value_type;  ///< candidate type
+  /// Wrap `inner`, keep values with `pred(value) == true`.
+  FilterGenerator(G inner, Pred pred) : inner_(std::move(inner)), pred_(std::move(pred)) {}
+  /// Next accepted candidate, or nullopt when the inner generator is exhausted.
+  std::optional<value_type> next() {
+    while (auto v = inner_.next()) {
+      if (pred_(*v)) return v;
+      ++rejected_;
+    }
+    return std::nullopt;
+  }
+  /// Candidates the predicate rejected so far.
+  [[nodiscard]] std::size_t rejected() const noexcept { return rejected_; }
+
+ private:
+  G inner_;
+  Pred pred_;
+  std::size_t rejected_ = 0;
+};
+
+/// For each value of an outer generator, the values of the inner generator `make(outer_value)`, as pairs.
+/// This is how a grasp generator composes with an IK generator: (grasp, configuration) candidates.
+template <Generator Outer, class MakeInner>
+class ChainGenerator {
+ public:
+  using inner_type = std::invoke_result_t<MakeInner&, const typename Outer::value_type&>;  ///< inner generator
+  using value_type = std::pair<typename Outer::value_type, typename inner_type::value_type>;  ///< pair yielded
+  /// Chain `outer` with `make`, which builds the inner generator for one outer value.
+  ChainGenerator(Outer outer, MakeInner make) : outer_(std::move(outer)), make_(std::move(make)) {}
+  /// Next (outer, inner) pair, or nullopt.
+  std::optional<value_type> next() {
+    for (;;) {
+      if (!current_) {
+        auto o = outer_.next();
+        if (!o) return std::nullopt;
+        current_outer_ = std::move(*o);
+        current_.emplace(make_(*current_outer_));
+      }
+      if (auto i = current_->next()) return value_type{*current_outer_, std::move(*i)};
+      current_.reset();
+    }
+  }
+
+ private:
+  Outer outer_;
+  MakeInner make_;
+  std::optional<typename Outer::value_type> current_outer_;
+  std::optional<inner_type> current_;
+};
+
+/// Drain up to `limit` values of a generator into a vector.
+template <Generator G>
+[[nodiscard]] std::vector<typename G::value_type> take(G& g, std::size_t limit) {
+  std::vector<typename G::value_type> out;
+  while (out.size() < limit) {
+    auto v = g.next();
+    if (!v) break;
+    out.push_back(std::move(*v));
+  }
+  return out;
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/grasp.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/grasp.hpp
+/// Grasp candidates for box-shaped parts (planks) and the gripper poses they induce (thesis 2.2).
+///
+/// A grasp is the TCP pose in the object frame, `object_T_tcp`. With the object at `world_T_object`, the
+/// gripper goes to `world_T_tcp = world_T_object * object_T_tcp`; this is the thesis' `G_R = R_OR^-1 * O_OR`
+/// written with right-multiplied transforms: `O_OR` is the object's pose in the robot frame and
+/// `R_OR = tcp_T_object` the object's pose relative to the gripper, so `G_R = O_OR * R_OR^-1`.
+///
+/// Candidates come from the box's symmetry: the fingers close across a dimension that fits between the jaws,
+/// the gripper approaches along one of the two other axes from either side, both finger assignments (a flip
+/// about the approach axis), and several offsets along the remaining axis; so a grasp that collides with
+/// already placed planks can be swapped for another one.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace plankton::tamp {
+
+/// Geometry of a parallel-jaw gripper relative to its TCP frame.
+struct GripperSpec {
+  Vec3 approach_axis{0, 0, 1};  ///< unit axis of the TCP frame pointing from the palm towards the object
+  Vec3 closing_axis{1, 0, 0};   ///< unit axis of the TCP frame along which the fingers close
+  double max_opening = 0.050;   ///< widest jaw gap (m)
+  double finger_tip = 0.0217;   ///< distance from the TCP to the fingertips along the approach axis (m)
+  double pad_length = 0.052;    ///< finger length in contact range, tip backwards (m)
+  double clearance = 0.012;     ///< extra opening beyond the part's width when approaching (m): the fitted finger
+                                ///< primitives stand a few mm proud of the pads
+  double tip_margin = 0.001;    ///< keep the fingertips this far inside the far face (m)
+  double palm_margin = 0.003;   ///< keep the part's near face this far in front of the palm (the pads' back end, m)
+
+  /// YuMi Smart Gripper with servo fingers: TCP = gripper_*_base + 0.1142 z, fingers close along x, tips at
+  /// 0.1359 (KINEMATICS.md §1.3).
+  [[nodiscard]] static GripperSpec yumi() noexcept { return {}; }
+  /// Fetch gripper: TCP = gripper_link, approach +x, closing along y, pads x in [-0.029, 0.031], gap <= 0.10 m
+  /// (KINEMATICS.md §2.3).
+  [[nodiscard]] static GripperSpec fetch() noexcept {
+    GripperSpec g;
+    g.approach_axis = Vec3(1, 0, 0);
+    g.closing_axis = Vec3(0, 1, 0);
+    g.max_opening = 0.100;
+    g.finger_tip = 0.031;
+    g.pad_length = 0.060;
+    return g;
+  }
+};
+
+/// Which grasp variants to generate.
+struct GraspSampling {
+  int offsets = 3;            ///< number of positions along the free axis (1 = centre only)
+  double offset_span = 0.5;   ///< offsets cover this fraction of the free half-length (0..1)
+  double min_contact = 0.004; ///< minimum overlap of the finger pads with the part along the approach (m)
+};
+
+/// One grasp of a box: the TCP pose in the object frame plus how it was built.
+struct BoxGrasp {
+  Pose object_T_tcp = Pose::Identity();  ///< TCP pose in the object frame
+  int closing_axis = 0;                  ///< object axis the fingers squeeze (0 x, 1 y, 2 z)
+  int approach_axis = 2;                 ///< object axis the gripper approaches along
+  int approach_side = 1;                 ///< +1: from the object's +axis side, -1: from the - side
+  int flip = 0;                          ///< 0/1: finger assignment (rotation by pi about the approach axis)
+  double offset = 0;                     ///< TCP offset along the free axis (m)
+  double opening = 0;                    ///< jaw gap when holding the part (m) = its size along closing_axis
+  double approach_opening = 0;           ///< jaw gap while approaching (opening + clearance, capped)
+};
+
+/// All grasps of a box with full sizes `dims` (object frame centred on the box) for a gripper.
+/// Deterministic order: closing axis, approach axis, side, flip, offset.
+[[nodiscard]] inline std::vector<BoxGrasp> box_grasps(const Vec3& dims, const GripperSpec& g,
+                                                      const GraspSampling& s = {}) {
+  std::vector<BoxGrasp> out;
+  // canonical gripper frame (x = closing, y = z cross x, z = approach) expressed in the TCP frame
+  Eigen::Matrix3d tcp_R_can;
+  tcp_R_can.col(0) = g.closing_axis.normalized();
+  tcp_R_can.col(2) = g.approach_axis.normalized();
+  tcp_R_can.col(1) = tcp_R_can.col(2).cross(tcp_R_can.col(0));
+  for (int c = 0; c < 3; ++c) {
+    if (dims[c] > g.max_opening) continue;
+    for (int a = 0; a < 3; ++a) {
+      if (a == c) continue;
+      const int r = 3 - a - c;
+      // TCP offset u along the approach direction from the centre (the part spans [-u - d/2, -u + d/2] ahead
+      // of the TCP): centred unless the tips would poke out of the far face, and never so deep that the near
+      // face reaches the palm (a long axis is held by its end, the rest sticking out beyond the tips).
+      const double u = std::min({0.0, dims[a] / 2 - g.tip_margin - g.finger_tip,
+                                 g.pad_length - g.finger_tip - dims[a] / 2 - g.palm_margin});
+      const double contact = std::min(u + g.finger_tip, dims[a] / 2) - std::max(u + g.finger_tip - g.pad_length, -dims[a] / 2);
+      if (contact < s.min_contact) continue;
+      const double half_free = dims[r] / 2;
+      for (int side : {1, -1}) {
+        for (int flip = 0; flip < 2; ++flip) {
+          for (int k = 0; k < std::max(1, s.offsets); ++k) {
+            const double frac = s.offsets <= 1 ? 0.0 : -1.0 + 2.0 * k / (s.offsets - 1);
+            const double offset = frac * s.offset_span * half_free;
+            Vec3 approach = Vec3::Zero();
+            approach[a] = -side;  // gripper sits on the +side and moves towards -side
+            Vec3 closing = Vec3::Zero();
+            closing[c] = flip ? -1.0 : 1.0;
+            Eigen::Matrix3d obj_R_can;
+            obj_R_can.col(0) = closing;
+            obj_R_can.col(2) = approach;
+            obj_R_can.col(1) = approach.cross(closing);
+            BoxGrasp b;
+            b.object_T_tcp.linear() = obj_R_can * tcp_R_can.transpose();
+            Vec3 p = u * approach;
+            p[r] += offset;
+            b.object_T_tcp.translation() = p;
+            b.closing_axis = c;
+            b.approach_axis = a;
+            b.approach_side = side;
+            b.flip = flip;
+            b.offset = offset;
+            b.opening = dims[c];
+            b.approach_opening = std::min(g.max_opening, dims[c] + g.clearance);
+            out.push_back(b);
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+/// The TCP pose that holds an object at `world_T_object` with `grasp` (G_R = O_OR * R_OR^-1).
+[[nodiscard]] inline Pose gripper_pose(const Pose& world_T_object, const BoxGrasp& grasp) noexcept {
+  return world_T_object * grasp.object_T_tcp;
+}
+
+/// The object pose held by a TCP at `world_T_tcp` with `grasp` (inverse of gripper_pose).
+[[nodiscard]] inline Pose held_object_pose(const Pose& world_T_tcp, const BoxGrasp& grasp) noexcept {
+  return world_T_tcp * grasp.object_T_tcp.inverse();
+}
+
+/// Unit approach direction of a TCP pose in the world (the gripper spec's approach axis, rotated).
+[[nodiscard]] inline Vec3 approach_direction(const Pose& world_T_tcp, const GripperSpec& g) noexcept {
+  return world_T_tcp.linear() * g.approach_axis.normalized();
+}
+
+/// Pose `distance` metres back along the approach direction (pre-grasp, pre-put-down, post-put-down retreat).
+[[nodiscard]] inline Pose backed_off(const Pose& world_T_tcp, const GripperSpec& g, double distance) noexcept {
+  Pose T = world_T_tcp;
+  T.translation() -= distance * approach_direction(world_T_tcp, g);
+  return T;
+}
+
+/// Pose lifted `distance` metres along world +z (post-grasp lift).
+[[nodiscard]] inline Pose lifted(const Pose& world_T_tcp, double distance) noexcept {
+  Pose T = world_T_tcp;
+  T.translation().z() += distance;
+  return T;
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/scene.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/scene.hpp
+/// Work scenes for building: obstacles (tables, stations), plank stations and the work surface on which a
+/// structure is placed, for YuMi and Fetch, modelled on the thesis' set-up; plus the JSON scene file that
+/// overrides them and the structure placement `(x, y, yaw)`.
+///
+/// Scene file (the collision scene format of `plankton motion --scene`, plus stations and a work surface):
+/// ```json
+/// {"objects":  [{"id": "work_table", "shape": "box", "size": [0.6, 1.0, 0.05], "pose": [x, y, z, qx, qy, qz, qw]}],
+///  "stations": [{"id": "station_left", "pose": [x, y, z, qx, qy, qz, qw]}],
+///  "work_surface": {"z": -0.1, "min": [0.25, -0.3], "max": [0.55, 0.3]}}
+/// ```
+/// A station's `pose` is the pose of a plank's centre frame (x along the length, z along the thickness) when it
+/// lies on the station, in the robot base frame. `work_surface` (optional) gives the table height on which
+/// structures stand and the area (x, y) automatic placement samples from; without it the default scene's is kept.
+/// Every field is checked: ids `plankton.tamp.scene.{parse, io, type, missing_field, unknown_field, value,
+/// duplicate_id, no_station}`; object errors are the collision module's `plankton.scene.*` with field paths.
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::tamp {
+
+/// Which robot a scene is made for.
+enum class RobotKind : std::uint8_t {
+  yumi,   ///< ABB YuMi, two arms, base frame `yumi_body`
+  fetch,  ///< Fetch, one arm + torso, base frame `base_link`
+};
+
+/// "yumi" / "fetch".
+[[nodiscard]] constexpr std::string_view to_string(RobotKind r) noexcept { return r == RobotKind::yumi ? "yumi" : "fetch"; }
+
+/// A plank station: where a person puts the next plank (thesis: `human_place_plank`).
+struct Station {
+  std::string id;                ///< e.g. "station_left"
+  Pose plank_pose = Pose::Identity();  ///< pose of a plank's centre frame lying on the station (base frame)
+};
+
+/// The table area structures are placed on.
+struct WorkSurface {
+  double z = 0;                      ///< table-top height (structure z = 0), base frame
+  Eigen::Vector2d min{0.3, -0.2};    ///< lower (x, y) corner of the placement area
+  Eigen::Vector2d max{0.5, 0.2};     ///< upper (x, y) corner of the placement area
+  Eigen::Vector2d nominal{0.4, 0};   ///< default placement (x, y) when none is given and sampling is off
+};
+
+/// A work scene: obstacles, stations and the work surface, in the robot base frame.
+struct WorkScene {
+  RobotKind robot = RobotKind::yumi;  ///< robot the scene is for
+  collision::Scene obstacles;         ///< tables, station pads, other fixed objects
+  std::vector<Station> stations;      ///< plank stations (at least one)
+  WorkSurface surface;                ///< where structures stand
+
+  /// Index of station `id`, -1 if none.
+  [[nodiscard]] int station_index(std::string_view id) const noexcept {
+    for (std::size_t i = 0; i < stations.size(); ++i)
+      if (stations[i].id == id) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+/// Placement of a structure on the work surface: world_T_structure = Trans(x, y, surface z) * Rz(yaw).
+struct Placement {
+  double x = 0;    ///< base-frame x of the structure origin (m)
+  double y = 0;    ///< base-frame y (m)
+  double yaw = 0;  ///< rotation about z (rad)
+
+  /// The structure frame in the robot base frame for a surface at height `z`.
+  [[nodiscard]] Pose pose(double z) const noexcept {
+    Pose T = rotation(Vec3::UnitZ(), yaw);
+    T.translation() = Vec3(x, y, z);
+    return T;
+  }
+};
+
+namespace detail {
+
+/// Box obstacle helper: full sizes, centre.
+inline collision::SceneObject box_object(std::string id, double sx, double sy, double sz, const Vec3& centre) {
+  return {std::move(id), collision::Geometry::box(sx, sy, sz), translation(centre.x(), centre.y(), centre.z())};
+}
+
+/// A station pad (a low box) with a plank lying on it, length along base x; returns the station.
+inline Station add_station(WorkScene& s, std::string id, double x, double y, double table_z, double yaw,
+                           const keva::PlankSize& plank, double pad_h) {
+  // a narrow pedestal under the plank's middle: fingers closing around the plank clear it
+  Pose pad = rotation(Vec3::UnitZ(), yaw);
+  pad.translation() = Vec3(x, y, table_z + pad_h / 2);
+  s.obstacles.objects.push_back({id + "_pad", collision::Geometry::box(plank.length * 0.4, plank.width * 0.5, pad_h), pad});
+  Station st;
+  st.id = std::move(id);
+  st.plank_pose = rotation(Vec3::UnitZ(), yaw);
+  st.plank_pose.translation() = Vec3(x, y, table_z + pad_h + plank.thickness / 2);
+  return st;
+}
+
+}  // namespace detail
+
+/// The default scene of `robot`: YuMi on its table (the work table, top at z = -0.1 in `yumi_body`, where the
+/// body's underside is) with one station per arm; Fetch in front of a table (top at 0.72 m) with one station.
+/// Geometry chosen so that the library structures placed at the nominal placement are reachable (checked by
+/// tests/unit/tamp with the IK of both robots).
+[[nodiscard]] inline WorkScene default_scene(RobotKind robot, const keva::PlankSize& plank = {}) {
+  WorkScene s;
+  s.robot = robot;
+  if (robot == RobotKind::yumi) {
+    const double top = -0.1;
+    // The table starts just in front of the body (its boxes reach x = 0.135) so the body never touches it.
+    s.obstacles.objects.push_back(detail::box_object("work_table", 0.60, 1.00, 0.05, Vec3(0.45, 0, top - 0.025)));
+    s.stations.push_back(detail::add_station(s, "station_left", 0.30, 0.30, top, 0.0, plank, 0.05));
+    s.stations.push_back(detail::add_station(s, "station_right", 0.30, -0.30, top, 0.0, plank, 0.05));
+    s.surface.z = top;
+    s.surface.min = {0.32, -0.10};
+    s.surface.max = {0.48, 0.10};
+    s.surface.nominal = {0.40, 0.0};
+  } else {
+    const double top = 0.72;
+    s.obstacles.objects.push_back(detail::box_object("work_table", 0.60, 1.20, 0.05, Vec3(0.80, 0, top - 0.025)));
+    s.stations.push_back(detail::add_station(s, "station", 0.58, 0.30, top, 0.0, plank, 0.10));
+    s.surface.z = top;
+    s.surface.min = {0.60, -0.12};
+    s.surface.max = {0.72, 0.08};
+    s.surface.nominal = {0.66, -0.05};
+  }
+  return s;
+}
+
+namespace detail {
+
+struct SceneFileReader {
+  std::string file;
+  [[noreturn]] void fail(const std::string& id, const std::string& field, const std::string& msg) const {
+    plankton::detail::throw_input_error("plankton.tamp.scene." + id, {file, 0, 0, field}, msg);
+  }
+  double number(const nlohmann::json& v, const std::string& field) const {
+    if (!v.is_number()) fail("type", field, "expected a number, got " + std::string(v.type_name()));
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail("value", field, "number is not finite");
+    return x;
+  }
+  Pose pose(const nlohmann::json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != 7) fail("type", field, "expected [x, y, z, qx, qy, qz, qw]");
+    std::array<double, 7> a{};
+    for (std::size_t i = 0; i < 7; ++i) a[i] = number(v[i], field + "[" + std::to_string(i) + "]");
+    if (std::hypot(a[3], a[4], a[5]) + std::abs(a[6]) < 1e-9) fail("value", field, "zero quaternion");
+    return pose_from_array(a);
+  }
+  Eigen::Vector2d xy(const nlohmann::json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != 2) fail("type", field, "expected [x, y]");
+    return {number(v[0], field + "[0]"), number(v[1], field + "[1]")};
+  }
+};
+
+}  // namespace detail
+
+/// Parse a scene file's text over the default scene of `robot`: `objects` replaces the default obstacles,
+/// `stations` the default stations, `work_surface` the surface (each only if present).
+/// @throws InputError `plankton.tamp.scene.*` / `plankton.scene.*` naming the field.
+[[nodiscard]] inline WorkScene parse_work_scene(std::string_view text, RobotKind robot, const std::string& file = "<string>",
+                                                const keva::PlankSize& plank = {}) {
+  detail::SceneFileReader r{file};
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    int line = 1, col = 1;
+    for (std::size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) {
+      if (text[k] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    throw InputError("plankton.tamp.scene.parse", {file, line, col, ""}, std::string("invalid JSON: ") + e.what());
+  }
+  if (!j.is_object()) r.fail("type", "", "the scene must be a JSON object");
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key() != "objects" && it.key() != "stations" && it.key() != "work_surface")
+      r.fail("unknown_field", it.key(), "unknown top-level field '" + it.key() + "' (expected objects, stations, work_surface)");
+  WorkScene s = default_scene(robot, plank);
+  if (auto it = j.find("objects"); it != j.end()) {
+    nlohmann::json sub = nlohmann::json::object();
+    sub["objects"] = *it;
+    s.obstacles = collision::parse_scene(sub.dump(), file);
+  }
+  if (auto it = j.find("stations"); it != j.end()) {
+    if (!it->is_array()) r.fail("type", "stations", "\"stations\" must be an array");
+    s.stations.clear();
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const std::string path = "stations[" + std::to_string(i) + "]";
+      const auto& st = (*it)[i];
+      if (!st.is_object()) r.fail("type", path, "a station must be an object {\"id\", \"pose\"}");
+      for (auto f = st.begin(); f != st.end(); ++f)
+        if (f.key() != "id" && f.key() != "pose") r.fail("unknown_field", path + "." + f.key(), "unknown field '" + f.key() + "'");
+      if (!st.contains("id")) r.fail("missing_field", path + ".id", "missing field 'id'");
+      if (!st.contains("pose")) r.fail("missing_field", path + ".pose", "missing field 'pose'");
+      if (!st["id"].is_string() || st["id"].get<std::string>().empty())
+        r.fail("type", path + ".id", "station id must be a non-empty string");
+      Station station{st["id"].get<std::string>(), r.pose(st["pose"], path + ".pose")};
+      if (!seen.insert(station.id).second) r.fail("duplicate_id", path + ".id", "duplicate station id '" + station.id + "'");
+      s.stations.push_back(std::move(station));
+    }
+    if (s.stations.empty()) r.fail("no_station", "stations", "a scene needs at least one plank station");
+  }
+  if (auto it = j.find("work_surface"); it != j.end()) {
+    if (!it->is_object()) r.fail("type", "work_surface", "\"work_surface\" must be an object {z, min, max}");
+    for (auto f = it->begin(); f != it->end(); ++f)
+      if (f.key() != "z" && f.key() != "min" && f.key() != "max")
+        r.fail("unknown_field", "work_surface." + f.key(), "unknown field '" + f.key() + "'");
+    if (!it->contains("z")) r.fail("missing_field", "work_surface.z", "missing field 'z'");
+    s.surface.z = r.number((*it)["z"], "work_surface.z");
+    if (it->contains("min")) s.surface.min = r.xy((*it)["min"], "work_surface.min");
+    if (it->contains("max")) s.surface.max = r.xy((*it)["max"], "work_surface.max");
+    if (!(s.surface.min.array() <= s.surface.max.array()).all())
+      r.fail("value", "work_surface.max", "work_surface.max must not be below work_surface.min");
+    s.surface.nominal = 0.5 * (s.surface.min + s.surface.max);
+  }
+  return s;
+}
+
+/// Read a scene file (see parse_work_scene). @throws InputError `plankton.tamp.scene.io` when unreadable.
+[[nodiscard]] inline WorkScene load_work_scene(const std::string& path, RobotKind robot, const keva::PlankSize& plank = {}) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("plankton.tamp.scene.io", {path, 0, 0, ""}, "cannot open scene file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_work_scene(ss.str(), robot, path, plank);
+}
+
+/// JSON of a scene in the result.json form: `{"objects": [...], "stations": [{"id", "pose"}]}`.
+[[nodiscard]] inline nlohmann::json scene_json(const WorkScene& s) {
+  nlohmann::json j = nlohmann::json::parse(collision::scene_to_json(s.obstacles, -1));
+  nlohmann::json st = nlohmann::json::array();
+  for (const auto& x : s.stations) st.push_back({{"id", x.id}, {"pose", pose_to_array(x.plank_pose)}});
+  j["stations"] = st;
+  return j;
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/robots.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/robots.hpp
+/// The robots refinement plans for, as *arm groups*: a planning model (7-DOF YuMi arm view, 8-DOF Fetch arm +
+/// torso), where its joints sit in the whole-robot configuration that trajectories are written in, its home /
+/// tucked configuration, its gripper and its IK (all solutions, from the kinematics layer).
+///
+/// To plug in another robot: give it a `kinematics::Robot` planning model `M`, overloads of `solve_ik(M, ...)`,
+/// `with_gripper(M, jaw_gap)` and a `RobotSetup<M>` factory like `yumi_setup()` (docs/tamp.md).
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace plankton::tamp {
+
+/// The YuMi arm view refinement plans with: `kinematics::YumiArm` plus two allowed-collision pairs per arm,
+/// `yumi_body` - `yumi_link_2_*` and `yumi_link_5_*` - `gripper_*_base` (see `yumi_extra_allowed`). The capsule fitted to link 2 (KINEMATICS.md §3.1) overlaps the shoulder box of
+/// the body's three-box split in most configurations, including ABB's calibration pose (the real link sits in
+/// the shoulder housing next to joint 1), so without the pair almost no configuration is valid.
+/// `verify_result` allows the same pair (`yumi_extra_allowed`).
+class YumiPlanningArm : public kinematics::YumiArm {
+ public:
+  /// View of `arm` (see `kinematics::YumiArm`).
+  explicit YumiPlanningArm(kinematics::Arm arm, double gripper_opening = 0.0) : kinematics::YumiArm(arm, gripper_opening) {
+    for (const char* s : {"l", "r"}) {
+      extra_.emplace_back(link_index("yumi_body"), link_index(std::string("yumi_link_2_") + s));
+      extra_.emplace_back(link_index(std::string("yumi_link_5_") + s), link_index(std::string("gripper_") + s + "_base"));
+    }
+  }
+  /// The SRDF pairs of `kinematics::YumiArm` plus `yumi_extra_allowed`.
+  [[nodiscard]] bool allowed_collision(int a, int b) const noexcept {
+    if (kinematics::YumiArm::allowed_collision(a, b)) return true;
+    for (const auto& [x, y] : extra_)
+      if ((a == x && b == y) || (a == y && b == x)) return true;
+    return false;
+  }
+
+ private:
+  std::vector<std::pair<int, int>> extra_;
+};
+
+/// Link pairs (names) that the YuMi planning model allows beyond the SRDF (see `YumiPlanningArm`):
+/// `yumi_body` - `yumi_link_2_*` and `yumi_link_5_*` - `gripper_*_base` (two links apart across the wrist; their
+/// fitted capsule and box overlap whenever joint 6 bends, 43% of random configurations).
+[[nodiscard]] inline bool yumi_extra_allowed(std::string_view a, std::string_view b) noexcept {
+  auto one = [](std::string_view x, std::string_view y) {
+    return (x == "yumi_body" && (y == "yumi_link_2_l" || y == "yumi_link_2_r")) ||
+           (x == "yumi_link_5_l" && y == "gripper_l_base") || (x == "yumi_link_5_r" && y == "gripper_r_base");
+  };
+  return one(a, b) || one(b, a);
+}
+
+/// One independently planned arm (plus torso for Fetch) of a robot.
+template <class M>
+struct ArmGroup {
+  using Config = typename M::Config;  ///< group configuration
+  std::string name;                   ///< "left" / "right" (YuMi), "arm" (Fetch); used in events and in PDDL
+  M model;                            ///< planning model (the other arm frozen at its tucked configuration)
+  std::vector<int> whole_index;       ///< index of each group joint in the whole-robot configuration
+  Config home;                        ///< tucked / home configuration (YuMi: ABB calibration pose)
+  std::vector<int> finger_index;      ///< whole-configuration index of each finger joint (value = jaw gap / 2)
+  std::string tcp_link;               ///< URDF link that carries the TCP (for result.json)
+  Pose tcp_offset = Pose::Identity(); ///< TCP in that link's frame
+};
+
+/// A robot as refinement sees it.
+template <class M>
+struct RobotSetup {
+  RobotKind kind = RobotKind::yumi;         ///< which robot
+  std::string base_frame;                   ///< "yumi_body" / "base_link"
+  std::vector<std::string> joint_names;     ///< whole-robot configuration (URDF names)
+  Eigen::VectorXd lower, upper, velocity;   ///< whole-robot position and velocity limits
+  Eigen::VectorXd acceleration;             ///< whole-robot acceleration limits (see kinematics headers)
+  std::vector<ArmGroup<M>> groups;          ///< arms (YuMi: left, right; Fetch: arm)
+  GripperSpec gripper;                      ///< gripper geometry used for grasps
+  /// Whole-robot home configuration (every group at home).
+  [[nodiscard]] Eigen::VectorXd home() const {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joint_names.size()));
+    for (const auto& g : groups)
+      for (std::size_t i = 0; i < g.whole_index.size(); ++i) q[g.whole_index[i]] = g.home[static_cast<Eigen::Index>(i)];
+    return q;
+  }
+  /// Largest jaw gap of the gripper (m).
+  [[nodiscard]] double max_gap() const noexcept { return gripper.max_opening; }
+  /// Set every finger of every group in `q` to jaw gap `gap`.
+  void set_fingers(Eigen::VectorXd& q, double gap) const {
+    for (const auto& g : groups)
+      for (int f : g.finger_index) q[f] = gap / 2;
+  }
+  /// Index of the group called `name`, -1 if none.
+  [[nodiscard]] int group_index(std::string_view name) const noexcept {
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      if (groups[i].name == name) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+/// IK of a YuMi arm: all solutions within the options' budget (the kinematics layer's j7 sweep with a locked-6R
+/// solve per cell; YuMi has no closed form, KINEMATICS.md §1.4).
+[[nodiscard]] inline kinematics::IkResult<7> solve_ik(const YumiPlanningArm& m, const Pose& T,
+                                                      const kinematics::YumiArm::Config& seed,
+                                                      const kinematics::IkOptions& o) noexcept {
+  return kinematics::YumiIk(m).ik_all(T, seed, o);
+}
+
+/// IK of Fetch (closed form over the pan / torso sweep).
+[[nodiscard]] inline kinematics::IkResult<8> solve_ik(const kinematics::Fetch& m, const Pose& T,
+                                                      const kinematics::Fetch::Config& seed,
+                                                      const kinematics::IkOptions& o) noexcept {
+  return kinematics::FetchIk(m).ik_all(T, seed, o);
+}
+
+/// IK restricted to the branch of `seed` (for straight-line moves): Fetch fixes torso and pan at the seed's.
+[[nodiscard]] inline kinematics::IkResult<7> solve_ik_near(const YumiPlanningArm& m, const Pose& T,
+                                                           const kinematics::YumiArm::Config& seed,
+                                                           kinematics::IkOptions o) noexcept {
+  o.first_only = true;
+  o.budget = Budget::of_iterations(1);  // one LM run from the seed: stays on its branch
+  return kinematics::NumericIk<kinematics::YumiArm>(m).ik_all(T, seed, o);
+}
+
+/// IK restricted to the branch of `seed` (Fetch: torso and pan fixed at the seed's values).
+[[nodiscard]] inline kinematics::IkResult<8> solve_ik_near(const kinematics::Fetch& m, const Pose& T,
+                                                           const kinematics::Fetch::Config& seed,
+                                                           kinematics::IkOptions o) noexcept {
+  o.torso = seed[0];
+  o.free_value = seed[1];
+  return kinematics::FetchIk(m).ik_all(T, seed, o);
+}
+
+/// The YuMi model with both grippers at jaw gap `gap` (m).
+[[nodiscard]] inline YumiPlanningArm with_gripper(YumiPlanningArm m, double gap) {
+  m.set_gripper(gap / 2);
+  return m;
+}
+
+/// The Fetch model with its gripper at jaw gap `gap` (m).
+[[nodiscard]] inline kinematics::Fetch with_gripper(kinematics::Fetch m, double gap) {
+  m.set_gripper(gap / 2);
+  return m;
+}
+
+/// Tucked pose of a YuMi arm, where it waits while the other arm works: the first collision-free pose found by
+/// a seeded search around ABB's calibration pose (which the fitted collision model reports in collision), both
+/// arms mirrored, TCP at least 5 cm above the table and beside the body (|y| >= 0.15, x <= 0.35), clearance
+/// >= 1 cm to the body, the other arm and the default scene. Deterministic; computed once per process.
+[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_pose(kinematics::Arm a) {
+  using C7 = Eigen::Matrix<double, 7, 1>;
+  static const C7 left = [] {
+    auto mirror = [](C7 q) {
+      for (int i : {0, 2, 4, 6}) q[i] = -q[i];
+      return q;
+    };
+    const C7 cal = kinematics::yumi_calibration_pose(kinematics::Arm::left);
+    YumiPlanningArm L(kinematics::Arm::left, 0.02), R(kinematics::Arm::right, 0.02);
+    const WorkScene scene = default_scene(RobotKind::yumi);
+    Rng rng(0x7c4e);
+    for (int it = 0; it < 200000; ++it) {
+      const double sigma = 0.05 + 1.5 * std::min(1.0, it / 20000.0);
+      C7 q = cal;
+      for (int i = 0; i < 7; ++i) q[i] += rng.normal(0, sigma);
+      L.clamp(q);
+      const C7 qr = mirror(q);
+      if (!R.within_limits(qr)) continue;
+      const Vec3 t = L.tcp(q).translation();
+      if (t.z() < scene.surface.z + 0.05 || t.y() < 0.15 || t.x() > 0.35) continue;
+      L.set_other_arm(qr);
+      R.set_other_arm(q);
+      collision::RobotChecker<YumiPlanningArm> cl(L, scene.obstacles.to_world()), cr(R, scene.obstacles.to_world());
+      if (!cl.is_valid(q) || !cr.is_valid(qr)) continue;
+      if (cl.clearance(q).distance < 0.01 || cl.self_clearance(q).distance < 0.01 || cr.self_clearance(qr).distance < 0.01) continue;
+      return q;
+    }
+    return cal;
+  }();
+  C7 q = left;
+  if (a == kinematics::Arm::right)
+    for (int i : {0, 2, 4, 6}) q[i] = -q[i];
+  return q;
+}
+
+/// YuMi: whole configuration = the 14 arm joints (left arm then right arm, URDF chain order) and the two
+/// gripper joints (`gripper_l_joint`, `gripper_r_joint`: per-finger opening), exactly `kinematics::Yumi`'s.
+[[nodiscard]] inline RobotSetup<YumiPlanningArm> yumi_setup() {
+  using kinematics::Arm;
+  RobotSetup<YumiPlanningArm> s;
+  s.kind = RobotKind::yumi;
+  s.base_frame = "yumi_body";
+  s.gripper = GripperSpec::yumi();
+  const kinematics::Yumi whole;
+  for (const auto& n : whole.joint_names()) s.joint_names.emplace_back(n);
+  s.lower = whole.lower();
+  s.upper = whole.upper();
+  s.velocity = whole.max_velocity();
+  s.acceleration = whole.max_acceleration();
+  for (Arm a : {Arm::left, Arm::right}) {
+    ArmGroup<YumiPlanningArm> g{a == Arm::left ? "left" : "right", YumiPlanningArm(a), {}, {}, {}, {}, {}};
+    g.home = yumi_tuck_pose(a);
+    const int off = a == Arm::left ? 0 : 7;
+    for (int i = 0; i < 7; ++i) g.whole_index.push_back(off + i);
+    g.finger_index = {a == Arm::left ? 14 : 15};
+    g.tcp_link = a == Arm::left ? "gripper_l_base" : "gripper_r_base";
+    g.tcp_offset = g.model.tcp_offset();
+    s.groups.push_back(std::move(g));
+  }
+  // each arm plans with the other one waiting at its tucked pose
+  s.groups[0].model.set_other_arm(s.groups[1].home);
+  s.groups[1].model.set_other_arm(s.groups[0].home);
+  return s;
+}
+
+/// Fetch's home: the first configuration of a seeded search around fetch_teleop's tuck pose (torso 0.2 m up)
+/// that is collision-free with the jaws fully open in the default scene, with >= 1.5 cm clearance.
+/// Deterministic; computed once per process.
+[[nodiscard]] inline kinematics::Fetch::Config fetch_home_pose() {
+  using C = kinematics::Fetch::Config;
+  static const C home = [] {
+    C tuck;
+    tuck << 0.20, 1.32, 1.40, -0.20, 1.72, 0.0, 1.66, 0.0;
+    kinematics::Fetch m(kinematics::fetch_finger_max);
+    collision::RobotChecker<kinematics::Fetch> c(m, default_scene(RobotKind::fetch).obstacles.to_world());
+    Rng rng(0xfe7c);
+    for (int it = 0; it < 50000; ++it) {
+      C q = tuck;
+      if (it > 0)
+        for (int i = 0; i < 8; ++i) q[i] += rng.normal(0, (i == 0 ? 0.05 : 0.1) + std::min(1.0, it / 5000.0));
+      m.clamp(q);
+      if (!c.is_valid(q)) continue;
+      if (c.clearance(q).distance < 0.015 || c.self_clearance(q).distance < 0.015) continue;
+      return q;
+    }
+    return tuck;
+  }();
+  return home;
+}
+
+/// Fetch: whole configuration = torso + 7 arm joints + the two finger joints (`l_gripper_finger_joint`,
+/// `r_gripper_finger_joint`, [0, 0.05] m, 0.05 m/s from the URDF; 0.25 m/s^2 is our choice); one group "arm".
+[[nodiscard]] inline RobotSetup<kinematics::Fetch> fetch_setup() {
+  RobotSetup<kinematics::Fetch> s;
+  s.kind = RobotKind::fetch;
+  s.base_frame = "base_link";
+  s.gripper = GripperSpec::fetch();
+  ArmGroup<kinematics::Fetch> g{"arm", kinematics::Fetch(), {}, {}, {}, {}, {}};
+  for (const auto& n : g.model.joint_names()) s.joint_names.emplace_back(n);
+  s.joint_names.emplace_back("l_gripper_finger_joint");
+  s.joint_names.emplace_back("r_gripper_finger_joint");
+  s.lower.resize(10);
+  s.upper.resize(10);
+  s.velocity.resize(10);
+  s.acceleration.resize(10);
+  s.lower << g.model.lower(), 0.0, 0.0;
+  s.upper << g.model.upper(), kinematics::fetch_finger_max, kinematics::fetch_finger_max;
+  s.velocity << g.model.max_velocity(), 0.05, 0.05;
+  s.acceleration << g.model.max_acceleration(), 0.25, 0.25;
+  g.home = fetch_home_pose();
+  for (int i = 0; i < 8; ++i) g.whole_index.push_back(i);
+  g.finger_index = {8, 9};
+  g.tcp_link = "gripper_link";
+  g.tcp_offset = g.model.tcp_offset();
+  s.groups.push_back(std::move(g));
+  return s;
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/generators.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/generators.hpp
+/// The continuous action parameters of thesis 2.2 as lazy, seeded generators over a robot checker:
+/// put-down poses (target plank pose = placement * structure pose, gripper pose G_R through the grasp),
+/// collision-filtered IK solutions, and straight-line Cartesian moves between pre/post poses.
+///
+/// Collision filtering uses the refinement world: self, scene, placed planks and the held plank (attached
+/// to the checker). Only collision-free configurations are generated; rejected ones are classified
+/// (no IK at all vs. IK in collision and with what) so refinement can report *why* a pose failed.
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+
+namespace plankton::tamp {
+
+/// Target pose of a plank in the robot base frame: world_T_structure * structure_T_plank.
+[[nodiscard]] inline Pose put_down_pose(const Pose& world_T_structure, const Pose& structure_T_plank) noexcept {
+  return world_T_structure * structure_T_plank;
+}
+
+/// Why IK candidates of a pose were rejected (for error-guided replanning).
+struct IkRejections {
+  std::size_t unreachable = 0;                 ///< poses without any IK solution
+  std::size_t in_collision = 0;                ///< IK solutions rejected by the collision check
+  std::map<std::string, std::size_t> blockers; ///< world object / link named by each rejected solution
+  std::map<std::string, std::size_t> pairs;    ///< the colliding pair of each rejected solution ("a vs b")
+  /// The `k` most frequent colliding pairs, "a vs b (n)".
+  [[nodiscard]] std::string top_pairs(std::size_t k = 3) const {
+    std::vector<std::pair<std::size_t, std::string>> v;
+    for (const auto& [p, n] : pairs) v.emplace_back(n, p);
+    std::sort(v.rbegin(), v.rend());
+    std::string out;
+    for (std::size_t i = 0; i < v.size() && i < k; ++i) out += (i ? ", " : "") + v[i].second + " (" + std::to_string(v[i].first) + ")";
+    return out;
+  }
+};
+
+/// Collision-free IK solutions of `target` for the checker's robot, nearest to `seed` first, at most `limit`.
+/// Rejections are added to `why`.
+template <class M>
+[[nodiscard]] std::vector<typename M::Config> valid_ik(collision::RobotChecker<M>& checker, const Pose& target,
+                                                       const typename M::Config& seed, std::size_t limit,
+                                                       const kinematics::IkOptions& o, IkRejections& why) {
+  std::vector<typename M::Config> out;
+  const auto r = solve_ik(checker.robot(), target, seed, o);
+  if (r.solutions.empty()) {
+    ++why.unreachable;
+    return out;
+  }
+  for (const auto& q : r.solutions) {
+    if (checker.is_valid(q)) {
+      out.push_back(q);
+      if (out.size() >= limit) break;
+      continue;
+    }
+    ++why.in_collision;
+    const auto rep = checker.explain(q);
+    if (!rep.b.empty()) ++why.blockers[rep.b];
+    ++why.pairs[rep.describe()];
+  }
+  return out;
+}
+
+/// A lazy generator of collision-free IK solutions of one pose (thesis 2.2: "only collision-free solutions
+/// are generated"); solved on the first `next()`, then served nearest-to-seed first.
+template <class M>
+class IkGenerator {
+ public:
+  using value_type = typename M::Config;  ///< configuration
+  /// Solutions of `target` for `checker` (kept by reference), seeded at `seed`.
+  IkGenerator(collision::RobotChecker<M>& checker, Pose target, value_type seed, std::size_t limit,
+              kinematics::IkOptions o, IkRejections* why = nullptr)
+      : c_(&checker), target_(std::move(target)), seed_(std::move(seed)), limit_(limit), o_(std::move(o)), why_(why) {}
+  /// Next solution or nullopt.
+  std::optional<value_type> next() {
+    if (!solved_) {
+      IkRejections local;
+      sols_ = valid_ik(*c_, target_, seed_, limit_, o_, why_ ? *why_ : local);
+      solved_ = true;
+    }
+    if (pos_ >= sols_.size()) return std::nullopt;
+    return sols_[pos_++];
+  }
+
+ private:
+  collision::RobotChecker<M>* c_;
+  Pose target_;
+  value_type seed_;
+  std::size_t limit_;
+  kinematics::IkOptions o_;
+  IkRejections* why_;
+  std::vector<value_type> sols_;
+  std::size_t pos_ = 0;
+  bool solved_ = false;
+};
+
+/// Settings of a straight-line Cartesian move.
+struct LineSettings {
+  double step = 0.004;       ///< TCP translation per IK step (m)
+  double angle_step = 0.05;  ///< TCP rotation per IK step (rad)
+  double max_joint_jump = 0.15;  ///< largest joint change between two IK steps (rad); more = branch switch
+};
+
+/// Joint path that moves the TCP on the straight line (linear position, slerp orientation) from its pose at
+/// `q0` to `goal`, every step solved by IK on the branch of the previous one and checked for joint continuity,
+/// limits and collisions (motion check between steps). Empty when the line is infeasible.
+template <class M>
+[[nodiscard]] std::vector<typename M::Config> cartesian_line(collision::RobotChecker<M>& checker,
+                                                             const typename M::Config& q0, const Pose& goal,
+                                                             const LineSettings& s = {}) {
+  using Config = typename M::Config;
+  const Pose start = checker.robot().tcp(q0);
+  const double dist = translation_distance(start, goal), ang = rotation_distance(start, goal);
+  const int n = std::max(1, static_cast<int>(std::ceil(std::max(dist / s.step, ang / s.angle_step))));
+  const Quat qa(start.linear()), qb(goal.linear());
+  std::vector<Config> path{q0};
+  kinematics::IkOptions o;
+  o.budget = Budget::of_seconds(0.01);
+  for (int k = 1; k <= n; ++k) {
+    const double f = static_cast<double>(k) / n;
+    Pose T = Pose::Identity();
+    T.linear() = qa.slerp(f, qb).toRotationMatrix();
+    T.translation() = (1 - f) * start.translation() + f * goal.translation();
+    const auto r = solve_ik_near(checker.robot(), T, path.back(), o);
+    if (r.solutions.empty()) return {};
+    const Config& q = r.solutions.front();  // nearest to the previous step
+    if ((q - path.back()).cwiseAbs().maxCoeff() > s.max_joint_jump) return {};
+    if (!checker.is_motion_valid(path.back(), q)) return {};
+    path.push_back(q);
+  }
+  return path;
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/trajectory.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/trajectory.hpp
+/// Timed whole-robot joint trajectories for `result.json`: rest-to-rest time scaling of a piecewise-linear
+/// joint path, sampled at a fixed period so that no joint moves more than a given step between two points.
+///
+/// Time scaling (path-parameter form, Hollerbach 1984; Bobrow et al. 1985): the polyline q(u) is parameterised
+/// by u with |dq_j/du| <= v_j (segment i takes d_i = max_j |dq_ij| / v_j units of u), and u(t) follows a
+/// trapezoidal profile with peak rate s <= 1 and acceleration alpha = s * min_j(a_j / v_j). Joint velocities
+/// qd_j = dq_j/du * u'(t) then stay within s * v_j and joint accelerations within segments within a_j. The
+/// path starts and ends at rest; at interior waypoints the velocity direction changes (no blending), which the
+/// position-controlled robots of plankton accept at these speeds.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace plankton::tamp {
+
+/// One sample of a timed trajectory.
+struct TrajectoryPoint {
+  double t = 0;          ///< time since the start (s)
+  Eigen::VectorXd q;     ///< joint positions (whole robot)
+  Eigen::VectorXd qd;    ///< joint velocities
+};
+
+/// Settings of the time scaling.
+struct TimingSettings {
+  double speed_scale = 0.5;  ///< fraction of the URDF velocity limits used (0, 1]
+  double period = 0.01;      ///< sampling period (s); shortened when a joint step would exceed max_step
+  double max_step = 0.05;    ///< largest joint change between two samples (rad or m)
+};
+
+/// A timed trajectory (strictly increasing `t`).
+struct Trajectory {
+  std::vector<TrajectoryPoint> points;  ///< samples
+  /// Time of the last sample (0 when empty).
+  [[nodiscard]] double duration() const noexcept { return points.empty() ? 0.0 : points.back().t; }
+
+  /// Start at rest at `q` (only when empty).
+  void start(const Eigen::VectorXd& q) {
+    if (points.empty()) points.push_back({0.0, q, Eigen::VectorXd::Zero(q.size())});
+  }
+
+  /// Append a rest-to-rest motion through the waypoints `path` (its first waypoint must equal the last sample).
+  /// `vmax`, `amax`: per-joint limits. Returns the time at which the motion ends (at rest).
+  double append(const std::vector<Eigen::VectorXd>& path, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax,
+                const TimingSettings& s = {}) {
+    if (path.empty()) return duration();
+    start(path.front());
+    std::vector<double> d(path.size(), 0.0);  // cumulative u at each waypoint
+    double alpha = std::numeric_limits<double>::infinity();
+    double vtop = 0;
+    for (Eigen::Index j = 0; j < vmax.size(); ++j) {
+      alpha = std::min(alpha, amax[j] / vmax[j]);
+      vtop = std::max(vtop, vmax[j]);
+    }
+    for (std::size_t i = 1; i < path.size(); ++i)
+      d[i] = d[i - 1] + ((path[i] - path[i - 1]).cwiseAbs().array() / vmax.array()).maxCoeff();
+    const double D = d.back();
+    if (!(D > 1e-12)) return duration();
+    const double rate = std::clamp(s.speed_scale, 1e-3, 1.0);
+    const double acc = rate * alpha;
+    // Trapezoid (or triangle) in u: accelerate at acc to rate, cruise, decelerate.
+    double ta = rate / acc, peak = rate;
+    if (D < rate * ta) {
+      ta = std::sqrt(D / acc);
+      peak = acc * ta;
+    }
+    const double tc = std::max(0.0, (D - peak * ta) / peak);
+    const double T = 2 * ta + tc;
+    const double dt = std::min(s.period, 0.9 * s.max_step / (peak * vtop));
+    const double t0 = duration();
+    auto profile = [&](double t, double& u, double& ud) {
+      if (t <= ta) {
+        u = 0.5 * acc * t * t;
+        ud = acc * t;
+      } else if (t <= ta + tc) {
+        u = 0.5 * acc * ta * ta + peak * (t - ta);
+        ud = peak;
+      } else {
+        const double r = std::max(0.0, T - t);
+        u = D - 0.5 * acc * r * r;
+        ud = acc * r;
+      }
+    };
+    std::size_t seg = 1;
+    auto sample = [&](double t, bool last) {
+      double u = 0, ud = 0;
+      profile(t, u, ud);
+      if (last) {
+        u = D;
+        ud = 0;
+      }
+      while (seg + 1 < path.size() && u > d[seg]) ++seg;
+      const double len = d[seg] - d[seg - 1];
+      const double f = len > 0 ? std::clamp((u - d[seg - 1]) / len, 0.0, 1.0) : 1.0;
+      Eigen::VectorXd q = path[seg - 1] + f * (path[seg] - path[seg - 1]);
+      Eigen::VectorXd qd = len > 0 ? Eigen::VectorXd((path[seg] - path[seg - 1]) / len * ud)
+                                   : Eigen::VectorXd::Zero(q.size());
+      if (last) q = path.back();
+      points.push_back({t0 + t, std::move(q), std::move(qd)});
+    };
+    const auto n = static_cast<long>(std::ceil(T / dt - 1e-9));
+    for (long k = 1; k < n; ++k) sample(static_cast<double>(k) * T / static_cast<double>(n), false);
+    sample(T, true);
+    return duration();
+  }
+};
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/refine.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/refine.hpp
+/// Geometric refinement of one plank transfer (the interface layer of Srivastava et al. 2014, "Combined task
+/// and motion planning through an extensible planner-independent interface layer", ICRA 2014): bind the
+/// continuous parameters of `pick` + `put-down` (grasp, IK solutions, pre/post poses) through the lazy
+/// generators, plan the connecting motions (RRT-Connect or BIT*) and straight-line moves, and update the
+/// world (attach on grasp; detach and add as an obstacle on release).
+///
+/// When no candidate works the failure is classified for error-guided replanning: `unreachable` (no grasp of
+/// the plank has an IK solution at its put-down for this arm) or `obstructed` (solutions exist but collide
+/// with an already placed plank, which is named), else `motion` (a motion could not be found).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+
+namespace plankton::tamp {
+
+/// Which sampling-based planner connects the pre/post poses.
+enum class MotionPlanner : std::uint8_t {
+  rrt_connect,  ///< Kuffner & LaValle 2000 (default)
+  bit_star,     ///< Gammell et al. 2015, stopped at the first solution within 1.3x of the straight line
+};
+
+/// Settings of refinement.
+struct RefineSettings {
+  MotionPlanner planner = MotionPlanner::rrt_connect;  ///< transit / transfer planner
+  std::size_t max_grasps = 64;      ///< (grasp, symmetry) candidates tried per transfer
+  int grasp_offsets = 5;            ///< grasp positions along the free axis of the part
+  double grasp_offset_span = 0.8;   ///< fraction of the free half-length they cover
+  std::size_t ik_per_pose = 3;      ///< collision-free IK solutions tried per pose
+  double approach = 0.05;           ///< pre-grasp / post-put-down retreat distance along the approach axis (m)
+  double lift = 0.05;               ///< post-grasp lift (m, world z)
+  double pre_put = 0.04;            ///< pre-put-down height above the target (m, world z)
+  double plank_margin = 0.0005;     ///< held plank checked this much smaller per side (touching contacts)
+  double resolution = 0.02;         ///< joint-space collision-check resolution (rad)
+  double motion_seconds = 1.5;      ///< time limit per motion query (s)
+  double ik_seconds = 0.01;         ///< time limit per IK call (s)
+  int shortcut_iterations = 60;     ///< random shortcutting attempts per motion
+  LineSettings line{};              ///< straight-line moves
+};
+
+/// Classified failure of a transfer.
+struct TransferFailure {
+  enum class Kind : std::uint8_t { none, unreachable, station_unreachable, obstructed, motion, budget };
+  Kind kind = Kind::none;  ///< what went wrong
+  std::string blocker;     ///< obstructed: the placed plank in the way
+  std::string detail;      ///< one line for the log
+};
+
+/// The refined geometry of one transfer: joint paths of the acting group and the grasp used.
+template <class M>
+struct TransferPlan {
+  using Config = typename M::Config;          ///< group configuration
+  BoxGrasp grasp;                             ///< object_T_tcp used for pick and put-down
+  std::vector<Config> transit;                ///< current -> pre-grasp
+  std::vector<Config> approach;               ///< pre-grasp -> grasp (straight line)
+  std::vector<Config> lift;                   ///< grasp -> lifted (straight line, plank held)
+  std::vector<Config> transfer;               ///< lifted -> pre-put-down (plank held)
+  std::vector<Config> down;                   ///< pre-put-down -> put-down (straight line, plank held)
+  std::vector<Config> retreat;                ///< put-down -> retreat (straight line, gripper open)
+  std::vector<Config> home;                   ///< retreat -> home (YuMi: the arm tucks again; may be empty)
+  double motion_seconds = 0;                  ///< time spent in sampling-based planners
+};
+
+/// An obstacle of the refinement world.
+struct WorldItem {
+  std::string id;            ///< unique id (placed planks: the plank name; station planks: name@station)
+  collision::Geometry geometry;  ///< shape
+  Pose pose;                 ///< pose in the base frame
+  bool placed_plank = false; ///< a plank of the structure at its target (can be blamed by `obstructs`)
+};
+
+/// The geometric state refinement works on: scene obstacles, planks on stations, placed planks, and one
+/// collision checker per (arm group, jaw gap), each kept in sync with the item list.
+template <class M>
+class RefineWorld {
+ public:
+  using Config = typename M::Config;  ///< group configuration
+
+  /// World for `setup` in `scene`.
+  RefineWorld(const RobotSetup<M>& setup, const WorkScene& scene, const RefineSettings& s)
+      : setup_(&setup), settings_(s) {
+    for (const auto& o : scene.obstacles.objects) items_.push_back({o.id, o.geometry, o.pose});
+  }
+  /// Add an obstacle (station plank or placed plank).
+  void add(WorldItem it) {
+    items_.push_back(std::move(it));
+    ++version_;
+  }
+  /// Remove an obstacle; false if unknown.
+  bool remove(std::string_view id) {
+    auto it = std::find_if(items_.begin(), items_.end(), [&](const WorldItem& w) { return w.id == id; });
+    if (it == items_.end()) return false;
+    items_.erase(it);
+    ++version_;
+    return true;
+  }
+  /// Obstacles.
+  [[nodiscard]] const std::vector<WorldItem>& items() const noexcept { return items_; }
+  /// True if an item has this id.
+  [[nodiscard]] bool contains(std::string_view id) const noexcept {
+    return std::any_of(items_.begin(), items_.end(), [&](const WorldItem& w) { return w.id == id; });
+  }
+
+  /// The checker of group `g` with its gripper at jaw gap `gap`, synchronised with the items, nothing attached.
+  collision::RobotChecker<M>& checker(int g, double gap) {
+    const long key = g * 100000L + std::lround(gap * 1e4);
+    auto it = checkers_.find(key);
+    if (it == checkers_.end()) {
+      collision::CheckerSettings cs;
+      cs.resolution = settings_.resolution;
+      auto c = std::make_unique<collision::RobotChecker<M>>(with_gripper(setup_->groups[static_cast<std::size_t>(g)].model, gap),
+                                                            collision::World{}, cs);
+      it = checkers_.emplace(key, Entry{std::move(c), {}, ~std::uint64_t{0}}).first;
+    }
+    Entry& e = it->second;
+    for (const auto& a : std::vector<collision::AttachedObject>(e.checker->attached())) e.checker->remove_attached(a.id);
+    if (e.version != version_) {
+      for (const auto& id : e.ids)
+        if (!contains(id)) e.checker->world().remove(id);
+      for (const auto& w : items_)
+        if (std::find(e.ids.begin(), e.ids.end(), w.id) == e.ids.end()) e.checker->world().add(w.id, w.geometry, w.pose);
+      e.ids.clear();
+      for (const auto& w : items_) e.ids.push_back(w.id);
+      e.version = version_;
+    }
+    return *e.checker;
+  }
+
+ private:
+  struct Entry {
+    std::unique_ptr<collision::RobotChecker<M>> checker;
+    std::vector<std::string> ids;
+    std::uint64_t version;
+  };
+  const RobotSetup<M>* setup_;
+  RefineSettings settings_;
+  std::vector<WorldItem> items_;
+  std::uint64_t version_ = 0;
+  std::map<long, Entry> checkers_;
+};
+
+/// Geometry of the plank being moved.
+[[nodiscard]] inline collision::Geometry plank_geometry(const keva::PlankSize& p, double shrink = 0) {
+  return collision::Geometry::box(p.length - 2 * shrink, p.width - 2 * shrink, p.thickness - 2 * shrink);
+}
+
+namespace detail {
+
+/// Random shortcutting (Geraerts & Overmars 2007): replace a sub-path by its straight segment when valid.
+template <class Checker, class Config>
+void shortcut(Checker& c, std::vector<Config>& path, int iterations, Rng& rng) {
+  for (int it = 0; it < iterations && path.size() > 2; ++it) {
+    const auto i = static_cast<std::size_t>(rng.below(path.size() - 2));
+    const auto j = i + 2 + static_cast<std::size_t>(rng.below(path.size() - i - 2));
+    if (c.is_motion_valid(path[i], path[j])) path.erase(path.begin() + static_cast<std::ptrdiff_t>(i) + 1, path.begin() + static_cast<std::ptrdiff_t>(j));
+  }
+}
+
+}  // namespace detail
+
+/// Plan a collision-free joint path from `a` to `b` for `checker`; empty on failure. Adds the planner time.
+template <class M>
+[[nodiscard]] std::vector<typename M::Config> plan_motion(collision::RobotChecker<M>& checker,
+                                                          const typename M::Config& a, const typename M::Config& b,
+                                                          const RefineSettings& s, double seconds,
+                                                          std::uint64_t seed, double& planner_seconds) {
+  using Config = typename M::Config;
+  if ((a - b).cwiseAbs().maxCoeff() < 1e-12) return {a};
+  Stopwatch w;
+  std::vector<Config> path;
+  if (checker.is_valid(a) && checker.is_motion_valid(a, b)) {
+    path = {a, b};
+  } else {
+    motion::JointSpace<M::dof> space(checker.robot().lower(), checker.robot().upper());
+    auto problem = motion::make_problem<Config>(a, b);
+    const Budget budget = Budget::of_seconds(std::max(0.01, seconds));
+    if (s.planner == MotionPlanner::bit_star) {
+      motion::BitStarSettings bs;
+      bs.stop_at_cost_factor = 1.3;
+      auto r = motion::bit_star(space, checker, problem, budget, seed, bs);
+      if (has_solution(r.status) && r.status == Status::solved) path = std::move(r.path);
+    } else {
+      auto r = motion::rrt_connect(space, checker, problem, budget, seed);
+      if (r.status == Status::solved) path = std::move(r.path);
+    }
+    if (!path.empty()) {
+      Rng rng(seed ^ 0x5107cafeULL);
+      detail::shortcut(checker, path, s.shortcut_iterations, rng);
+    }
+  }
+  planner_seconds += w.seconds();
+  return path;
+}
+
+/// The rotations that map a box onto itself (identity and the half turns about its axes): a plank's target is
+/// reached by any of them, since all planks of a structure are identical.
+[[nodiscard]] inline const std::array<Pose, 4>& box_symmetries() {
+  static const std::array<Pose, 4> s{Pose::Identity(), rotation(Vec3::UnitX(), 3.14159265358979323846),
+                                     rotation(Vec3::UnitY(), 3.14159265358979323846),
+                                     rotation(Vec3::UnitZ(), 3.14159265358979323846)};
+  return s;
+}
+
+/// One pick-and-place candidate: a grasp of the plank (in its frame on the station) and the box symmetry with
+/// which it arrives at its target, so the put-down TCP is `target * symmetry * grasp.object_T_tcp`.
+struct PlaceCandidate {
+  BoxGrasp grasp;                       ///< grasp in the plank frame
+  Pose symmetry = Pose::Identity();     ///< element of box_symmetries()
+  /// TCP pose that puts the plank down at `target`.
+  [[nodiscard]] Pose put_tcp(const Pose& target) const { return target * symmetry * grasp.object_T_tcp; }
+};
+
+/// Pick-and-place candidates of a box for a put-down at `target`, best first: approaching from above (the
+/// approach direction's downward component) and holding high (TCP height above the part's centre) score
+/// higher, so the gripper stays clear of the table and of lower layers; seeded noise breaks ties (thesis 2.2:
+/// several candidates per plank, so a grasp that collides with placed planks can be swapped for another).
+[[nodiscard]] inline std::vector<PlaceCandidate> ordered_candidates(const Vec3& dims, const GripperSpec& spec, const Pose& target,
+                                                                    const RefineSettings& s, std::uint64_t seed) {
+  GraspSampling gs;
+  gs.offsets = s.grasp_offsets;
+  gs.offset_span = s.grasp_offset_span;
+  const std::vector<BoxGrasp> all = box_grasps(dims, spec, gs);
+  Rng rng(seed);
+  std::vector<std::pair<double, PlaceCandidate>> scored;
+  for (const auto& g : all)
+    for (const Pose& S : box_symmetries()) {
+      PlaceCandidate c{g, S};
+      const Pose T = c.put_tcp(target);
+      const double down = -approach_direction(T, spec).z();
+      const double high = T.translation().z() - target.translation().z();
+      scored.emplace_back(-(down + 4.0 * high + 0.05 * rng.uniform()), c);
+    }
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<PlaceCandidate> out;
+  for (const auto& [sc, c] : scored) out.push_back(c);
+  return out;
+}
+
+/// Everything a transfer needs to know.
+template <class M>
+struct TransferRequest {
+  int group = 0;                    ///< acting arm group
+  std::string plank;                ///< plank name
+  std::string station_item;         ///< world item id of the plank on its station
+  Pose station_pose;                ///< plank pose on the station
+  Pose target;                      ///< plank target pose (base frame)
+  typename M::Config start;         ///< group configuration at the start
+  bool go_home = false;             ///< append a motion back to the group's home configuration
+  std::uint64_t seed = 1;           ///< candidate order and planner seeds
+};
+
+/// Refine one transfer of a plank from its station to its target: try grasps (seeded order) x collision-free IK
+/// solutions at the put-down and at the station, straight-line moves, then the transit and transfer motions.
+/// On success the world is updated (station plank removed, plank added at its target).
+template <class M>
+[[nodiscard]] std::optional<TransferPlan<M>> refine_transfer(RefineWorld<M>& world, const RobotSetup<M>& setup,
+                                                             const keva::PlankSize& plank,
+                                                             const TransferRequest<M>& req, const RefineSettings& s,
+                                                             BudgetClock& clock, TransferFailure& why) {
+  using Config = typename M::Config;
+  const auto& grp = setup.groups[static_cast<std::size_t>(req.group)];
+  const GripperSpec& spec = setup.gripper;
+  const Vec3 dims(plank.length, plank.width, plank.thickness);
+  ShuffledGenerator<PlaceCandidate> candidates(ordered_candidates(dims, spec, req.target, s, req.seed), req.seed, false);
+  kinematics::IkOptions io;
+  io.budget = Budget::of_seconds(s.ik_seconds);
+  io.max_solutions = 16;
+  io.seed = req.seed;
+  const collision::Geometry held = plank_geometry(plank, s.plank_margin);
+  const collision::Geometry full = plank_geometry(plank);
+  IkRejections put_why;
+  std::size_t put_poses_with_ik = 0, tried = 0, pick_attempts = 0, pick_poses_with_ik = 0;
+  // where candidates failed (for the log): down line, retreat line, home motion, pick IK, approach, lift,
+  // transfer motion, transit motion
+  std::size_t f_down = 0, f_retreat = 0, f_home = 0, f_pick = 0, f_approach = 0, f_lift = 0, f_transfer = 0, f_transit = 0;
+  IkRejections pick_all;
+  double planner_s = 0;
+  std::uint64_t mseed = req.seed * 7919 + 17;
+  why = {};
+  auto out_of_time = [&] { return clock.expired_now(); };
+  while (auto cand = candidates.next()) {
+    const BoxGrasp* g = &cand->grasp;
+    if (tried++ >= s.max_grasps) break;
+    if (out_of_time()) {
+      why = {TransferFailure::Kind::budget, "", "time budget exhausted"};
+      return std::nullopt;
+    }
+    const double open_gap = g->approach_opening, hold_gap = g->opening;
+    const Pose tcp_T_object = g->object_T_tcp.inverse();
+    // --- put-down side: collision-free IK with the plank held, at the target --------------------------
+    const Pose T_put = cand->put_tcp(req.target);
+    auto& hold = world.checker(req.group, hold_gap);
+    hold.attach(req.plank, held, tcp_T_object);
+    const std::size_t unreach_before = put_why.unreachable;
+    auto put_sols = valid_ik(hold, T_put, grp.home, s.ik_per_pose, io, put_why);
+    if (put_why.unreachable == unreach_before) ++put_poses_with_ik;
+    for (const Config& q_put : put_sols) {
+      auto& hold2 = world.checker(req.group, hold_gap);
+      hold2.attach(req.plank, held, tcp_T_object);
+      auto down = cartesian_line(hold2, q_put, lifted(T_put, s.pre_put), s.line);
+      if (down.empty()) {
+        ++f_down;
+        continue;
+      }
+      std::reverse(down.begin(), down.end());
+      // retreat with the gripper open, the plank now an obstacle at its target
+      world.add({req.plank, full, req.target, true});
+      auto& open = world.checker(req.group, open_gap);
+      std::vector<Config> retreat = open.is_valid(q_put) ? cartesian_line(open, q_put, backed_off(T_put, spec, s.approach), s.line)
+                                                         : std::vector<Config>{};
+      std::vector<Config> home;
+      if (retreat.empty()) ++f_retreat;
+      if (!retreat.empty() && req.go_home) {
+        home = plan_motion(open, retreat.back(), grp.home, s, std::min(s.motion_seconds, clock.remaining()), mseed++, planner_s);
+        if (home.empty()) {
+          retreat.clear();
+          ++f_home;
+        }
+      }
+      world.remove(req.plank);
+      if (retreat.empty()) continue;
+      // --- pick side ---------------------------------------------------------------------------------
+      const Pose T_grasp = gripper_pose(req.station_pose, *g);
+      auto& open_pick = world.checker(req.group, open_gap);
+      IkRejections pick_why;
+      auto grasp_sols = valid_ik(open_pick, T_grasp, req.start, s.ik_per_pose, io, pick_why);
+      ++pick_attempts;
+      if (pick_why.unreachable == 0) ++pick_poses_with_ik;
+      if (grasp_sols.empty()) ++f_pick;
+      pick_all.in_collision += pick_why.in_collision;
+      for (const auto& [k, n] : pick_why.pairs) pick_all.pairs[k] += n;
+      for (const Config& q_grasp : grasp_sols) {
+        auto& op = world.checker(req.group, open_gap);
+        auto approach = cartesian_line(op, q_grasp, backed_off(T_grasp, spec, s.approach), s.line);
+        if (approach.empty()) {
+          ++f_approach;
+          continue;
+        }
+        std::reverse(approach.begin(), approach.end());
+        // lift with the plank attached (it leaves the station)
+        world.remove(req.station_item);
+        auto& hl = world.checker(req.group, hold_gap);
+        hl.attach(req.plank, held, tcp_T_object);
+        auto lift = cartesian_line(hl, q_grasp, lifted(T_grasp, s.lift), s.line);
+        std::vector<Config> transfer;
+        if (!lift.empty()) {
+          auto& ht = world.checker(req.group, hold_gap);
+          ht.attach(req.plank, held, tcp_T_object);
+          transfer = plan_motion(ht, lift.back(), down.front(), s, std::min(s.motion_seconds, clock.remaining()), mseed++, planner_s);
+        }
+        world.add({req.station_item, full, req.station_pose, false});
+        if (lift.empty()) ++f_lift;
+        else if (transfer.empty()) ++f_transfer;
+        if (transfer.empty()) continue;
+        auto& ot = world.checker(req.group, open_gap);
+        auto transit = plan_motion(ot, req.start, approach.front(), s, std::min(s.motion_seconds, clock.remaining()), mseed++, planner_s);
+        if (transit.empty()) {
+          ++f_transit;
+          continue;
+        }
+        // success: commit the world update
+        world.remove(req.station_item);
+        world.add({req.plank, full, req.target, true});
+        TransferPlan<M> plan;
+        plan.grasp = *g;
+        plan.transit = std::move(transit);
+        plan.approach = std::move(approach);
+        plan.lift = std::move(lift);
+        plan.transfer = std::move(transfer);
+        plan.down = std::move(down);
+        plan.retreat = std::move(retreat);
+        plan.home = std::move(home);
+        plan.motion_seconds = planner_s;
+        return plan;
+      }
+    }
+  }
+  // --- classify the failure ---------------------------------------------------------------------------
+  if (put_poses_with_ik == 0 && tried > 0) {
+    why = {TransferFailure::Kind::unreachable, "", "no grasp of " + req.plank + " has an IK solution for arm " + grp.name};
+  } else if (pick_attempts > 0 && pick_poses_with_ik == 0) {
+    why = {TransferFailure::Kind::station_unreachable, "", "arm " + grp.name + " reaches no grasp of " + req.plank + " at its station"};
+  } else {
+    std::string best;
+    std::size_t n = 0;
+    for (const auto& [id, k] : put_why.blockers) {
+      // only placed planks can be blamed in the abstract model (not tables or the robot itself)
+      const bool placed = std::any_of(world.items().begin(), world.items().end(),
+                                      [&](const WorldItem& it) { return it.id == id && it.placed_plank; });
+      if (placed && k > n && id != req.plank) {
+        best = id;
+        n = k;
+      }
+    }
+    if (!best.empty() && put_why.in_collision > 0)
+      why = {TransferFailure::Kind::obstructed, best, "placed plank " + best + " obstructs the put-down of " + req.plank};
+    else
+      why = {TransferFailure::Kind::motion, "", "no candidate of " + req.plank + " could be refined (" + std::to_string(tried) +
+                                                      " candidates; failed at down " + std::to_string(f_down) + ", retreat " + std::to_string(f_retreat) +
+                                                      ", home " + std::to_string(f_home) + ", pick IK " + std::to_string(f_pick) +
+                                                      (pick_all.pairs.empty() ? std::string() : " [" + pick_all.top_pairs(2) + "]") +
+                                                      ", approach " + std::to_string(f_approach) + ", lift " + std::to_string(f_lift) +
+                                                      ", transfer " + std::to_string(f_transfer) + ", transit " + std::to_string(f_transit) + "; " +
+                                                      std::to_string(put_why.in_collision) + " put-down IK solutions in collision" +
+                                                      (put_why.pairs.empty() ? std::string() : ": " + put_why.top_pairs()) + ")"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/build.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/build.hpp
+/// Hierarchical TAMP end to end (thesis ch. 4-5): generate the abstract model of a structure (keva), plan
+/// with the symbolic planner, refine the plan action by action (tamp/refine.hpp), backtrack and replan
+/// with failure facts, and assemble the timed whole-robot trajectory with its grasp / release events.
+///
+/// The loop (interface layer of Srivastava et al. 2014):
+///  1. task plan for the abstract problem with the current hook facts (`keva::make_abstract_model` +
+///     `keva::solve_abstract`);
+///  2. keep the refined prefix that the new plan shares with the previous one, roll the world back to it;
+///  3. refine the remaining actions: `human_place_plank` puts the plank on its station (an obstacle),
+///     `pick_plank` + the plank's `put_down_*` are refined together (one grasp serves both);
+///  4. on a failure the abstract model can express, add the fact (`cannot-place g p` when no grasp reaches the
+///     put-down, `cannot-pick g s` when the station is out of reach, `obstructs q p` when placed plank q is in
+///     the way) and go to 1; on other failures retry the action with new seeds, then backtrack to the
+///     previous transfer (chronologically), within `BuildOptions::max_backtracks`;
+///  5. every event is logged; the total time budget bounds everything.
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+
+namespace plankton::tamp {
+
+/// Options of a build.
+struct BuildOptions {
+  double timeout = 300;                  ///< total time budget (s)
+  std::uint64_t seed = 1;                ///< same seed, same result
+  std::optional<Placement> placement;    ///< fixed placement; nullopt = automatic
+  int placement_samples = 40;            ///< automatic placement: candidates sampled
+  int max_replans = 12;                  ///< error-guided replans
+  int max_backtracks = 8;                ///< backtracks (retries with new candidates, earlier actions)
+  int retries_per_action = 2;            ///< fresh candidate streams per action before backtracking further
+  RefineSettings refine{};               ///< refinement settings
+  TimingSettings timing{};               ///< time scaling of the output trajectory
+  std::function<void(const std::string&)> progress;  ///< progress lines ("action 3/12 put_down ...")
+};
+
+/// A grasp or release event.
+struct BuildEvent {
+  double t = 0;            ///< trajectory time (robot at rest)
+  std::string type;        ///< "grasp" / "release"
+  std::string arm;         ///< group name
+  std::string plank;       ///< plank name
+  Pose plank_pose;         ///< plank pose at the event (base frame)
+};
+
+/// One log line of refinement (replans, backtracks, failures).
+struct LogEvent {
+  double at_s = 0;          ///< seconds since the build started
+  std::string kind;         ///< "plan", "refined", "failure", "fact", "replan", "backtrack", "retry"
+  std::string message;      ///< details
+};
+
+/// Statistics of a build (the summary table / result.json "stats").
+struct BuildStats {
+  bool success = false;           ///< every plank placed
+  double task_planning_s = 0;     ///< symbolic planning
+  double refinement_s = 0;        ///< refinement (includes motion planning)
+  double motion_planning_s = 0;   ///< sampling-based planners
+  double total_s = 0;             ///< wall time
+  int replans = 0;                ///< error-guided replans
+  int backtracks = 0;             ///< backtracks
+};
+
+/// Result of `build_structure`.
+struct BuildResult {
+  BuildStats stats;                        ///< statistics
+  std::string failure;                     ///< why it failed (empty on success)
+  std::string failure_id;                  ///< stable id of the failure ("plankton.tamp.unreachable", ...)
+  Placement placement;                     ///< placement used
+  std::vector<std::string> plan;           ///< the final task plan (PDDL action strings)
+  Trajectory trajectory;                   ///< whole-robot timed trajectory
+  std::vector<BuildEvent> events;          ///< grasp / release events
+  std::vector<LogEvent> log;               ///< refinement log
+  std::vector<Pose> targets;               ///< plank targets (base frame), structure order
+};
+
+namespace detail {
+
+/// Tokens of a PDDL action string "(name a b c)".
+inline std::vector<std::string> action_tokens(const std::string& s) {
+  std::string t;
+  for (char c : s) t += (c == '(' || c == ')') ? ' ' : c;
+  std::istringstream is(t);
+  std::vector<std::string> out;
+  for (std::string w; is >> w;) out.push_back(w);
+  return out;
+}
+
+/// Index from a PDDL object name like "g2" / "s1" (1-based in PDDL, 0-based result), -1 if malformed.
+inline int pddl_index(const std::string& obj) {
+  if (obj.size() < 2) return -1;
+  try {
+    return std::stoi(obj.substr(1)) - 1;
+  } catch (...) {
+    return -1;
+  }
+}
+
+}  // namespace detail
+
+/// Check that every plank's put-down has a collision-free IK solution for some arm and some grasp at
+/// placement `pl` (scene obstacles only). Returns the number of planks without one (0 = reachable).
+template <class M>
+[[nodiscard]] std::size_t unreachable_planks(const RobotSetup<M>& setup, const WorkScene& scene, const keva::Structure& s,
+                                             const Placement& pl, const RefineSettings& rs, std::uint64_t seed,
+                                             std::vector<std::string>* names = nullptr) {
+  RefineWorld<M> world(setup, scene, rs);
+  const Pose W = pl.pose(scene.surface.z);
+  const Vec3 dims(s.size.length, s.size.width, s.size.thickness);
+  const auto grasps = box_grasps(dims, setup.gripper);
+  kinematics::IkOptions io;
+  io.budget = Budget::of_seconds(rs.ik_seconds);
+  io.max_solutions = 8;
+  io.seed = seed;
+  std::size_t bad = 0;
+  for (const auto& p : s.planks) {
+    const Pose target = W * p.pose;
+    bool ok = false;
+    for (std::size_t g = 0; g < setup.groups.size() && !ok; ++g) {
+      for (const auto& gr : grasps) {
+        for (const Pose& S : box_symmetries()) {
+          auto& c = world.checker(static_cast<int>(g), gr.opening);
+          c.attach(p.name, plank_geometry(s.size, rs.plank_margin), gr.object_T_tcp.inverse());
+          IkRejections why;
+          if (!valid_ik(c, PlaceCandidate{gr, S}.put_tcp(target), setup.groups[g].home, 1, io, why).empty()) {
+            ok = true;
+            break;
+          }
+        }
+        if (ok) break;
+      }
+    }
+    if (!ok) {
+      ++bad;
+      if (names) names->push_back(p.name);
+    }
+  }
+  return bad;
+}
+
+/// Choose a placement: the nominal one if every plank is reachable there, else seeded samples of the work
+/// surface area (x, y, yaw), keeping the first with every put-down reachable. nullopt when none is.
+template <class M>
+[[nodiscard]] std::optional<Placement> choose_placement(const RobotSetup<M>& setup, const WorkScene& scene,
+                                                        const keva::Structure& s, const RefineSettings& rs,
+                                                        std::uint64_t seed, int samples, BudgetClock& clock) {
+  Placement nominal{scene.surface.nominal.x(), scene.surface.nominal.y(), 0.0};
+  if (unreachable_planks(setup, scene, s, nominal, rs, seed) == 0) return nominal;
+  Rng rng(seed ^ 0x91ace3e7ULL);
+  for (int k = 0; k < samples && !clock.expired_now(); ++k) {
+    Placement p{rng.uniform(scene.surface.min.x(), scene.surface.max.x()),
+                rng.uniform(scene.surface.min.y(), scene.surface.max.y()), rng.uniform(-3.14159265358979, 3.14159265358979)};
+    if (unreachable_planks(setup, scene, s, p, rs, seed) == 0) return p;
+  }
+  return std::nullopt;
+}
+
+/// Build `structure` with robot `setup` in `scene`: task planning, refinement with backtracking and
+/// error-guided replanning, trajectory assembly. Never throws for geometric failures (see `failure`);
+/// throws `InputError` for structures the abstract model cannot express.
+template <class M>
+[[nodiscard]] BuildResult build_structure(const keva::Structure& structure, const RobotSetup<M>& setup,
+                                          const WorkScene& scene, const BuildOptions& opt) {
+  using Config = typename M::Config;
+  BuildResult out;
+  Stopwatch total;
+  BudgetClock clock = Budget::of_seconds(opt.timeout).start();
+  auto log = [&](std::string kind, std::string msg) {
+    if (opt.progress && (kind != "refined")) opt.progress(kind + ": " + msg);
+    out.log.push_back({total.seconds(), std::move(kind), std::move(msg)});
+  };
+  auto fail = [&](std::string id, std::string msg) {
+    out.failure_id = std::move(id);
+    out.failure = std::move(msg);
+    out.stats.total_s = total.seconds();
+    log("failure", out.failure);
+    return out;
+  };
+  if (!(opt.timeout > 0)) return fail("plankton.tamp.budget", "the time budget is zero");
+  const keva::Analysis analysis = keva::analyse(structure);
+  const keva::StabilityResult full = keva::check_stability(structure, analysis);
+  if (!full.stable) return fail("plankton.tamp.unstable", "the structure is not statically stable: " + full.message);
+  // ---- placement -----------------------------------------------------------------------------------
+  Stopwatch refine_watch;
+  if (opt.placement) {
+    out.placement = *opt.placement;
+    std::vector<std::string> names;
+    if (unreachable_planks(setup, scene, structure, out.placement, opt.refine, opt.seed, &names) > 0) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      return fail("plankton.tamp.unreachable", "structure out of reach at the given placement: no arm reaches plank(s) " + list);
+    }
+  } else {
+    auto p = choose_placement(setup, scene, structure, opt.refine, opt.seed, opt.placement_samples, clock);
+    if (!p) return fail("plankton.tamp.unreachable", "structure out of reach: no placement on the work surface lets an arm put every plank down");
+    out.placement = *p;
+  }
+  double refine_s = refine_watch.seconds();
+  const Pose W = out.placement.pose(scene.surface.z);
+  for (const auto& p : structure.planks) out.targets.push_back(W * p.pose);
+  log("placement", "x " + std::to_string(out.placement.x) + " y " + std::to_string(out.placement.y) + " yaw " +
+                       std::to_string(out.placement.yaw));
+
+  // ---- refinement state --------------------------------------------------------------------------------
+  struct Committed {
+    std::string action;                      // the plan step this entry refines
+    std::vector<WorldItem> world_before;     // world items before this step (for rollback)
+    std::vector<Config> configs_before;      // group configurations before
+    std::optional<TransferPlan<M>> transfer; // put-down steps: the refined transfer
+    int group = -1;
+    std::size_t plank = 0;
+  };
+  RefineWorld<M> world(setup, scene, opt.refine);
+  std::vector<Config> configs;
+  for (const auto& g : setup.groups) configs.push_back(g.home);
+  std::vector<Committed> done;
+  keva::Hooks hooks;
+  keva::ModelOptions mo;
+  mo.robot = setup.kind == RobotKind::yumi ? keva::RobotSpec::yumi() : keva::RobotSpec::fetch();
+  mo.robot.grippers = static_cast<int>(setup.groups.size());
+  mo.stations = static_cast<int>(scene.stations.size());
+  std::uint64_t attempt_seed = opt.seed;
+  int backtracks = 0;
+  auto rollback_to = [&](std::size_t k) {
+    if (k >= done.size()) return;
+    // restore the world items and configurations recorded before step k
+    while (!world.items().empty()) world.remove(world.items().back().id);
+    for (const auto& it : done[k].world_before) world.add(it);
+    configs = done[k].configs_before;
+    done.resize(k);
+  };
+  for (int replan = 0;; ++replan) {
+    if (clock.expired_now()) return fail("plankton.tamp.budget", "time budget exhausted");
+    Stopwatch tw;
+    const keva::AbstractModel model = keva::make_abstract_model(structure, analysis, mo, hooks);
+    symbolic::SearchOptions so;
+    so.budget = Budget::of_seconds(std::max(0.01, clock.remaining()));
+    const keva::BuildPlan bp = keva::solve_abstract(model, structure, analysis, so);
+    out.stats.task_planning_s += tw.seconds();
+    if (!has_solution(bp.status))
+      return fail("plankton.tamp.task_planning", "the abstract problem has no plan (" + std::string(to_string(bp.status)) + ")" +
+                                                     (replan > 0 ? " after adding the failure facts" : ""));
+    if (!bp.stability.stable)
+      return fail("plankton.tamp.unstable", "the task plan's build order has an unstable stage: " + bp.stability.result.message);
+    out.plan = bp.steps;
+    log("plan", std::to_string(bp.steps.size()) + " actions" + (replan > 0 ? " (replan " + std::to_string(replan) + ")" : ""));
+    // keep the refined prefix shared with this plan
+    std::size_t keep = 0;
+    while (keep < done.size() && keep < bp.steps.size() && done[keep].action == bp.steps[keep]) ++keep;
+    if (keep < done.size()) {
+      log("rollback", "plan differs from the refined prefix at action " + std::to_string(keep + 1));
+      rollback_to(keep);
+    }
+    bool replan_needed = false;
+    Stopwatch rw;
+    for (std::size_t i = done.size(); i < bp.steps.size();) {
+      if (clock.expired_now()) return fail("plankton.tamp.budget", "time budget exhausted during refinement");
+      const std::string& step = bp.steps[i];
+      const auto tok = detail::action_tokens(step);
+      if (opt.progress) opt.progress("action " + std::to_string(i + 1) + " of " + std::to_string(bp.steps.size()) + ": " + step);
+      Committed c{step, world.items(), configs, std::nullopt, -1, 0};
+      if (tok.empty()) return fail("plankton.tamp.plan", "empty plan step");
+      if (tok[0] == "human_place_plank" && tok.size() >= 3) {
+        const auto p = model.plank_of(tok[1]);
+        const int st = detail::pddl_index(tok[2]);
+        if (!p || st < 0 || st >= static_cast<int>(scene.stations.size())) return fail("plankton.tamp.plan", "cannot interpret " + step);
+        world.add({structure.planks[*p].name + "@" + scene.stations[static_cast<std::size_t>(st)].id,
+                   plank_geometry(structure.size), scene.stations[static_cast<std::size_t>(st)].plank_pose, false});
+        c.plank = *p;
+        done.push_back(std::move(c));
+        ++i;
+        continue;
+      }
+      if (tok[0] == "pick_plank") {  // refined together with the plank's put-down
+        done.push_back(std::move(c));
+        ++i;
+        continue;
+      }
+      if (tok[0].rfind("put_down_on", 0) != 0 || tok.size() < 3) return fail("plankton.tamp.plan", "cannot interpret " + step);
+      const int g = detail::pddl_index(tok[1]);
+      const auto p = model.plank_of(tok[2]);
+      if (!p || g < 0 || g >= static_cast<int>(setup.groups.size())) return fail("plankton.tamp.plan", "cannot interpret " + step);
+      // the station the plank was picked from
+      int st = -1;
+      for (std::size_t k = done.size(); k-- > 0;) {
+        const auto t2 = detail::action_tokens(done[k].action);
+        if (t2.size() >= 4 && t2[0] == "pick_plank" && t2[2] == tok[2]) {
+          st = detail::pddl_index(t2[3]);
+          break;
+        }
+      }
+      if (st < 0 || st >= static_cast<int>(scene.stations.size())) return fail("plankton.tamp.plan", "no pick before " + step);
+      const auto& plank = structure.planks[*p];
+      TransferRequest<M> req;
+      req.group = g;
+      req.plank = plank.name;
+      req.station_item = plank.name + "@" + scene.stations[static_cast<std::size_t>(st)].id;
+      req.station_pose = scene.stations[static_cast<std::size_t>(st)].plank_pose;
+      req.target = out.targets[*p];
+      req.start = configs[static_cast<std::size_t>(g)];
+      req.go_home = setup.groups.size() > 1;
+      TransferFailure why;
+      std::optional<TransferPlan<M>> tp;
+      for (int r = 0; r <= opt.retries_per_action && !tp; ++r) {
+        req.seed = attempt_seed++ * 1000003ULL + i;
+        if (r > 0) log("retry", "action " + std::to_string(i + 1) + " with a fresh candidate stream");
+        tp = refine_transfer(world, setup, structure.size, req, opt.refine, clock, why);
+        if (!tp && why.kind != TransferFailure::Kind::motion) break;
+      }
+      if (tp) {
+        out.stats.motion_planning_s += tp->motion_seconds;
+        configs[static_cast<std::size_t>(g)] = tp->home.empty() ? tp->retreat.back() : tp->home.back();
+        c.transfer = std::move(tp);
+        c.group = g;
+        c.plank = *p;
+        done.push_back(std::move(c));
+        log("refined", step);
+        ++i;
+        continue;
+      }
+      log("failure", why.detail);
+      if (why.kind == TransferFailure::Kind::budget) return fail("plankton.tamp.budget", "time budget exhausted during refinement");
+      const std::string gname = setup.groups[static_cast<std::size_t>(g)].name;
+      if (why.kind == TransferFailure::Kind::unreachable) {
+        hooks.cannot_place.emplace_back(g, *p);
+        log("fact", "(cannot-place " + tok[1] + " " + tok[2] + ")  arm " + gname + " cannot put " + plank.name + " down");
+        replan_needed = true;
+        break;
+      }
+      if (why.kind == TransferFailure::Kind::station_unreachable) {
+        const std::pair<int, int> f{g, st};
+        if (std::find(hooks.cannot_pick.begin(), hooks.cannot_pick.end(), f) == hooks.cannot_pick.end()) {
+          hooks.cannot_pick.push_back(f);
+          log("fact", "(cannot-pick " + tok[1] + " s" + std::to_string(st + 1) + ")  " + why.detail);
+          replan_needed = true;
+          break;
+        }
+      }
+      if (why.kind == TransferFailure::Kind::obstructed) {
+        const auto q = structure.find(why.blocker);
+        if (q && std::find(hooks.obstructs.begin(), hooks.obstructs.end(), std::make_pair(*q, *p)) == hooks.obstructs.end()) {
+          hooks.obstructs.emplace_back(*q, *p);
+          log("fact", "(obstructs " + model.plank_object[*q] + " " + tok[2] + ")  " + why.detail);
+          replan_needed = true;
+          break;
+        }
+      }
+      // not expressible (or already known): backtrack to the previous transfer
+      if (backtracks >= opt.max_backtracks) return fail("plankton.tamp.refinement", "refinement failed at " + step + ": " + why.detail);
+      ++backtracks;
+      std::size_t prev = done.size();
+      while (prev > 0 && !done[prev - 1].transfer) --prev;
+      if (prev == 0) {
+        log("backtrack", "no earlier transfer; retrying " + step);
+        continue;
+      }
+      log("backtrack", "to action " + std::to_string(prev) + " (" + done[prev - 1].action + ")");
+      i = prev - 1;
+      rollback_to(prev - 1);
+      // the pick and station steps before it stay; re-refine from the transfer itself
+    }
+    refine_s += rw.seconds();
+    if (!replan_needed) break;
+    if (replan + 1 > opt.max_replans) return fail("plankton.tamp.refinement", "too many replans");
+    ++out.stats.replans;
+    log("replan", "from action " + std::to_string(done.size() + 1) + " with the new facts");
+  }
+  out.stats.backtracks = backtracks;
+  out.stats.refinement_s = refine_s;
+
+  // ---- trajectory ------------------------------------------------------------------------------------
+  const auto nj = static_cast<Eigen::Index>(setup.joint_names.size());
+  Eigen::VectorXd q = setup.home();
+  Eigen::VectorXd amax = setup.acceleration;
+  Trajectory& tr = out.trajectory;
+  tr.start(q);
+  auto whole = [&](int g, const Config& c, double gap) {
+    Eigen::VectorXd w = q;
+    const auto& grp = setup.groups[static_cast<std::size_t>(g)];
+    for (std::size_t k = 0; k < grp.whole_index.size(); ++k) w[grp.whole_index[k]] = c[static_cast<Eigen::Index>(k)];
+    for (int fi : grp.finger_index) w[fi] = gap / 2;
+    return w;
+  };
+  auto run = [&](int g, const std::vector<Config>& path, double gap) {
+    if (path.empty()) return;
+    std::vector<Eigen::VectorXd> wp;
+    for (const auto& c : path) wp.push_back(whole(g, c, gap));
+    tr.append(wp, setup.velocity, amax, opt.timing);
+    q = wp.back();
+  };
+  auto set_gap = [&](int g, double gap) {
+    const auto& grp = setup.groups[static_cast<std::size_t>(g)];
+    Eigen::VectorXd w = q;
+    for (int fi : grp.finger_index) w[fi] = gap / 2;
+    if ((w - q).cwiseAbs().maxCoeff() > 1e-12) tr.append({q, w}, setup.velocity, amax, opt.timing);
+    q = w;
+  };
+  for (const auto& c : done) {
+    if (!c.transfer) continue;
+    const auto& tp = *c.transfer;
+    const int g = c.group;
+    const auto& grp = setup.groups[static_cast<std::size_t>(g)];
+    const double open = tp.grasp.approach_opening, hold = tp.grasp.opening;
+    set_gap(g, open);
+    run(g, tp.transit, open);
+    run(g, tp.approach, open);
+    // grasp at rest with the jaws still open; they close on the plank once it is held
+    const Pose tcp_grasp = grp.model.tcp(tp.approach.back());
+    out.events.push_back({tr.duration(), "grasp", grp.name, structure.planks[c.plank].name, held_object_pose(tcp_grasp, tp.grasp)});
+    set_gap(g, hold);
+    run(g, tp.lift, hold);
+    run(g, tp.transfer, hold);
+    run(g, tp.down, hold);
+    const Pose tcp_put = grp.model.tcp(tp.down.back());
+    out.events.push_back({tr.duration(), "release", grp.name, structure.planks[c.plank].name, held_object_pose(tcp_put, tp.grasp)});
+    set_gap(g, open);
+    run(g, tp.retreat, open);
+    run(g, tp.home, open);
+    // a tucked arm waits with closed jaws (how the other arm's planning model sees it)
+    if (!tp.home.empty()) set_gap(g, 0.0);
+  }
+  (void)nj;
+  out.stats.success = true;
+  out.stats.total_s = total.seconds();
+  log("done", std::to_string(out.events.size() / 2) + " planks placed");
+  return out;
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/result.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/result.hpp
+/// `result.json` (format `plankton.build.v1`): writing a build result and reading it back for verification.
+///
+/// ```
+/// { "format": "plankton.build.v1",
+///   "robot": {"name", "base_frame", "joint_names": [...], "tcp": {"<arm>": {"link", "offset": [7]}}},
+///   "scene": {"objects": [...], "stations": [{"id", "pose"}]},
+///   "structure": {"name", "plank_size": [L, W, T], "placement": [7], "planks": [{"id", "target": [7]}]},
+///   "plan": ["(human_place_plank p1 s1)", ...],
+///   "trajectory": {"points": [{"t", "q": [...], "qd": [...]}]},
+///   "events": [{"t", "type": "grasp"|"release", "arm", "plank", "plank_pose": [7]}],
+///   "stats": {"success", "task_planning_s", "refinement_s", "motion_planning_s", "total_s", "replans", "backtracks"} }
+/// ```
+/// All poses are `[x, y, z, qx, qy, qz, qw]` in the robot base frame. Malformed files give `InputError`
+/// `plankton.tamp.result.*` with the field path.
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+
+namespace plankton::tamp {
+
+/// The format tag of result.json.
+inline constexpr const char* result_format = "plankton.build.v1";
+
+/// The result.json document of a build.
+template <class M>
+[[nodiscard]] nlohmann::json result_json(const BuildResult& r, const RobotSetup<M>& setup, const WorkScene& scene,
+                                         const keva::Structure& s) {
+  using nlohmann::json;
+  json j;
+  j["format"] = result_format;
+  json tcp = json::object();
+  for (const auto& g : setup.groups) tcp[g.name] = {{"link", g.tcp_link}, {"offset", pose_to_array(g.tcp_offset)}};
+  j["robot"] = {{"name", std::string(to_string(setup.kind))}, {"base_frame", setup.base_frame},
+                {"joint_names", setup.joint_names}, {"tcp", tcp}};
+  j["scene"] = scene_json(scene);
+  json planks = json::array();
+  for (std::size_t i = 0; i < s.planks.size(); ++i)
+    planks.push_back({{"id", s.planks[i].name}, {"target", i < r.targets.size() ? pose_to_array(r.targets[i]) : pose_to_array(s.planks[i].pose)}});
+  j["structure"] = {{"name", s.name},
+                    {"plank_size", {s.size.length, s.size.width, s.size.thickness}},
+                    {"placement", pose_to_array(r.placement.pose(scene.surface.z))},
+                    {"planks", planks}};
+  j["plan"] = r.plan;
+  json pts = json::array();
+  for (const auto& p : r.trajectory.points) {
+    std::vector<double> q(p.q.data(), p.q.data() + p.q.size()), qd(p.qd.data(), p.qd.data() + p.qd.size());
+    pts.push_back({{"t", p.t}, {"q", q}, {"qd", qd}});
+  }
+  j["trajectory"] = {{"points", pts}};
+  json ev = json::array();
+  for (const auto& e : r.events)
+    ev.push_back({{"t", e.t}, {"type", e.type}, {"arm", e.arm}, {"plank", e.plank}, {"plank_pose", pose_to_array(e.plank_pose)}});
+  j["events"] = ev;
+  j["stats"] = {{"success", r.stats.success},
+                {"task_planning_s", r.stats.task_planning_s},
+                {"refinement_s", r.stats.refinement_s},
+                {"motion_planning_s", r.stats.motion_planning_s},
+                {"total_s", r.stats.total_s},
+                {"replans", r.stats.replans},
+                {"backtracks", r.stats.backtracks}};
+  return j;
+}
+
+/// A result.json read back (what `plankton verify` replays).
+struct ResultFile {
+  std::string robot;                        ///< "yumi" / "fetch"
+  std::string base_frame;                   ///< base frame name
+  std::vector<std::string> joint_names;     ///< trajectory joint order
+  std::vector<std::pair<std::string, Pose>> tcp_offsets;  ///< per arm: TCP offset in its link (link name dropped)
+  std::vector<std::string> tcp_links;       ///< per arm: the TCP link
+  collision::Scene scene;                   ///< obstacles
+  std::vector<Station> stations;            ///< stations
+  keva::PlankSize plank;                    ///< plank size
+  std::string structure_name;               ///< structure name
+  Pose placement = Pose::Identity();        ///< world_T_structure
+  std::vector<std::pair<std::string, Pose>> targets;  ///< plank id, target (base frame)
+  std::vector<std::string> plan;            ///< task plan
+  std::vector<TrajectoryPoint> points;      ///< trajectory
+  std::vector<BuildEvent> events;           ///< events
+  bool success = false;                     ///< stats.success
+};
+
+namespace detail {
+
+struct ResultReader {
+  std::string file;
+  [[noreturn]] void fail(const std::string& id, const std::string& field, const std::string& msg) const {
+    plankton::detail::throw_input_error("plankton.tamp.result." + id, {file, 0, 0, field}, msg);
+  }
+  const nlohmann::json& at(const nlohmann::json& o, const char* k, const std::string& path) const {
+    if (!o.is_object()) fail("type", path, "expected an object");
+    auto it = o.find(k);
+    if (it == o.end()) fail("missing_field", path.empty() ? k : path + "." + k, std::string("missing field '") + k + "'");
+    return *it;
+  }
+  double num(const nlohmann::json& v, const std::string& path) const {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) fail("type", path, "expected a finite number");
+    return v.get<double>();
+  }
+  std::string str(const nlohmann::json& v, const std::string& path) const {
+    if (!v.is_string()) fail("type", path, "expected a string");
+    return v.get<std::string>();
+  }
+  Eigen::VectorXd vec(const nlohmann::json& v, std::size_t n, const std::string& path) const {
+    if (!v.is_array() || (n > 0 && v.size() != n))
+      fail("type", path, "expected an array of " + std::to_string(n) + " numbers");
+    Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i) x[static_cast<Eigen::Index>(i)] = num(v[i], path + "[" + std::to_string(i) + "]");
+    return x;
+  }
+  Pose pose(const nlohmann::json& v, const std::string& path) const {
+    const Eigen::VectorXd a = vec(v, 7, path);
+    if (a.tail<4>().norm() < 1e-9) fail("value", path, "zero quaternion");
+    return pose_from_array({a[0], a[1], a[2], a[3], a[4], a[5], a[6]});
+  }
+};
+
+}  // namespace detail
+
+/// Parse result.json text. @throws InputError `plankton.tamp.result.*` (and `plankton.scene.*` for objects).
+[[nodiscard]] inline ResultFile parse_result(const std::string& text, const std::string& file = "<string>") {
+  detail::ResultReader r{file};
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    r.fail("parse", "", std::string("invalid JSON: ") + e.what());
+  }
+  ResultFile out;
+  if (!j.is_object()) r.fail("type", "", "result.json must be an object");
+  if (r.str(r.at(j, "format", ""), "format") != result_format)
+    r.fail("format", "format", std::string("expected format \"") + result_format + "\"");
+  const auto& robot = r.at(j, "robot", "");
+  out.robot = r.str(r.at(robot, "name", "robot"), "robot.name");
+  out.base_frame = r.str(r.at(robot, "base_frame", "robot"), "robot.base_frame");
+  const auto& jn = r.at(robot, "joint_names", "robot");
+  if (!jn.is_array()) r.fail("type", "robot.joint_names", "expected an array of strings");
+  for (std::size_t i = 0; i < jn.size(); ++i) out.joint_names.push_back(r.str(jn[i], "robot.joint_names[" + std::to_string(i) + "]"));
+  const auto& tcp = r.at(robot, "tcp", "robot");
+  if (!tcp.is_object()) r.fail("type", "robot.tcp", "expected an object");
+  for (auto it = tcp.begin(); it != tcp.end(); ++it) {
+    const std::string path = "robot.tcp." + it.key();
+    out.tcp_links.push_back(r.str(r.at(*it, "link", path), path + ".link"));
+    out.tcp_offsets.emplace_back(it.key(), r.pose(r.at(*it, "offset", path), path + ".offset"));
+  }
+  const auto& scene = r.at(j, "scene", "");
+  {
+    nlohmann::json sub = {{"objects", r.at(scene, "objects", "scene")}};
+    out.scene = collision::parse_scene(sub.dump(), file);
+    const auto& st = r.at(scene, "stations", "scene");
+    if (!st.is_array()) r.fail("type", "scene.stations", "expected an array");
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const std::string path = "scene.stations[" + std::to_string(i) + "]";
+      out.stations.push_back({r.str(r.at(st[i], "id", path), path + ".id"), r.pose(r.at(st[i], "pose", path), path + ".pose")});
+    }
+  }
+  const auto& s = r.at(j, "structure", "");
+  out.structure_name = r.str(r.at(s, "name", "structure"), "structure.name");
+  const Eigen::VectorXd ps = r.vec(r.at(s, "plank_size", "structure"), 3, "structure.plank_size");
+  if (!(ps.minCoeff() > 0)) r.fail("value", "structure.plank_size", "plank sizes must be positive");
+  out.plank = {ps[0], ps[1], ps[2]};
+  out.placement = r.pose(r.at(s, "placement", "structure"), "structure.placement");
+  const auto& planks = r.at(s, "planks", "structure");
+  if (!planks.is_array()) r.fail("type", "structure.planks", "expected an array");
+  for (std::size_t i = 0; i < planks.size(); ++i) {
+    const std::string path = "structure.planks[" + std::to_string(i) + "]";
+    out.targets.emplace_back(r.str(r.at(planks[i], "id", path), path + ".id"), r.pose(r.at(planks[i], "target", path), path + ".target"));
+  }
+  const auto& plan = r.at(j, "plan", "");
+  if (!plan.is_array()) r.fail("type", "plan", "expected an array of strings");
+  for (std::size_t i = 0; i < plan.size(); ++i) out.plan.push_back(r.str(plan[i], "plan[" + std::to_string(i) + "]"));
+  const auto& pts = r.at(r.at(j, "trajectory", ""), "points", "trajectory");
+  if (!pts.is_array()) r.fail("type", "trajectory.points", "expected an array");
+  const std::size_t n = out.joint_names.size();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::string path = "trajectory.points[" + std::to_string(i) + "]";
+    out.points.push_back({r.num(r.at(pts[i], "t", path), path + ".t"), r.vec(r.at(pts[i], "q", path), n, path + ".q"),
+                          r.vec(r.at(pts[i], "qd", path), n, path + ".qd")});
+  }
+  const auto& ev = r.at(j, "events", "");
+  if (!ev.is_array()) r.fail("type", "events", "expected an array");
+  for (std::size_t i = 0; i < ev.size(); ++i) {
+    const std::string path = "events[" + std::to_string(i) + "]";
+    BuildEvent e;
+    e.t = r.num(r.at(ev[i], "t", path), path + ".t");
+    e.type = r.str(r.at(ev[i], "type", path), path + ".type");
+    if (e.type != "grasp" && e.type != "release") r.fail("value", path + ".type", "event type must be grasp or release");
+    e.arm = r.str(r.at(ev[i], "arm", path), path + ".arm");
+    e.plank = r.str(r.at(ev[i], "plank", path), path + ".plank");
+    e.plank_pose = r.pose(r.at(ev[i], "plank_pose", path), path + ".plank_pose");
+    out.events.push_back(std::move(e));
+  }
+  const auto& st = r.at(j, "stats", "");
+  const auto& su = r.at(st, "success", "stats");
+  if (!su.is_boolean()) r.fail("type", "stats.success", "expected a boolean");
+  out.success = su.get<bool>();
+  return out;
+}
+
+/// Read result.json from `path`. @throws InputError `plankton.tamp.result.io` when it cannot be read.
+[[nodiscard]] inline ResultFile load_result(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("plankton.tamp.result.io", {path, 0, 0, ""}, "cannot open result file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_result(ss.str(), path);
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/verify.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/verify.hpp
+/// Independent replay of a `result.json` in a kinematic simulation (`plankton verify`).
+///
+/// The code path shares nothing with the planner's checks: it uses the *whole-robot* models
+/// (`kinematics::Yumi` with both arms and grippers in the configuration, `kinematics::Fetch` with its fingers
+/// set per state), builds its own link bodies and self-collision pairs (SRDF-allowed, rigid and YuMi's
+/// body - link 2 pairs skipped, see `YumiPlanningArm`)
+/// and its own world, and interpolates every trajectory segment at a fine resolution (default 0.01 rad) where
+/// the planner checked at 0.02 rad. It checks:
+///  - the trajectory: `t` strictly increasing, joint steps <= 0.05, positions and velocities within the URDF
+///    limits, the robot at rest at every event;
+///  - collisions at every interpolated state: robot vs world (scene, planks on stations, released planks),
+///    self-collision, and the held plank (0.3 mm smaller per side, so resting contacts are not collisions) vs
+///    world and robot (except the holding gripper's fingers);
+///  - rigid grasp: a plank's pose follows the TCP between grasp and release (the release pose in the file
+///    must equal TCP * grasp offset), it is grasped where it lay on a station;
+///  - every plank released once, at its target within 1 mm / 0.5 deg (modulo the half turns that map a plank
+///    onto itself: all planks are identical);
+///  - every intermediate assembly (after each release) statically stable (`keva::check_stability`).
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+
+namespace plankton::tamp {
+
+/// Tolerances of verification.
+struct VerifySettings {
+  double resolution = 0.01;          ///< interpolation step between trajectory points (rad / m, L-infinity)
+  double max_step = 0.05;            ///< largest allowed joint change between two points
+  double position_tolerance = 0.001; ///< release at target: translation (m)
+  double angle_tolerance = 0.5 * 3.14159265358979323846 / 180.0;  ///< release at target: rotation (rad)
+  double plank_shrink = 0.0003;      ///< held plank checked this much smaller per side (touching contacts)
+  double limit_tolerance = 1e-6;     ///< slack on position / velocity limits
+  std::size_t max_problems = 20;     ///< stop collecting problems after this many
+};
+
+/// Outcome of a verification.
+struct VerifyReport {
+  bool ok = false;                    ///< everything holds
+  std::vector<std::string> problems;  ///< what does not (first `max_problems`)
+  std::size_t states = 0;             ///< interpolated states checked for collisions
+  std::size_t points = 0;             ///< trajectory points
+  std::size_t released = 0;           ///< planks released at their targets
+  std::size_t stability_checks = 0;   ///< intermediate assemblies checked
+};
+
+/// Rotation distance between two plank poses modulo the box's symmetries (identical planks: a half turn
+/// about a plank axis occupies the same volume).
+[[nodiscard]] inline double box_rotation_distance(const Pose& a, const Pose& b) noexcept {
+  const double pi = 3.14159265358979323846;
+  double best = rotation_distance(a, b);
+  for (int ax = 0; ax < 3; ++ax) best = std::min(best, rotation_distance(a * rotation(Vec3::Unit(ax), pi), b));
+  return best;
+}
+
+namespace detail {
+
+inline collision::Geometry geometry_of(const kinematics::Shape& s) {
+  switch (s.type) {
+    case kinematics::ShapeType::box: return collision::Geometry::box(2 * s.half_extents.x(), 2 * s.half_extents.y(), 2 * s.half_extents.z());
+    case kinematics::ShapeType::capsule: return collision::Geometry::capsule(s.radius, s.length);
+    case kinematics::ShapeType::sphere: return collision::Geometry::sphere(s.radius);
+    case kinematics::ShapeType::cylinder: return collision::Geometry::cylinder(s.radius, s.length);
+  }
+  return collision::Geometry::sphere(s.radius);
+}
+
+/// Replays a trajectory on whole-robot model R.
+template <class R>
+class Replayer {
+ public:
+  using Config = typename R::Config;
+  Replayer(R model, const ResultFile& f, const VerifySettings& vs, VerifyReport& rep)
+      : m_(std::move(model)), f_(f), vs_(vs), rep_(rep), ws_(m_.make_workspace()) {}
+
+  void problem(const std::string& s) {
+    if (rep_.problems.size() < vs_.max_problems) rep_.problems.push_back(s);
+  }
+
+  bool run() {
+    // ---- joint mapping -----------------------------------------------------------------------------
+    const int n = m_.num_dof();
+    map_.assign(static_cast<std::size_t>(n), -1);
+    for (int i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < f_.joint_names.size(); ++k)
+        if (f_.joint_names[k] == m_.joint_names()[static_cast<std::size_t>(i)]) map_[static_cast<std::size_t>(i)] = static_cast<int>(k);
+    for (int i = 0; i < n; ++i)
+      if (map_[static_cast<std::size_t>(i)] < 0) {
+        problem("joint " + std::string(m_.joint_names()[static_cast<std::size_t>(i)]) + " missing from robot.joint_names");
+        return false;
+      }
+    for (std::size_t k = 0; k < f_.joint_names.size(); ++k) {
+      const auto& nm = f_.joint_names[k];
+      if (nm == "l_gripper_finger_joint" || nm == "r_gripper_finger_joint") finger_cols_.push_back(static_cast<int>(k));
+    }
+    // ---- arms --------------------------------------------------------------------------------------
+    for (std::size_t a = 0; a < f_.tcp_links.size(); ++a) {
+      const int li = m_.link_index(f_.tcp_links[a]);
+      if (li < 0) {
+        problem("unknown TCP link " + f_.tcp_links[a]);
+        return false;
+      }
+      arms_.push_back({f_.tcp_offsets[a].first, li, f_.tcp_offsets[a].second, {}});
+      const std::string side = f_.tcp_offsets[a].first == "left" ? "gripper_l_finger" : f_.tcp_offsets[a].first == "right" ? "gripper_r_finger" : "gripper_finger";
+      for (int l = 0; l < m_.link_count(); ++l)
+        if (std::string(m_.link(l).name).find(side) != std::string::npos) arms_.back().fingers.push_back(l);
+    }
+    // ---- bodies and self pairs -----------------------------------------------------------------------
+    for (int l = 0; l < m_.link_count(); ++l)
+      for (const auto& s : m_.link(l).shapes) bodies_.push_back({l, s.origin, collision::Body(geometry_of(s), Pose::Identity())});
+    Rng rng(7);
+    std::vector<std::vector<Pose>> samples;
+    for (int k = 0; k < 4; ++k) {
+      Config q = m_.random_config(rng);
+      m_.fk(q, ws_);
+      std::vector<Pose> ps;
+      for (int l = 0; l < m_.link_count(); ++l) ps.push_back(ws_.link_pose(l));
+      samples.push_back(std::move(ps));
+    }
+    for (std::size_t i = 0; i < bodies_.size(); ++i)
+      for (std::size_t j = i + 1; j < bodies_.size(); ++j) {
+        const int a = bodies_[i].link, b = bodies_[j].link;
+        if (a == b || m_.allowed_collision(a, b)) continue;
+        if (yumi_extra_allowed(m_.link(a).name, m_.link(b).name)) continue;
+        bool rigid = true;
+        const Pose r0 = samples[0][static_cast<std::size_t>(a)].inverse() * samples[0][static_cast<std::size_t>(b)];
+        for (std::size_t k = 1; k < samples.size() && rigid; ++k) {
+          const Pose rk = samples[k][static_cast<std::size_t>(a)].inverse() * samples[k][static_cast<std::size_t>(b)];
+          rigid = (r0.matrix() - rk.matrix()).cwiseAbs().maxCoeff() < 1e-9;
+        }
+        if (!rigid) pairs_.emplace_back(i, j);
+      }
+    // ---- world -----------------------------------------------------------------------------------------
+    for (const auto& o : f_.scene.objects) world_.add(o.id, o.geometry, o.pose);
+    return true;
+  }
+
+  /// Model configuration of trajectory point q (fingers applied to the model for Fetch).
+  Config config(const Eigen::VectorXd& q) {
+    Config c(m_.num_dof());
+    for (int i = 0; i < m_.num_dof(); ++i) c[i] = q[map_[static_cast<std::size_t>(i)]];
+    if constexpr (std::is_same_v<R, kinematics::Fetch>) {
+      if (finger_cols_.size() == 2) {
+        const double v = 0.5 * (q[finger_cols_[0]] + q[finger_cols_[1]]);
+        if (std::abs(v - m_.gripper()) > 1e-12) m_.set_gripper(v);
+      }
+    }
+    return c;
+  }
+
+  /// TCP of arm `a` at q (after place()).
+  Pose tcp(std::size_t a) const { return ws_.link_pose(arms_[a].link) * arms_[a].offset; }
+  int arm_index(const std::string& name) const {
+    for (std::size_t a = 0; a < arms_.size(); ++a)
+      if (arms_[a].name == name) return static_cast<int>(a);
+    return -1;
+  }
+
+  /// Place every body at q.
+  void place(const Eigen::VectorXd& q) {
+    m_.fk(config(q), ws_);
+    for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+  }
+
+  struct Held {
+    int arm = -1;
+    std::string plank;
+    Pose tcp_T_plank = Pose::Identity();
+  };
+
+  /// Check one state; returns an empty string or what collides.
+  std::string check(const Eigen::VectorXd& q, const std::optional<Held>& held, const collision::Geometry& plank) {
+    ++rep_.states;
+    place(q);
+    for (const auto& b : bodies_)
+      if (const auto* hit = world_.first_hit(b.body)) return std::string(m_.link(b.link).name) + " vs " + hit->id;
+    for (const auto& [i, j] : pairs_)
+      if (collision::intersect(bodies_[i].body, bodies_[j].body))
+        return std::string(m_.link(bodies_[i].link).name) + " vs " + std::string(m_.link(bodies_[j].link).name);
+    if (held) {
+      const Pose P = tcp(static_cast<std::size_t>(held->arm)) * held->tcp_T_plank;
+      collision::Body hb(plank, P);
+      if (const auto* hit = world_.first_hit(hb)) return "held " + held->plank + " vs " + hit->id;
+      const auto& fingers = arms_[static_cast<std::size_t>(held->arm)].fingers;
+      for (const auto& b : bodies_) {
+        if (std::find(fingers.begin(), fingers.end(), b.link) != fingers.end()) continue;
+        if (collision::intersect(hb, b.body)) return "held " + held->plank + " vs " + std::string(m_.link(b.link).name);
+      }
+    }
+    return {};
+  }
+
+  collision::World& world() noexcept { return world_; }
+  const R& model() const noexcept { return m_; }
+
+ private:
+  struct LinkBody {
+    int link;
+    Pose origin;
+    collision::Body body;
+  };
+  struct ArmInfo {
+    std::string name;
+    int link;
+    Pose offset;
+    std::vector<int> fingers;
+  };
+  R m_;
+  const ResultFile& f_;
+  const VerifySettings& vs_;
+  VerifyReport& rep_;
+  typename R::Workspace ws_;
+  std::vector<int> map_;
+  std::vector<int> finger_cols_;
+  std::vector<ArmInfo> arms_;
+  std::vector<LinkBody> bodies_;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;
+  collision::World world_;
+};
+
+inline bool pose_close(const Pose& a, const Pose& b, const VerifySettings& s) {
+  return translation_distance(a, b) <= s.position_tolerance && box_rotation_distance(a, b) <= s.angle_tolerance;
+}
+
+inline std::string fmt_pose_error(const Pose& a, const Pose& b) {
+  return std::to_string(translation_distance(a, b) * 1000) + " mm / " +
+         std::to_string(box_rotation_distance(a, b) * 180 / 3.14159265358979323846) + " deg";
+}
+
+template <class R>
+VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs, Eigen::VectorXd lower,
+                         Eigen::VectorXd upper, Eigen::VectorXd vel) {
+  VerifyReport rep;
+  rep.points = f.points.size();
+  Replayer<R> rp(std::move(model), f, vs, rep);
+  if (!rp.run()) return rep;
+  const auto& P = f.points;
+  if (P.empty()) {
+    rp.problem("the trajectory is empty");
+    return rep;
+  }
+  // ---- structure in its own frame, for stability ----------------------------------------------------
+  keva::Structure st;
+  st.name = f.structure_name;
+  st.size = f.plank;
+  const Pose inv = f.placement.inverse();
+  for (const auto& [id, T] : f.targets) st.add(id, inv * T);
+  std::optional<keva::Analysis> analysis;
+  try {
+    analysis = keva::analyse(st);
+  } catch (const std::exception& e) {
+    rp.problem(std::string("structure cannot be analysed: ") + e.what());
+  }
+  // ---- events: indices, stations, appearance times ----------------------------------------------------
+  std::vector<std::size_t> ev_index(f.events.size(), 0);
+  for (std::size_t e = 0; e < f.events.size(); ++e) {
+    const auto it = std::lower_bound(P.begin(), P.end(), f.events[e].t - 1e-9, [](const TrajectoryPoint& p, double t) { return p.t < t; });
+    if (it == P.end() || std::abs(it->t - f.events[e].t) > 1e-6) {
+      rp.problem("event " + std::to_string(e) + " (" + f.events[e].type + " " + f.events[e].plank + ") at t = " +
+                 std::to_string(f.events[e].t) + " is not at a trajectory point");
+      return rep;
+    }
+    ev_index[e] = static_cast<std::size_t>(it - P.begin());
+    if (it->qd.cwiseAbs().maxCoeff() > 1e-9) rp.problem("robot not at rest at event " + std::to_string(e) + " (" + f.events[e].type + ")");
+    if (e > 0 && ev_index[e] < ev_index[e - 1]) rp.problem("events are not in time order");
+  }
+  std::map<std::string, std::size_t> grasp_station;  // plank -> station index
+  std::vector<double> appear;                        // per grasp event: time its plank appears on the station
+  std::map<std::size_t, double> last_grasp_at;       // station -> time of the last grasp there
+  const collision::Geometry full = collision::Geometry::box(f.plank.length, f.plank.width, f.plank.thickness);
+  std::vector<std::pair<double, std::size_t>> station_planks;  // appear time, grasp event
+  for (std::size_t e = 0; e < f.events.size(); ++e) {
+    if (f.events[e].type != "grasp") continue;
+    int found = -1;
+    for (std::size_t s = 0; s < f.stations.size(); ++s)
+      if (pose_close(f.stations[s].plank_pose, f.events[e].plank_pose, vs)) found = static_cast<int>(s);
+    if (found < 0) {
+      rp.problem("plank " + f.events[e].plank + " is grasped where no station holds a plank");
+      continue;
+    }
+    const auto s = static_cast<std::size_t>(found);
+    const double t_appear = last_grasp_at.count(s) ? last_grasp_at[s] : -1.0;
+    last_grasp_at[s] = f.events[e].t;
+    station_planks.emplace_back(t_appear, e);
+  }
+  // ---- replay ----------------------------------------------------------------------------------------
+  const collision::Geometry held_geom = collision::Geometry::box(f.plank.length - 2 * vs.plank_shrink, f.plank.width - 2 * vs.plank_shrink,
+                                                                 f.plank.thickness - 2 * vs.plank_shrink);
+  std::optional<typename Replayer<R>::Held> held;
+  std::vector<char> present(f.targets.size(), 0);
+  std::vector<int> releases(f.targets.size(), 0);
+  std::size_t next_event = 0;
+  auto station_id = [&](std::size_t e) { return f.events[e].plank + "@station"; };
+  auto sync_station_planks = [&](double t) {
+    for (const auto& [ta, e] : station_planks) {
+      const bool should = ta < t + 1e-12 && f.events[e].t >= t - 1e-12;
+      const bool is = rp.world().contains(station_id(e));
+      if (should && !is) rp.world().add(station_id(e), full, f.events[e].plank_pose);
+      if (!should && is) (void)rp.world().remove(station_id(e));
+    }
+  };
+  auto check_point_limits = [&](std::size_t i) {
+    const auto& p = P[i];
+    for (Eigen::Index j = 0; j < p.q.size(); ++j) {
+      if (p.q[j] < lower[j] - vs.limit_tolerance || p.q[j] > upper[j] + vs.limit_tolerance) {
+        rp.problem("point " + std::to_string(i) + ": " + f.joint_names[static_cast<std::size_t>(j)] + " = " + std::to_string(p.q[j]) + " outside its limits");
+        return;
+      }
+      if (std::abs(p.qd[j]) > vel[j] * (1 + vs.limit_tolerance) + vs.limit_tolerance) {
+        rp.problem("point " + std::to_string(i) + ": " + f.joint_names[static_cast<std::size_t>(j)] + " velocity " + std::to_string(p.qd[j]) + " above its limit");
+        return;
+      }
+    }
+  };
+  auto process_events_at = [&](std::size_t i) {
+    while (next_event < f.events.size() && ev_index[next_event] == i) {
+      const auto& ev = f.events[next_event];
+      const int arm = rp.arm_index(ev.arm);
+      rp.place(P[i].q);
+      if (arm < 0) {
+        rp.problem("event " + std::to_string(next_event) + ": unknown arm " + ev.arm);
+      } else if (ev.type == "grasp") {
+        if (held) rp.problem("grasp of " + ev.plank + " while holding " + held->plank);
+        held = typename Replayer<R>::Held{arm, ev.plank, rp.tcp(static_cast<std::size_t>(arm)).inverse() * ev.plank_pose};
+        (void)rp.world().remove(ev.plank + "@station");
+        for (auto& sp : station_planks)
+          if (sp.second == next_event) sp.first = std::numeric_limits<double>::infinity();  // gone from the station
+      } else {
+        if (!held || held->plank != ev.plank || held->arm != arm) {
+          rp.problem("release of " + ev.plank + " by " + ev.arm + " without holding it");
+        } else {
+          const Pose now = rp.tcp(static_cast<std::size_t>(arm)) * held->tcp_T_plank;
+          if (translation_distance(now, ev.plank_pose) > vs.position_tolerance || rotation_distance(now, ev.plank_pose) > vs.angle_tolerance) rp.problem("grasp not rigid: " + ev.plank + " released " + fmt_pose_error(now, ev.plank_pose) + " from where the gripper holds it");
+          std::size_t k = 0;
+          while (k < f.targets.size() && f.targets[k].first != ev.plank) ++k;
+          if (k == f.targets.size()) {
+            rp.problem("released plank " + ev.plank + " is not in the structure");
+          } else {
+            if (!pose_close(now, f.targets[k].second, vs)) {
+              rp.problem(ev.plank + " released " + fmt_pose_error(now, f.targets[k].second) + " from its target");
+            } else {
+              ++rep.released;
+            }
+            ++releases[k];
+            present[k] = 1;
+            if (!rp.world().contains(ev.plank)) rp.world().add(ev.plank, full, now);
+            if (analysis) {
+              ++rep.stability_checks;
+              const auto sr = keva::check_stability(st, *analysis, present);
+              if (!sr.stable) rp.problem("assembly after releasing " + ev.plank + " is not stable: " + sr.message);
+            }
+          }
+        }
+        held.reset();
+      }
+      ++next_event;
+    }
+  };
+  check_point_limits(0);
+  sync_station_planks(P[0].t);
+  if (auto c = rp.check(P[0].q, held, held_geom); !c.empty()) rp.problem("t = " + std::to_string(P[0].t) + ": collision " + c);
+  process_events_at(0);
+  for (std::size_t i = 1; i < P.size() && rep.problems.size() < vs.max_problems; ++i) {
+    const auto& a = P[i - 1];
+    const auto& b = P[i];
+    if (!(b.t > a.t)) rp.problem("t not strictly increasing at point " + std::to_string(i));
+    if (b.q.size() != a.q.size()) {
+      rp.problem("point " + std::to_string(i) + " has the wrong size");
+      break;
+    }
+    const double step = (b.q - a.q).cwiseAbs().maxCoeff();
+    if (step > vs.max_step + 1e-9) rp.problem("joint step " + std::to_string(step) + " > " + std::to_string(vs.max_step) + " between points " + std::to_string(i - 1) + " and " + std::to_string(i));
+    check_point_limits(i);
+    sync_station_planks(b.t);
+    const int sub = std::max(1, static_cast<int>(std::ceil(step / vs.resolution)));
+    for (int k = 1; k <= sub; ++k) {
+      const Eigen::VectorXd q = a.q + (b.q - a.q) * (static_cast<double>(k) / sub);
+      if (auto c = rp.check(q, held, held_geom); !c.empty()) {
+        rp.problem("t = " + std::to_string(a.t + (b.t - a.t) * k / sub) + ": collision " + c);
+        break;
+      }
+    }
+    process_events_at(i);
+  }
+  if (held) rp.problem("plank " + held->plank + " still held at the end");
+  for (std::size_t k = 0; k < f.targets.size(); ++k)
+    if (releases[k] != 1) rp.problem("plank " + f.targets[k].first + " released " + std::to_string(releases[k]) + " times (expected once)");
+  if (!f.success) rp.problem("stats.success is false");
+  rep.ok = rep.problems.empty();
+  return rep;
+}
+
+}  // namespace detail
+
+/// Verify a parsed result.json (see the file comment for what is checked).
+[[nodiscard]] inline VerifyReport verify_result(const ResultFile& f, const VerifySettings& vs = {}) {
+  if (f.robot == "yumi") {
+    const auto s = yumi_setup();
+    return detail::verify_with(kinematics::Yumi(), f, vs, s.lower, s.upper, s.velocity);
+  }
+  if (f.robot == "fetch") {
+    const auto s = fetch_setup();
+    return detail::verify_with(kinematics::Fetch(), f, vs, s.lower, s.upper, s.velocity);
+  }
+  VerifyReport rep;
+  rep.problems.push_back("unknown robot '" + f.robot + "' (valid: yumi, fetch)");
+  return rep;
+}
+
+}  // namespace plankton::tamp
+// #include <plankton/tamp/structure_input.hpp>
+// SPDX-License-Identifier: MIT
+/// @file tamp/structure_input.hpp
+/// What `plankton build STRUCTURE` accepts: a library name with parameters (`pi`, `tower:12`, ...) or a
+/// structure file (`.json` in keva's format, `.dae` Collada), loaded and settled by the keva module.
+
+#include <filesystem>
+#include <string>
+
+
+namespace plankton::tamp {
+
+/// Load a structure from a library spec or a file. @throws InputError `plankton.tamp.unknown_structure` when
+/// `spec` is neither a library name nor an existing .json/.dae file, or keva's errors for malformed ones.
+[[nodiscard]] inline keva::Structure load_structure(const std::string& spec) {
+  if (keva::is_library_name(spec)) return keva::make_structure(spec);
+  const std::filesystem::path p(spec);
+  const std::string ext = p.extension().string();
+  if (ext == ".json" || ext == ".dae" || ext == ".DAE") {
+    if (!std::filesystem::exists(p))
+      ::plankton::detail::throw_input_error("plankton.tamp.unknown_structure", {spec, 0, 0, ""}, "structure file not found");
+    keva::Loaded l = ext == ".json" ? keva::load_json_file(spec) : keva::load_collada_file(spec);
+    if (l.structure.name.empty() || l.structure.name == "structure") l.structure.name = p.stem().string();
+    return l.structure;
+  }
+  std::string names;
+  for (const auto& e : keva::library_entries()) names += (names.empty() ? "" : ", ") + e.name;
+  ::plankton::detail::throw_input_error("plankton.tamp.unknown_structure", {"<command line>", 0, 0, "STRUCTURE"},
+                                        "unknown structure '" + spec + "': not a library name (" + names +
+                                            ") nor a .json / .dae file");
+}
+
+}  // namespace plankton::tamp
 #endif
 #endif  // PLANKTON_SINGLE_INCLUDE_HPP
