@@ -1,4 +1,5 @@
 // needs: collision keva
+// ctest: off (refinement does not complete a structure yet: docs/tamp.md, "Limits")
 // SPDX-License-Identifier: MIT
 /// @file examples/05_build_structure.cpp
 /// Build the `pi` structure with Fetch end to end: abstract model + task plan, refinement into motions,
@@ -22,7 +23,7 @@ int main() {
     // Refinement does not complete a structure yet (docs/tamp.md, "Limits"): show where it stopped and the log.
     std::cout << "build failed [" << r.failure_id << "]: " << r.failure << "\n";
     for (const auto& e : r.log) std::cout << "  " << e.at_s << " s  " << e.kind << ": " << e.message << "\n";
-    return 0;
+    return 1;
   }
   std::cout << "plan:\n";
   for (const auto& a : r.plan) std::cout << "  " << a << "\n";

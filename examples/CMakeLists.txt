@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# Every examples/NN_name.cpp is a program (run by ctest as "example: NN_name").
+# Every examples/NN_name.cpp is a program (run by ctest as "example: NN_name", unless it has a
+# "// ctest: off (reason)" line: then it is only compiled).
 file(GLOB _examples CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9]_*.cpp")
 foreach(src IN LISTS _examples)
   get_filename_component(name "${src}" NAME_WE)
@@ -12,7 +13,8 @@ foreach(src IN LISTS _examples)
   endif()
   plankton_add_executable(NAME example_${name} FLAVOUR app SOURCES "${src}")
   set_target_properties(example_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/examples")
-  if(PLANKTON_BUILD_TESTS)
+  file(STRINGS "${src}" _ctest_off REGEX "^// ctest: off")
+  if(PLANKTON_BUILD_TESTS AND NOT _ctest_off)
     add_test(NAME "example: ${name}" COMMAND example_${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
