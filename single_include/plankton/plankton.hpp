@@ -14535,7 +14535,7 @@ struct RobotSetup {
     YumiPlanningArm L(kinematics::Arm::left, 0.02), R(kinematics::Arm::right, 0.02);
     const WorkScene scene = default_scene(RobotKind::yumi);
     Rng rng(0x7c4e);
-    for (int it = 0; it < 200000; ++it) {
+    for (int it = 0; it < 3000; ++it) {
       const double sigma = 0.05 + 1.5 * std::min(1.0, it / 20000.0);
       C7 q = cal;
       for (int i = 0; i < 7; ++i) q[i] += rng.normal(0, sigma);
