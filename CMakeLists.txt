@@ -19,6 +19,7 @@ option(PLANKTON_SINGLE_HEADER "Point plankton::plankton at single_include/ inste
 option(PLANKTON_WITH_FCL "Build the collision module (needs FCL and libccd)" ON)
 option(PLANKTON_WITH_KEVA "Build the Keva module (needs pugixml, nlohmann-json, GLPK)" ON)
 option(PLANKTON_WITH_URDF "Build the runtime URDF loader (needs pugixml)" ON)
+option(PLANKTON_WITH_TORCH "Build Learn-and-Link training/inference (plankton learn train|predict; needs libtorch)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -115,6 +116,46 @@ if(PLANKTON_BUILD_EXAMPLES)
 endif()
 if(PLANKTON_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# ---------------------------------------------------------------------------
+# plankton::learning_torch — libtorch for the learning module's encoder-decoder (learning/torch/).
+# The rest of learning/ is header-only (Eigen). The torch headers are very heavy, so they are compiled
+# in exactly one source per executable (apps/plankton/cmd_learn.cpp, tests/unit/learning/test_torch.cpp),
+# which alone gets PLANKTON_WITH_TORCH and the torch include directories; the executables link torch.
+# ---------------------------------------------------------------------------
+set(PLANKTON_HAS_TORCH OFF)
+if(PLANKTON_WITH_TORCH)
+  find_package(Torch QUIET)
+  if(Torch_FOUND)
+    add_library(plankton_learning_torch INTERFACE)
+    add_library(plankton::learning_torch ALIAS plankton_learning_torch)
+    target_link_libraries(plankton_learning_torch INTERFACE plankton ${TORCH_LIBRARIES})
+    target_compile_definitions(plankton_learning_torch INTERFACE PLANKTON_WITH_TORCH=1)
+    set(PLANKTON_HAS_TORCH ON)
+    message(STATUS "plankton: learning with torch ON (libtorch ${Torch_VERSION})")
+    set(_torch_isystem ${TORCH_INCLUDE_DIRS})
+    list(FILTER _torch_isystem EXCLUDE REGEX "^/usr(/local)?/include/?$")  # already system dirs (-isystem breaks #include_next)
+    list(TRANSFORM _torch_isystem PREPEND "-isystem")
+    set(_torch_units "plankton_cli|${PROJECT_SOURCE_DIR}/apps/plankton/cmd_learn.cpp"
+                     "plankton-tests-learning|${PROJECT_SOURCE_DIR}/tests/unit/learning/test_torch.cpp")
+    foreach(unit IN LISTS _torch_units)
+      string(REPLACE "|" ";" unit "${unit}")
+      list(GET unit 0 _tgt)
+      list(GET unit 1 _src)
+      if(TARGET ${_tgt} AND EXISTS "${_src}")
+        foreach(_lib IN LISTS TORCH_LIBRARIES)
+          target_link_libraries(${_tgt} PRIVATE $<LINK_ONLY:${_lib}>)
+        endforeach()
+        set_source_files_properties("${_src}" TARGET_DIRECTORY ${_tgt} PROPERTIES
+          COMPILE_DEFINITIONS PLANKTON_WITH_TORCH=1 COMPILE_OPTIONS "${_torch_isystem}")
+      endif()
+    endforeach()
+  else()
+    message(WARNING "plankton: libtorch not found; 'plankton learn train|predict|evaluate' and the torch test are disabled "
+                    "(the rest of the learning module is built). Install it with: apt-get install libtorch-dev "
+                    "(or run scripts/setup.sh)")
+  endif()
 endif()
 
 # ---------------------------------------------------------------------------
