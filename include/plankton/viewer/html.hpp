@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: MIT
+/// @file viewer/html.hpp
+/// `viewer.html`: one self-contained page (three.js, page script and the animation data inlined) that plays a
+/// build back from disk (file://), offline, with no server and no CDN.
+///
+/// ```
+/// plankton::viewer::write_viewer("out/pi");   // reads out/pi/result.json, writes out/pi/viewer.html
+/// ```
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <plankton/core/error.hpp>
+#include <plankton/core/pose.hpp>
+#include <plankton/viewer/animation.hpp>
+#include <plankton/viewer/build_record.hpp>
+#include <plankton/viewer/page.hpp>
+#include <plankton/viewer/three_js.hpp>
+
+namespace plankton::viewer {
+
+/// Options of `write_viewer` / `viewer_html`.
+struct ViewerOptions {
+  AnimationOptions animation{};           ///< resampling of the trajectory
+  std::optional<ThreeJsSource> three_js;  ///< three.js to inline; nullopt: `find_three_js()`
+  std::string result_file = "result.json";  ///< file read in the output directory
+  std::string page_file = "viewer.html";    ///< file written in the output directory
+};
+
+namespace detail {
+
+inline double round_to(double x, double scale) { return std::round(x * scale) / scale; }
+
+/// Pose as [x, y, z, qx, qy, qz, qw] rounded to 10 um / 1e-5.
+inline nlohmann::json pose_json(const Pose& T) {
+  const auto a = pose_to_array(T);
+  nlohmann::json j = nlohmann::json::array();
+  for (int i = 0; i < 7; ++i) j.push_back(round_to(a[static_cast<std::size_t>(i)], 1e5));
+  return j;
+}
+
+/// Where planks wait before the human brings them: a stack beside the scene, at the stations' height.
+inline std::vector<Pose> waiting_poses(const Animation& a) {
+  const auto& r = a.record;
+  double ymax = -1e9, x = 0, z = 0;
+  for (const auto& o : r.objects) {
+    const double ext = o.shape == "box" ? 0.5 * o.size.norm() : o.radius + 0.5 * o.length;
+    ymax = std::max(ymax, o.pose.translation().y() + ext);
+  }
+  if (!r.stations.empty()) {
+    for (const auto& s : r.stations) x += s.second.translation().x();
+    x /= static_cast<double>(r.stations.size());
+    z = r.stations.front().second.translation().z();
+    for (const auto& s : r.stations) z = std::min(z, s.second.translation().z());
+  } else if (!r.targets.empty()) {
+    z = r.targets.front().second.translation().z();
+  }
+  if (ymax < -1e8) ymax = 0.3;
+  std::vector<Pose> out;
+  const double T = r.plank_size.z(), W = r.plank_size.y();
+  for (std::size_t i = 0; i < a.planks.size(); ++i) {
+    const std::size_t col = i / 10, lev = i % 10;
+    out.push_back(translation(x, ymax + 0.05 + (static_cast<double>(col) + 0.5) * (W + 0.01), z + static_cast<double>(lev) * T));
+  }
+  return out;
+}
+
+inline nlohmann::json shape_json(const kinematics::Shape& s) {
+  return {{"type", std::string(kinematics::to_string(s.type))},
+          {"pose", pose_json(s.origin)},
+          {"half", {round_to(s.half_extents.x(), 1e5), round_to(s.half_extents.y(), 1e5), round_to(s.half_extents.z(), 1e5)}},
+          {"radius", round_to(s.radius, 1e5)},
+          {"length", round_to(s.length, 1e5)}};
+}
+
+}  // namespace detail
+
+/// The data the page reads (the `#plankton-data` JSON).
+[[nodiscard]] inline nlohmann::json viewer_data(const Animation& a) {
+  using nlohmann::json;
+  const auto& r = a.record;
+  json j;
+  j["format"] = "plankton.viewer.v1";
+  j["robot"] = r.robot;
+  j["structure_name"] = r.structure_name;
+  j["plank_size"] = {r.plank_size.x(), r.plank_size.y(), r.plank_size.z()};
+  j["success"] = r.success;
+  j["stats"] = r.stats;
+  j["duration"] = a.duration();
+  json objs = json::array();
+  for (const auto& o : r.objects)
+    objs.push_back({{"id", o.id}, {"shape", o.shape}, {"size", {o.size.x(), o.size.y(), o.size.z()}}, {"radius", o.radius},
+                    {"length", o.length}, {"pose", detail::pose_json(o.pose)}});
+  j["objects"] = objs;
+  json st = json::array();
+  for (const auto& [id, p] : r.stations) st.push_back({{"id", id}, {"pose", detail::pose_json(p)}});
+  j["stations"] = st;
+  if (!r.targets.empty()) {
+    Vec3 c = Vec3::Zero();
+    for (const auto& tg : r.targets) c += tg.second.translation();
+    c /= static_cast<double>(r.targets.size());
+    j["structure_center"] = {c.x(), c.y(), c.z()};
+  }
+  json links = json::array();
+  for (const auto& l : a.links) {
+    json sh = json::array();
+    for (const auto& s : l.shapes) sh.push_back(detail::shape_json(s));
+    links.push_back({{"name", l.name}, {"group", l.group}, {"finger", l.finger}, {"shapes", sh}});
+  }
+  j["links"] = links;
+  json times = json::array();
+  for (double t : a.times) times.push_back(detail::round_to(t, 1e6));
+  j["times"] = times;
+  json poses = json::array();
+  for (const auto& row : a.link_poses) {
+    json f = json::array();
+    for (const auto& p : row)
+      for (const auto& v : detail::pose_json(p)) f.push_back(v);
+    poses.push_back(std::move(f));
+  }
+  j["poses"] = poses;
+  const auto wait = detail::waiting_poses(a);
+  json planks = json::array();
+  for (std::size_t i = 0; i < a.planks.size(); ++i) {
+    const auto& p = a.planks[i];
+    auto opt = [](const std::optional<double>& x) { return x ? json(detail::round_to(*x, 1e6)) : json(nullptr); };
+    json held = json::array();
+    for (const auto& h : p.held) held.push_back(detail::pose_json(h));
+    planks.push_back({{"id", p.id},
+                      {"target", detail::pose_json(p.target)},
+                      {"at_station", opt(p.at_station)},
+                      {"grasp", opt(p.grasp)},
+                      {"release", opt(p.release)},
+                      {"arm", p.arm},
+                      {"waiting_pose", detail::pose_json(wait[i])},
+                      {"station_pose", detail::pose_json(p.station_pose)},
+                      {"placed_pose", detail::pose_json(p.placed_pose)},
+                      {"held_first", p.held_first},
+                      {"held", held}});
+  }
+  j["planks"] = planks;
+  json acts = json::array();
+  for (const auto& s : a.actions)
+    acts.push_back({{"text", s.text}, {"kind", s.kind}, {"plank", s.plank}, {"start", detail::round_to(s.start, 1e6)},
+                    {"end", detail::round_to(s.end, 1e6)}});
+  j["actions"] = acts;
+  j["three_js_version"] = three_js_version;
+  return j;
+}
+
+/// The complete page for `a` with three.js `three` inlined.
+/// @throws InputError `plankton.viewer.three_js.invalid` (see `inline_three_js`).
+[[nodiscard]] inline std::string viewer_html(const Animation& a, const ThreeJsSource& three) {
+  std::string data = viewer_data(a).dump();
+  // inside <script>, "</script" (or "<!--") in a string could end the element: '<' only occurs inside JSON
+  // strings, where "\u003c" means the same
+  for (std::size_t p = data.find('<'); p != std::string::npos; p = data.find('<', p + 6)) data.replace(p, 1, "\\u003c");
+  std::string html = detail::page_head;
+  html += "<script type=\"application/json\" id=\"plankton-data\">";
+  html += data;
+  html += "</script>\n<script>\n/* three.js ";
+  html += three_js_version;
+  html += " (MIT, https://threejs.org), build/three.cjs */\n";
+  html += inline_three_js(three.text);
+  html += "</script>\n<script>";
+  html += detail::page_script;
+  html += "</script>\n</body>\n</html>\n";
+  return html;
+}
+
+/// Read `out_dir/result.json`, write `out_dir/viewer.html`; returns the page's path. This is what
+/// `plankton build` and `plankton view DIR` call.
+/// @throws InputError `plankton.viewer.result.*`, `plankton.viewer.robot.*`, `plankton.viewer.three_js.*`,
+/// `plankton.viewer.io.write`.
+inline std::filesystem::path write_viewer(const std::filesystem::path& out_dir, const ViewerOptions& opt = {}) {
+  const std::filesystem::path in = out_dir / opt.result_file;
+  BuildRecord rec = load_build_record(in);
+  const Animation a = make_animation(std::move(rec), opt.animation, in.string());
+  const ThreeJsSource three = opt.three_js ? *opt.three_js : find_three_js();
+  const std::string html = viewer_html(a, three);
+  const std::filesystem::path out = out_dir / opt.page_file;
+  std::ofstream f(out, std::ios::binary);
+  if (!f) plankton::detail::throw_input_error("plankton.viewer.io.write", {out.string(), 0, 0, ""}, "cannot write the file");
+  f << html;
+  if (!f.flush()) plankton::detail::throw_input_error("plankton.viewer.io.write", {out.string(), 0, 0, ""}, "write failed");
+  return out;
+}
+
+}  // namespace plankton::viewer
