@@ -19,6 +19,8 @@ struct PlannerStats {
   std::uint64_t checks = 0;         ///< state checks counted by the checker (CountingChecker), else state_checks
   std::uint64_t batches = 0;        ///< BIT*: sampling batches; RRT-Connect: 0
   std::uint64_t goal_samples = 0;   ///< goal configurations obtained from a goal sampler
+  std::uint64_t candidate_paths = 0;  ///< lazy RRT-Connect: tree connections whose edges were then validated
+  std::uint64_t invalid_edges = 0;    ///< lazy RRT-Connect: unchecked tree edges found invalid (subtree removed)
   std::int64_t sample_ns = 0;       ///< time spent sampling
   std::int64_t nearest_ns = 0;      ///< time spent in nearest-neighbour queries and insertions
   std::int64_t check_ns = 0;        ///< time spent in the checker

@@ -4,6 +4,14 @@
 /// ICRA 2000): two trees, one from the start and one from all goal configurations, grown alternately by
 /// EXTEND towards a random sample and CONNECT (repeated EXTEND) of the other tree towards the new state.
 ///
+/// With `RrtConnectSettings::lazy` (the default) tree edges are evaluated lazily (Bohlin & Kavraki, "Path
+/// planning using Lazy PRM", ICRA 2000; the same idea as Lazy RRT-Connect and OMPL's LazyRRT): EXTEND checks
+/// the new state only, and when the trees meet, the unchecked edges of the candidate path are motion-checked
+/// (newest first: they were grown greedily towards the other tree, so they fail most often). A valid edge is
+/// remembered as checked; an invalid one removes the subtree below it from its tree (its nodes leave the
+/// nearest-neighbour queries through a tag filter) and the search goes on. Only edges on candidate paths are
+/// ever checked, so the extensions that lead nowhere cost one state check instead of a whole segment.
+///
 /// Templated over space, checker (a MotionValidator), sampler and nearest-neighbour structure. The
 /// planner object keeps its trees between solves (capacity is reused); `solve` is deterministic per seed.
 #pragma once
@@ -72,6 +80,7 @@ class RrtConnect {
     const bool timed = settings_.time_phases;
     const std::uint64_t checks0 = checks_of(*checker_);
     dim_ = space_->dimension();
+    lazy_ = settings_.lazy;
     range_ = settings_.range > 0.0 ? settings_.range : 0.2 * space_->maximum_extent();
     metric_.assign(static_cast<std::size_t>(dim_), 0.0);
     auto finish = [&](Status s) -> Result& {
@@ -158,21 +167,25 @@ class RrtConnect {
         // CONNECT: extend b towards q_new until reached or trapped
         std::pair<std::uint32_t, bool> step{none, false};
         do {
-          step = extend(b, q_new, res.stats);
+          step = extend(b, q_new, res.stats, /*q_valid=*/true);
         } while (step.first != none && !step.second);
         if (step.second) {
           const std::uint32_t start_node = ta == 0 ? na : step.first;
           const std::uint32_t goal_node = ta == 0 ? step.first : na;
-          build_path(start_node, goal_node, res);
-          return finish(Status::solved);
+          if (!lazy_ || validate_candidate(start_node, goal_node, res.stats)) {
+            build_path(start_node, goal_node, res);
+            return finish(Status::solved);
+          }
         }
       }
       ta = 1 - ta;
     }
     if (clock.cancelled()) return finish(Status::cancelled);
     if (settings_.approximate_solutions && std::isfinite(best_approx)) {
+      std::uint32_t node = best_approx_node;
+      if (lazy_) node = approximate_node(res.stats);  // the closest node whose tree path is valid
       res.path.clear();
-      for (std::uint32_t n = best_approx_node; n != none; n = trees_[0].parent[n]) res.path.push_back(trees_[0].states[n]);
+      for (std::uint32_t n = node; n != none; n = trees_[0].parent[n]) res.path.push_back(trees_[0].states[n]);
       std::reverse(res.path.begin(), res.path.end());
       return finish(Status::approximate);
     }
@@ -186,16 +199,37 @@ class RrtConnect {
     NN nn;
     std::vector<State> states;
     std::vector<std::uint32_t> parent;
-    std::vector<std::uint32_t> root;  // goal index of the root this node descends from
+    std::vector<std::uint32_t> root;     // goal index of the root this node descends from
+    std::vector<std::uint8_t> alive;     // 0: removed (below an invalid edge); the NN filter skips it
+    std::vector<std::uint8_t> edge_ok;   // 1: the edge parent -> node is known valid (lazy mode)
+    std::size_t dead = 0;                // number of removed nodes
     void clear(int dim, std::size_t reserve) {
       nn.reset(dim);
       nn.reserve(reserve);
       states.clear();
       parent.clear();
       root.clear();
+      alive.clear();
+      edge_ok.clear();
+      dead = 0;
       states.reserve(reserve);
       parent.reserve(reserve);
       root.reserve(reserve);
+      alive.reserve(reserve);
+      edge_ok.reserve(reserve);
+    }
+    [[nodiscard]] NeighborFilter filter() const noexcept {
+      return dead == 0 ? NeighborFilter{} : NeighborFilter{alive.data(), 1};
+    }
+    // Remove node `c` and every node below it (children have larger ids than their parents).
+    void remove_subtree(std::uint32_t c) noexcept {
+      alive[c] = 0;
+      ++dead;
+      for (std::size_t k = c + 1; k < states.size(); ++k)
+        if (alive[k] && parent[k] != none && !alive[parent[k]]) {
+          alive[k] = 0;
+          ++dead;
+        }
     }
   };
 
@@ -216,16 +250,74 @@ class RrtConnect {
     t.states.push_back(q);
     t.parent.push_back(parent);
     t.root.push_back(parent == none ? root : t.root[parent]);
+    t.alive.push_back(1);
+    t.edge_ok.push_back(parent == none || !lazy_ ? 1 : 0);
     return id;
   }
   Neighbor nearest(const Tree& t, const State& q, PlannerStats& st) {
     detail::PhaseTimer tm(st.nearest_ns, settings_.time_phases);
     space_->to_metric(q, metric_.data());
-    return t.nn.nearest(metric_.data());
+    return t.nn.nearest(metric_.data(), t.filter());
+  }
+  // Lazy mode: motion-check the unchecked edges of the tree paths start_node -> start root and goal_node -> goal
+  // root, newest (highest id, i.e. most recently grown) first. True when all are valid; otherwise the subtree
+  // below the first invalid edge is removed.
+  bool validate_candidate(std::uint32_t start_node, std::uint32_t goal_node, PlannerStats& st) {
+    ++st.candidate_paths;
+    edges_.clear();
+    for (std::uint32_t n = start_node; trees_[0].parent[n] != none; n = trees_[0].parent[n])
+      if (!trees_[0].edge_ok[n]) edges_.push_back({0, n});
+    for (std::uint32_t n = goal_node; trees_[1].parent[n] != none; n = trees_[1].parent[n])
+      if (!trees_[1].edge_ok[n]) edges_.push_back({1, n});
+    // newest first: merge the two chains (each is already in decreasing id order) by decreasing id
+    std::stable_sort(edges_.begin(), edges_.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.node > y.node; });
+    for (const EdgeRef& e : edges_) {
+      Tree& t = trees_[e.tree];
+      // tree 0 edges run parent -> node (towards the goal), tree 1 edges node -> parent: check in path direction
+      const bool ok = e.tree == 0 ? check_motion(t.states[t.parent[e.node]], t.states[e.node], st)
+                                  : check_motion(t.states[e.node], t.states[t.parent[e.node]], st);
+      if (!ok) {
+        ++st.invalid_edges;
+        t.remove_subtree(e.node);
+        return false;
+      }
+      t.edge_ok[e.node] = 1;
+    }
+    return true;
+  }
+  // Lazy mode, approximate solutions: the alive start-tree node closest to the goal tree whose whole tree path
+  // is valid (validating chains of candidates in order of distance; invalid edges remove subtrees as above).
+  std::uint32_t approximate_node(PlannerStats& st) {
+    Tree& t = trees_[0];
+    for (;;) {
+      std::uint32_t best = 0;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (std::uint32_t n = 0; n < t.states.size(); ++n) {
+        if (!t.alive[n]) continue;
+        const double d = nearest(trees_[1], t.states[n], st).sq_dist;
+        if (d < best_d) {
+          best_d = d;
+          best = n;
+        }
+      }
+      bool ok = true;
+      for (std::uint32_t n = best; ok && t.parent[n] != none; n = t.parent[n]) {
+        if (t.edge_ok[n]) continue;
+        if (check_motion(t.states[t.parent[n]], t.states[n], st)) {
+          t.edge_ok[n] = 1;
+        } else {
+          ++st.invalid_edges;
+          t.remove_subtree(n);
+          ok = false;
+        }
+      }
+      if (ok) return best;  // terminates: every failure removes at least one node, the root never goes
+    }
   }
   // EXTEND (Kuffner & LaValle 2000, Fig. 2): step of at most `range` from the nearest node towards q.
   // Returns (new node or none when trapped, reached q).
-  std::pair<std::uint32_t, bool> extend(Tree& t, const State& q, PlannerStats& st) {
+  // `q_valid`: q is already known valid (CONNECT towards the other tree's new node): lazy mode skips its check.
+  std::pair<std::uint32_t, bool> extend(Tree& t, const State& q, PlannerStats& st, bool q_valid = false) {
     const Neighbor nb = nearest(t, q, st);
     const State& qn = t.states[nb.id];
     const double d = std::sqrt(nb.sq_dist);
@@ -233,7 +325,7 @@ class RrtConnect {
     const bool reach = d <= range_;
     if (!reach) space_->interpolate(qn, q, range_ / d, tmp_);
     const State& target = reach ? q : tmp_;
-    if (!check_motion(qn, target, st)) return {none, false};
+    if (lazy_ ? !((reach && q_valid) || check_state(target, st)) : !check_motion(qn, target, st)) return {none, false};
     const std::uint32_t id = add_node(t, target, nb.id, 0, st);
     return {id, reach};
   }
@@ -255,8 +347,13 @@ class RrtConnect {
   Samp sampler_;
   RrtConnectSettings settings_;
   Tree trees_[2];
+  struct EdgeRef {
+    std::uint32_t tree, node;
+  };
   std::vector<State> goals_;
+  std::vector<EdgeRef> edges_;
   std::vector<double> metric_;
+  bool lazy_ = true;
   State tmp_{};
   int dim_ = 0;
   double range_ = 1.0;

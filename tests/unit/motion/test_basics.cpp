@@ -4,8 +4,6 @@
 
 #include <plankton/motion.hpp>
 
-#include <chrono>
-#include <iostream>
 #include <set>
 
 #include "toy_worlds.hpp"
@@ -192,43 +190,4 @@ TEST_CASE("KdTreeNeighbors equals brute force on random data (incremental insert
   empty.reset(3);
   double q[3] = {0, 0, 0};
   CHECK(empty.nearest(q).id == std::numeric_limits<std::uint32_t>::max());
-}
-
-// Not run by default: `plankton-tests-motion "[.bench]"` prints kd-tree vs brute-force timings.
-TEST_CASE("nearest-neighbour benchmark: kd-tree vs brute force", "[.bench][nearest]") {
-  for (int dim : {7, 8, 14, 16}) {
-    for (std::size_t n : {500u, 2000u, 10000u, 50000u}) {
-      Rng rng(1);
-      KdTreeNeighbors<> tree;
-      LinearNeighbors<> brute;
-      tree.reset(dim);
-      brute.reset(dim);
-      std::vector<double> p(static_cast<std::size_t>(dim));
-      auto t0 = std::chrono::steady_clock::now();
-      for (std::size_t i = 0; i < n; ++i) {
-        for (auto& v : p) v = rng.uniform(-2.9, 2.9);
-        tree.insert(p.data());
-      }
-      auto t1 = std::chrono::steady_clock::now();
-      Rng rb(1);
-      for (std::size_t i = 0; i < n; ++i) {
-        for (auto& v : p) v = rb.uniform(-2.9, 2.9);
-        brute.insert(p.data());
-      }
-      const int queries = 2000;
-      std::vector<std::vector<double>> qs(queries, std::vector<double>(static_cast<std::size_t>(dim)));
-      for (auto& q : qs)
-        for (auto& v : q) v = rng.uniform(-2.9, 2.9);
-      std::uint64_t sink = 0;
-      auto t2 = std::chrono::steady_clock::now();
-      for (auto& q : qs) sink += tree.nearest(q.data()).id;
-      auto t3 = std::chrono::steady_clock::now();
-      for (auto& q : qs) sink += brute.nearest(q.data()).id;
-      auto t4 = std::chrono::steady_clock::now();
-      auto ns = [](auto a, auto b) { return std::chrono::duration<double, std::nano>(b - a).count(); };
-      std::cout << "dim=" << dim << " n=" << n << " insert_ns=" << ns(t0, t1) / n << " kdtree_query_ns="
-                << ns(t2, t3) / queries << " brute_query_ns=" << ns(t3, t4) / queries << " (" << sink % 2 << ")\n";
-    }
-  }
-  SUCCEED();
 }

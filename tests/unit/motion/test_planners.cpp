@@ -6,7 +6,6 @@
 #include <plankton/motion.hpp>
 
 #include <algorithm>
-#include <iostream>
 
 #include "toy_worlds.hpp"
 
@@ -23,6 +22,20 @@ struct RrtcPlanner {
                                                 const Budget& b, std::uint64_t seed) {
     RrtConnectSettings st;
     st.range = 0.1;
+    RrtConnect<S, C> planner(space, checker, st);
+    return planner.solve(p, b, seed);
+  }
+  static Budget solvable_budget() { return Budget::of_seconds(5.0); }
+};
+/// Planner under test: RRT-Connect with lazy edge evaluation.
+struct RrtcLazyPlanner {
+  static constexpr const char* name = "rrt_connect_lazy";
+  template <class S, class C>
+  static PlannerResult<typename S::State> solve(const S& space, C& checker, const Problem<typename S::State>& p,
+                                                const Budget& b, std::uint64_t seed) {
+    RrtConnectSettings st;
+    st.range = 0.1;
+    st.lazy = true;
     RrtConnect<S, C> planner(space, checker, st);
     return planner.solve(p, b, seed);
   }
@@ -53,7 +66,7 @@ bool valid_fine(const JointSpace<N>& space, test::ToyChecker<N> world, const std
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("planner laws: 2-D worlds", "[motion][planner]", RrtcPlanner, BitStarPlanner) {
+TEMPLATE_TEST_CASE("planner laws: 2-D worlds", "[motion][planner]", RrtcPlanner, RrtcLazyPlanner, BitStarPlanner) {
   const auto space = test::unit_space<2>();
   const double res = 0.01;
   using V = Eigen::Vector2d;
@@ -88,7 +101,7 @@ TEMPLATE_TEST_CASE("planner laws: 2-D worlds", "[motion][planner]", RrtcPlanner,
   }
 }
 
-TEMPLATE_TEST_CASE("planner laws: 3-D plate with a hole", "[motion][planner]", RrtcPlanner, BitStarPlanner) {
+TEMPLATE_TEST_CASE("planner laws: 3-D plate with a hole", "[motion][planner]", RrtcPlanner, RrtcLazyPlanner, BitStarPlanner) {
   const auto space = test::unit_space<3>();
   using V = Eigen::Vector3d;
   const auto world0 = test::plate_with_hole_3d(0.1);
@@ -105,7 +118,7 @@ TEMPLATE_TEST_CASE("planner laws: 3-D plate with a hole", "[motion][planner]", R
   }
 }
 
-TEMPLATE_TEST_CASE("planner laws: invalid start and goal are reported", "[motion][planner]", RrtcPlanner,
+TEMPLATE_TEST_CASE("planner laws: invalid start and goal are reported", "[motion][planner]", RrtcPlanner, RrtcLazyPlanner,
                    BitStarPlanner) {
   const auto space = test::unit_space<2>();
   using V = Eigen::Vector2d;
@@ -126,7 +139,7 @@ TEMPLATE_TEST_CASE("planner laws: invalid start and goal are reported", "[motion
 }
 
 TEMPLATE_TEST_CASE("planner laws: an unsolvable query exhausts the budget, no wrong path", "[motion][planner]",
-                   RrtcPlanner, BitStarPlanner) {
+                   RrtcPlanner, RrtcLazyPlanner, BitStarPlanner) {
   const auto space = test::unit_space<2>();
   using V = Eigen::Vector2d;
   auto world = test::narrow_passage_2d(0.0);  // closed wall
@@ -146,7 +159,7 @@ TEMPLATE_TEST_CASE("planner laws: an unsolvable query exhausts the budget, no wr
   CHECK(r3.status == Status::cancelled);
 }
 
-TEMPLATE_TEST_CASE("planner laws: same seed, same result", "[motion][planner]", RrtcPlanner, BitStarPlanner) {
+TEMPLATE_TEST_CASE("planner laws: same seed, same result", "[motion][planner]", RrtcPlanner, RrtcLazyPlanner, BitStarPlanner) {
   const auto space = test::unit_space<2>();
   using V = Eigen::Vector2d;
   auto run = [&](std::uint64_t seed) {
@@ -164,7 +177,7 @@ TEMPLATE_TEST_CASE("planner laws: same seed, same result", "[motion][planner]", 
   CHECK(a.path != c.path);  // and the seed matters
 }
 
-TEMPLATE_TEST_CASE("planner laws: goal sets and goal samplers", "[motion][planner]", RrtcPlanner, BitStarPlanner) {
+TEMPLATE_TEST_CASE("planner laws: goal sets and goal samplers", "[motion][planner]", RrtcPlanner, RrtcLazyPlanner, BitStarPlanner) {
   const auto space = test::unit_space<2>();
   using V = Eigen::Vector2d;
   auto world = test::inflated(test::narrow_passage_2d(0.05), 0.01);
@@ -215,6 +228,47 @@ TEST_CASE("rrt_connect: free space is solved by the direct connection, approxima
   CHECK(ra.path.front() == V(0.1, 0.5));
   CHECK(ra.path.back().x() < 0.45);  // ends in front of the wall, closest to the goal
   CHECK(ra.path.back().x() > 0.3);
+  CHECK(valid_fine(space, test::narrow_passage_2d(0.0), ra.path, 0.01));
+}
+
+TEST_CASE("rrt_connect lazy: invalid tree edges are found and removed, approximate paths are validated",
+          "[motion][rrt_connect]") {
+  const auto space = test::unit_space<2>();
+  using V = Eigen::Vector2d;
+  // a wall with a narrow gap: lazy CONNECT steps jump over the wall (their end states are valid), so the first
+  // candidate paths must contain invalid edges
+  auto world = test::inflated(test::narrow_passage_2d(0.05), 0.01);
+  DiscreteMotionValidator<JointSpace<2>, test::ToyChecker<2>> checker(space, world, 0.01);
+  RrtConnectSettings st;
+  st.lazy = true;
+  st.range = 0.3;
+  RrtConnect<JointSpace<2>, decltype(checker)> planner(space, checker, st);
+  const auto r = planner.solve(make_problem<V>(V(0.1, 0.2), V(0.9, 0.8)), Budget::of_seconds(5), 3);
+  REQUIRE(r.status == Status::solved);
+  CHECK(r.stats.candidate_paths >= 2);
+  CHECK(r.stats.invalid_edges >= 1);
+  CHECK(r.path.front() == V(0.1, 0.2));
+  CHECK(r.path.back() == V(0.9, 0.8));
+  CHECK(valid_fine(space, test::narrow_passage_2d(0.05), r.path, 0.01));
+  // eager mode never builds candidate paths
+  st.lazy = false;
+  planner.set_settings(st);
+  const auto e = planner.solve(make_problem<V>(V(0.1, 0.2), V(0.9, 0.8)), Budget::of_seconds(5), 3);
+  REQUIRE(e.status == Status::solved);
+  CHECK(e.stats.candidate_paths == 0);
+  CHECK(e.stats.invalid_edges == 0);
+
+  // closed wall, approximate solutions: the returned prefix is valid although the tree grew lazily
+  auto closed = test::inflated(test::narrow_passage_2d(0.0), 0.01);
+  DiscreteMotionValidator<JointSpace<2>, test::ToyChecker<2>> cc(space, closed, 0.01);
+  st.lazy = true;
+  st.approximate_solutions = true;
+  st.range = 0.05;
+  RrtConnect<JointSpace<2>, decltype(cc)> ap(space, cc, st);
+  const auto ra = ap.solve(make_problem<V>(V(0.1, 0.5), V(0.9, 0.5)), Budget::of_iterations(3000), 1);
+  REQUIRE(ra.status == Status::approximate);
+  CHECK(ra.path.front() == V(0.1, 0.5));
+  CHECK(ra.path.back().x() < 0.45);
   CHECK(valid_fine(space, test::narrow_passage_2d(0.0), ra.path, 0.01));
 }
 
@@ -272,7 +326,7 @@ test::ToyChecker<N> random_balls(std::size_t count, double radius, std::uint64_t
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("planner laws: 7-D, static and dynamic size", "[motion][planner]", RrtcPlanner, BitStarPlanner) {
+TEMPLATE_TEST_CASE("planner laws: 7-D, static and dynamic size", "[motion][planner]", RrtcPlanner, RrtcLazyPlanner, BitStarPlanner) {
   const double res = 0.05;
   SECTION("JointSpace<7>") {
     using V = Eigen::Matrix<double, 7, 1>;
@@ -303,71 +357,4 @@ TEMPLATE_TEST_CASE("planner laws: 7-D, static and dynamic size", "[motion][plann
     DiscreteMotionValidator<DynamicJointSpace, test::ToyChecker<Eigen::Dynamic>> fine(space, world, res / 10);
     CHECK(is_path_valid(fine, r.path));
   }
-}
-
-// Not run by default: `plankton-tests-motion "[.bench]"` prints planner timings on a 7-D toy world.
-TEST_CASE("planner benchmark: 7-D random balls", "[.bench][planner]") {
-  using V = Eigen::Matrix<double, 7, 1>;
-  const JointSpace<7> space(V::Constant(-3.0), V::Constant(3.0));
-  const std::size_t balls = GENERATE(60u, 400u);
-  const auto world0 = random_balls<7>(balls, 1.0, 3, 7);
-  const std::string scenario = "toy7d-balls" + std::to_string(balls);
-  Rng rng(17);
-  std::vector<std::pair<V, V>> queries;
-  auto world_q = world0;
-  while (queries.size() < 100) {
-    V a, b;
-    for (int i = 0; i < 7; ++i) {
-      a[i] = rng.uniform(-3.0, 3.0);
-      b[i] = rng.uniform(-3.0, 3.0);
-    }
-    if (world_q.is_valid(a) && world_q.is_valid(b)) queries.emplace_back(a, b);
-  }
-  auto run = [&](const char* name, auto&& solve) {
-    std::vector<double> ms, checks, len;
-    std::size_t solved = 0;
-    for (std::size_t i = 0; i < queries.size(); ++i) {
-      auto world = world0;
-      DiscreteMotionValidator<JointSpace<7>, test::ToyChecker<7>> checker(space, world, 0.02);
-      const auto r = solve(checker, make_problem<V>(queries[i].first, queries[i].second), i);
-      if (!r.ok()) continue;
-      ++solved;
-      ms.push_back(static_cast<double>(r.stats.total_ns) * 1e-6);
-      checks.push_back(static_cast<double>(r.stats.checks));
-      len.push_back(r.cost);
-    }
-    auto median = [](std::vector<double> v) {
-      if (v.empty()) return 0.0;
-      std::sort(v.begin(), v.end());
-      return v[v.size() / 2];
-    };
-    auto p95 = [](std::vector<double> v) {
-      if (v.empty()) return 0.0;
-      std::sort(v.begin(), v.end());
-      return v[std::min(v.size() - 1, v.size() * 95 / 100)];
-    };
-    std::cout << scenario << "," << name << "," << queries.size() << "," << solved << "," << median(ms) << ","
-              << p95(ms) << "," << median(checks) << "," << median(len) << "\n";
-  };
-  std::cout << "scenario,planner,queries,solved,median_ms,p95_ms,median_checks,median_length\n";
-  run("plankton-rrtconnect-bruteforce-nn", [&](auto& checker, const auto& p, std::size_t seed) {
-    RrtConnect<JointSpace<7>, std::decay_t<decltype(checker)>, UniformSampler<JointSpace<7>>, LinearNeighbors<7>> planner(
-        space, checker);
-    return planner.solve(p, Budget::of_seconds(1.0), seed);
-  });
-  run("plankton-rrtconnect", [&](auto& checker, const auto& p, std::size_t seed) {
-    RrtConnect<JointSpace<7>, std::decay_t<decltype(checker)>> planner(space, checker);
-    return planner.solve(p, Budget::of_seconds(1.0), seed);
-  });
-  run("plankton-bitstar-first", [&](auto& checker, const auto& p, std::size_t seed) {
-    BitStarSettings st;
-    st.stop_on_first_solution = true;
-    BitStar<JointSpace<7>, std::decay_t<decltype(checker)>> planner(space, checker, st);
-    return planner.solve(p, Budget::of_seconds(1.0), seed);
-  });
-  run("plankton-bitstar-100ms", [&](auto& checker, const auto& p, std::size_t seed) {
-    BitStar<JointSpace<7>, std::decay_t<decltype(checker)>> planner(space, checker);
-    return planner.solve(p, Budget::of_seconds(0.1), seed);
-  });
-  SUCCEED();
 }
