@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 /// @file apps/plankton/cmd_structure.cpp
-/// `plankton structure info|export|pddl`: inspect, convert and abstract Keva structures (files or library names).
+/// `plankton structure info|export|pddl`: inspect, convert (json, dae), draw (svg, png) and abstract Keva structures
+/// (files or library names).
 #if defined(PLANKTON_WITH_KEVA)
 #include <plankton/keva.hpp>
+#include <plankton/viewer/isometric.hpp>
+#include <plankton/viewer/raster.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -168,17 +171,47 @@ int run_info(const std::vector<std::string>& args) {
 
 int run_export(const std::vector<std::string>& args) {
   Common c;
-  std::string format, out;
-  Parser p("plankton structure export", "Write a structure as JSON or Collada (Blender / MeshLab read the .dae).");
+  std::string format, out, width;
+  Parser p("plankton structure export", "Write a structure as JSON or Collada (Blender / MeshLab read the .dae), or draw it\n"
+                                        "isometrically as SVG or PNG (for docs, and to check a file at a glance).");
   c.declare(p);
-  p.option("--format", "json|dae", "output format", &format).option("--out", "FILE", "output file", &out);
+  p.option("--format", "json|dae|svg|png", "output format", &format)
+      .option("--out", "FILE", "output file", &out)
+      .option("--width", "PX", "svg / png: image width in pixels (default 640)", &width);
+  p.epilog("svg and png show the same isometric drawing (viewed from +x +y, 30 deg above), table included;\n"
+           "the png has no caption.");
   if (!p.parse(args)) return 0;
-  if (format != "json" && format != "dae") throw UsageError("plankton structure export: --format must be json or dae");
+  if (format != "json" && format != "dae" && format != "svg" && format != "png")
+    throw UsageError("plankton structure export: --format must be json, dae, svg or png");
   if (out.empty()) throw UsageError("plankton structure export: --out FILE is required");
+  plankton::viewer::IsometricOptions io;
+  if (!width.empty()) {
+    const auto w = plankton::cli::parse_int(width);
+    if (!w || *w < 64 || *w > 8192) throw UsageError("plankton structure export: --width must be an integer in [64, 8192]");
+    io.width = static_cast<int>(*w);
+  }
   const auto L = keva::load_structure(c.spec, c.options());
-  std::ofstream f(out, std::ios::binary);
-  if (!f) plankton::detail::throw_input_error("plankton.keva.io.write", plankton::SourceLocation{out, 0, 0, ""}, "cannot write the file");
-  f << (format == "json" ? keva::to_json_string(L.structure) : keva::to_collada(L.structure));
+  std::string bytes;
+  if (format == "json") {
+    bytes = keva::to_json_string(L.structure);
+  } else if (format == "dae") {
+    bytes = keva::to_collada(L.structure);
+  } else {
+    if (format == "png") io.title = false;
+    const auto d = plankton::viewer::isometric_drawing(L.structure, io);
+    if (format == "svg") {
+      bytes = plankton::viewer::drawing_svg(d);
+    } else {
+      const auto png = plankton::viewer::encode_png(plankton::viewer::rasterize(d));
+      bytes.assign(png.begin(), png.end());
+    }
+  }
+  if (format == "json" || format == "dae") {
+    std::ofstream f(out, std::ios::binary);
+    if (!f || !(f << bytes)) plankton::detail::throw_input_error("plankton.keva.io.write", plankton::SourceLocation{out, 0, 0, ""}, "cannot write the file");
+  } else {
+    plankton::viewer::write_bytes(out, bytes);
+  }
   std::cout << "wrote " << out << " (" << L.structure.count() << " planks)\n";
   return 0;
 }
@@ -218,7 +251,7 @@ int run_pddl(const std::vector<std::string>& args) {
 int run_structure(const std::vector<std::string>& args) {
   const std::vector<plankton::cli::Command> subs{
       {"info", "plank count, supports, layers, footprint, stability, build order", run_info, 0},
-      {"export", "write a structure as JSON or Collada", run_export, 1},
+      {"export", "write a structure as JSON or Collada, or draw it as SVG / PNG", run_export, 1},
       {"pddl", "generate the abstract PDDL domain + problem", run_pddl, 2},
   };
   return plankton::cli::dispatch("plankton structure", subs, args);
