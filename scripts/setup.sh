@@ -12,6 +12,8 @@ for arg in "$@"; do
     *) echo "setup.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done
+# viewer: chromium + libstb-dev (apt), three.js + playwright-core (npm ci in tests/browser); never fatal
+"$(dirname "${BASH_SOURCE[0]}")/setup_browser.sh" || echo "setup: the browser part failed; the browser test will be skipped" >&2
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -12,7 +12,7 @@ plankton_target_defaults(plankton_catch_main)
 
 # Modules that need optional dependencies.
 set(_needs_collision collision tamp)
-set(_needs_keva keva tamp)
+set(_needs_keva keva tamp viewer)
 
 function(plankton_test_dir dir name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${dir}/*.cpp")
@@ -67,7 +67,7 @@ foreach(h IN LISTS _public_headers)
   if(h MATCHES "^plankton/(collision|tamp)" AND NOT PLANKTON_HAS_FCL)
     continue()
   endif()
-  if(h MATCHES "^plankton/(keva|tamp)" AND NOT PLANKTON_HAS_KEVA)
+  if(h MATCHES "^plankton/(keva|tamp|viewer)" AND NOT PLANKTON_HAS_KEVA)
     continue()
   endif()
   string(MAKE_C_IDENTIFIER "${h}" id)
@@ -96,3 +96,31 @@ add_test(NAME "cmake: single_include consumer"
                  -DBIN=${PROJECT_BINARY_DIR}/consumer-single-header
                  -DEXTRA=-DPLANKTON_SINGLE_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/single_include
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_consumer.cmake)
+
+# --- viewer: browser test (node + playwright-core + Debian chromium; exit 77 = skipped, with the reason) --------
+if(PLANKTON_BUILD_APPS AND PLANKTON_HAS_KEVA AND PLANKTON_HAS_FCL)
+  find_program(PLANKTON_NODE node)
+  if(PLANKTON_NODE)
+    add_test(NAME "viewer: browser test (plankton build pi, viewer.html in headless chromium)"
+             COMMAND ${PLANKTON_NODE} "${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.mjs" --plankton $<TARGET_FILE:plankton_cli>
+                     --out "${PROJECT_BINARY_DIR}/browser-test")
+  else()
+    add_test(NAME "viewer: browser test (plankton build pi, viewer.html in headless chromium)"
+             COMMAND sh -c "echo 'SKIP: node not found (run scripts/setup_browser.sh)'; exit 77")
+  endif()
+  set_tests_properties("viewer: browser test (plankton build pi, viewer.html in headless chromium)" PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 1500)
+  if(Python3_FOUND)
+    add_test(NAME "repo: docs/cli.md matches --help"
+             COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tools/check_cli_docs.py" --plankton $<TARGET_FILE:plankton_cli>)
+  endif()
+endif()
+# --- docs: every snippet under docs/snippets/ compiles (not run) ----
+if(PLANKTON_HAS_KEVA AND PLANKTON_HAS_FCL)
+  file(GLOB _doc_snippets CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/snippets/*.cpp")
+  if(_doc_snippets)
+    add_library(plankton_doc_snippets OBJECT ${_doc_snippets})
+    target_link_libraries(plankton_doc_snippets PRIVATE plankton_all)
+    plankton_target_defaults(plankton_doc_snippets)
+  endif()
+endif()

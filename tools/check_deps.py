@@ -21,6 +21,7 @@ ALLOWED = {
     "keva": {"core", "symbolic", "pddl"},
     "tamp": {"core", "symbolic", "pddl", "kinematics", "motion", "collision", "keva"},
     "learning": {"core", "motion"},
+    "viewer": {"core", "kinematics", "keva"},
 }
 TOP_LEVEL = {"version.hpp"}
 INC_RE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')

@@ -21,6 +21,10 @@
 #include <plankton/keva.hpp>
 #endif
 
+#if defined(PLANKTON_WITH_KEVA)
+#include <plankton/viewer.hpp>
+#endif
+
 #if defined(PLANKTON_WITH_FCL) && defined(PLANKTON_WITH_KEVA)
 #include <plankton/tamp.hpp>
 #endif
