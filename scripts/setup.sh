@@ -5,7 +5,7 @@
 #   scripts/setup.sh --bench    also the optional baselines used by bench/ (OMPL, KDL)
 set -euo pipefail
 packages=(g++ cmake make python3 libeigen3-dev libfcl-dev libccd-dev catch2 libpugixml-dev nlohmann-json3-dev
-          libglpk-dev)
+          libglpk-dev libtorch-dev libstb-dev)
 for arg in "$@"; do
   case "$arg" in
     --bench) packages+=(libompl-dev liborocos-kdl-dev libkdl-parser-dev) ;;

@@ -12,6 +12,7 @@
 #include <plankton/pddl.hpp>
 #include <plankton/kinematics.hpp>
 #include <plankton/motion.hpp>
+#include <plankton/learning.hpp>  // Eigen only; its libtorch part is guarded by PLANKTON_WITH_TORCH inside
 
 #if defined(PLANKTON_WITH_FCL)
 #include <plankton/collision.hpp>
