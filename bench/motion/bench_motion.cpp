@@ -54,7 +54,16 @@ struct Sample {
   double ms = 0;
   std::uint64_t checks = 0;
   double length = 0;
+  std::uint64_t path_checks = 0;  ///< state checks needed to verify the returned path once at the resolution
 };
+
+/// State checks that verifying `path` once costs at joint resolution `res` (interior states + end state per edge).
+template <class Path>
+std::uint64_t path_checks(const Path& path, double res) {
+  std::uint64_t n = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) n += static_cast<std::uint64_t>(motion::segment_steps(path[i - 1], path[i], res));
+  return n;
+}
 
 struct Row {
   std::string scenario, planner;
@@ -83,6 +92,16 @@ void print(const Row& r) {
   std::cout << r.scenario << "," << r.planner << "," << r.samples.size() << "," << solved << "," << std::fixed
             << std::setprecision(3) << quantile(ms, 0.5) << "," << quantile(ms, 0.95) << "," << std::setprecision(0)
             << quantile(checks, 0.5) << "," << std::setprecision(3) << quantile(length, 0.5) << "\n";
+  // stderr: how much of the work was verifying the returned path (a floor for any planner returning it)
+  std::vector<double> share, pchecks;
+  for (const auto& s : r.samples)
+    if (s.solved && s.checks > 0) {
+      share.push_back(static_cast<double>(s.path_checks) / static_cast<double>(s.checks));
+      pchecks.push_back(static_cast<double>(s.path_checks));
+    }
+  std::cerr << "# " << r.scenario << "," << r.planner << ": median path checks " << std::fixed << std::setprecision(0)
+            << quantile(pchecks, 0.5) << ", median path checks / all checks " << std::setprecision(2)
+            << quantile(share, 0.5) << "\n";
 }
 
 /// A scenario: a checker factory, a region test for start and goal TCP positions.
@@ -198,7 +217,18 @@ Sample ompl_solve(Checker& c, const Config& start, const Config& goal, bool bits
   out.ms = w.seconds() * 1e3;
   out.checks = c.checks();
   out.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
-  if (out.solved) out.length = pdef->getSolutionPath()->as<og::PathGeometric>()->length();
+  if (out.solved) {
+    const auto* pg = pdef->getSolutionPath()->as<og::PathGeometric>();
+    out.length = pg->length();
+    std::vector<Config> path;
+    for (std::size_t i = 0; i < pg->getStateCount(); ++i) {
+      const auto* v = pg->getState(static_cast<unsigned>(i))->as<ob::RealVectorStateSpace::StateType>();
+      Config q = start;
+      for (int d = 0; d < n; ++d) q[d] = v->values[d];
+      path.push_back(q);
+    }
+    out.path_checks = path_checks(path, c.settings().resolution);
+  }
   return out;
 }
 #endif
@@ -208,7 +238,37 @@ struct Options {
   std::uint64_t seed = 1;
   std::string scenario;
   double bitstar_time = 0.2, rrt_time = 5.0;
+  bool checker_cost = false;
 };
+
+/// --checker-cost: per-state cost of the scenario's checker on uniformly random configurations (what the planners'
+/// samples and segment states look like) and of the FK call it makes, best of 5 rounds of 20000 states.
+template <class Checker>
+void checker_cost(const Scenario<Checker>& sc, const Options& o) {
+  using Config = typename Checker::Config;
+  Checker c = sc.make();
+  Rng rng(o.seed);
+  const Config lo = c.robot().lower(), hi = c.robot().upper();
+  std::vector<Config> qs(20000, lo);
+  for (auto& q : qs)
+    for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = rng.uniform(lo[i], hi[i]);
+  double best_check = 1e300, best_fk = 1e300;
+  std::size_t valid = 0;
+  double sink = 0;
+  for (int round = 0; round < 5; ++round) {
+    valid = 0;
+    Stopwatch w;
+    for (const auto& q : qs) valid += c.is_valid(q);
+    best_check = std::min(best_check, w.seconds() * 1e9 / static_cast<double>(qs.size()));
+    Stopwatch f;
+    for (const auto& q : qs) sink += c.tcp_pose(q).translation().x();
+    best_fk = std::min(best_fk, f.seconds() * 1e9 / static_cast<double>(qs.size()));
+  }
+  std::cout << sc.name << "," << qs.size() << "," << std::setprecision(3) << std::fixed
+            << static_cast<double>(valid) / static_cast<double>(qs.size()) << "," << std::setprecision(1) << best_check
+            << "," << best_fk << "\n";
+  if (sink == 12345.678) std::cout << "";  // keep the FK loop
+}
 
 template <class Checker>
 void run(const Scenario<Checker>& sc, const Options& o) {
@@ -227,8 +287,12 @@ void run(const Scenario<Checker>& sc, const Options& o) {
     qs.emplace_back(a, b);
   }
   Row rrt{sc.name, "plankton-rrtconnect", {}}, bit{sc.name, "plankton-bitstar", {}};
+  Row lazy{sc.name, "plankton-rrtconnect-lazy", {}};
   Row ortt{sc.name, "ompl-rrtconnect", {}}, obit{sc.name, "ompl-bitstar", {}};
   motion::RrtConnect<decltype(space), Checker> rrt_planner(space, c);
+  motion::RrtConnectSettings lazy_settings;
+  lazy_settings.lazy = true;
+  motion::RrtConnect<decltype(space), Checker> lazy_planner(space, c, lazy_settings);
   motion::BitStar<decltype(space), Checker> bit_planner(space, c);
   for (std::size_t k = 0; k < qs.size(); ++k) {
     const auto problem = motion::make_problem(qs[k].first, qs[k].second);
@@ -237,13 +301,22 @@ void run(const Scenario<Checker>& sc, const Options& o) {
       c.reset_counters();
       Stopwatch w;
       auto r = rrt_planner.solve(problem, Budget::of_seconds(o.rrt_time), seed);
-      rrt.samples.push_back({r.status == Status::solved, w.seconds() * 1e3, c.checks(), r.cost});
+      rrt.samples.push_back({r.status == Status::solved, w.seconds() * 1e3, c.checks(), r.cost,
+                          path_checks(r.path, c.settings().resolution)});
+    }
+    {
+      c.reset_counters();
+      Stopwatch w;
+      auto r = lazy_planner.solve(problem, Budget::of_seconds(o.rrt_time), seed);
+      lazy.samples.push_back({r.status == Status::solved, w.seconds() * 1e3, c.checks(), r.cost,
+                          path_checks(r.path, c.settings().resolution)});
     }
     {
       c.reset_counters();
       Stopwatch w;
       auto r = bit_planner.solve(problem, Budget::of_seconds(o.bitstar_time), seed);
-      bit.samples.push_back({r.status == Status::solved, w.seconds() * 1e3, c.checks(), r.cost});
+      bit.samples.push_back({r.status == Status::solved, w.seconds() * 1e3, c.checks(), r.cost,
+                          path_checks(r.path, c.settings().resolution)});
     }
 #if defined(PLANKTON_BENCH_OMPL)
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed & 0x7fffffff) + 1);
@@ -252,6 +325,7 @@ void run(const Scenario<Checker>& sc, const Options& o) {
 #endif
   }
   print(rrt);
+  print(lazy);
 #if defined(PLANKTON_BENCH_OMPL)
   print(ortt);
 #endif
@@ -312,7 +386,9 @@ int main(int argc, char** argv) {
       .option("--scenario", "NAME", "run one scenario (yumi-station-to-structure, yumi-narrow-shelf, fetch-over-table)",
               &o.scenario)
       .option("--bitstar-time", "S", "BIT* budget per query, both implementations (default 0.2)", &bit_s)
-      .option("--rrt-time", "S", "RRT-Connect budget per query (default 5)", &rrt_s);
+      .option("--rrt-time", "S", "RRT-Connect budget per query (default 5)", &rrt_s)
+      .flag("--checker-cost", "instead: per-state checker and FK cost per scenario (CSV scenario,states,valid_fraction,"
+            "ns_per_check,ns_per_fk)", &o.checker_cost);
   try {
     if (!p.parse(std::vector<std::string>(argv + 1, argv + argc))) return 0;
     if (!queries_s.empty()) o.queries = static_cast<int>(cli::parse_int(queries_s).value_or(100));
@@ -341,6 +417,14 @@ int main(int argc, char** argv) {
   const Scenario<FC> fetch{"fetch-over-table", [&] { return collision::fetch_checker(fetch_table_world(), s); },
                            [](const Vec3& t) { return in_box(t, Vec3(0.3, -0.5, 0.3), Vec3(0.6, 0.5, 0.7)); },
                            [](const Vec3& t) { return in_box(t, Vec3(0.7, -0.4, 0.8), Vec3(1.0, 0.4, 1.1)); }};
+  if (o.checker_cost) {
+    std::cout << "scenario,states,valid_fraction,ns_per_check,ns_per_fk\n";
+    bool any = false;
+    if (o.scenario.empty() || o.scenario == station.name) checker_cost(station, o), any = true;
+    if (o.scenario.empty() || o.scenario == fetch.name) checker_cost(fetch, o), any = true;
+    if (o.scenario.empty() || o.scenario == shelf.name) checker_cost(shelf, o), any = true;
+    return any ? 0 : 2;
+  }
   std::cout << "scenario,planner,queries,solved,median_ms,p95_ms,median_checks,median_length\n";
   bool any = false;
   if (o.scenario.empty() || o.scenario == station.name) run(station, o), any = true;
