@@ -45,28 +45,42 @@ inline nlohmann::json pose_json(const Pose& T) {
   return j;
 }
 
-/// Where planks wait before the human brings them: a stack beside the scene, at the stations' height.
+/// Where planks wait before the human brings them: stacks of up to 10 lying flat on the work table's +y edge
+/// (the table is the box whose top carries the structure; without one, beside the stations).
 inline std::vector<Pose> waiting_poses(const Animation& a) {
   const auto& r = a.record;
-  double ymax = -1e9, x = 0, z = 0;
+  const Vec3 h = 0.5 * r.plank_size;
+  auto z_extent = [](const Pose& T, const Vec3& half) { return T.linear().row(2).cwiseAbs().dot(half); };
+  auto y_extent = [](const Pose& T, const Vec3& half) { return T.linear().row(1).cwiseAbs().dot(half); };
+  double table_top = 0;
+  if (!r.targets.empty()) {
+    table_top = 1e9;
+    for (const auto& t : r.targets) table_top = std::min(table_top, t.second.translation().z() - z_extent(t.second, h));
+  } else if (!r.stations.empty()) {
+    table_top = r.stations.front().second.translation().z() - h.z();
+  }
+  double x = 0, edge = -1e9;
   for (const auto& o : r.objects) {
-    const double ext = o.shape == "box" ? 0.5 * o.size.norm() : o.radius + 0.5 * o.length;
-    ymax = std::max(ymax, o.pose.translation().y() + ext);
+    if (o.shape != "box") continue;
+    const Vec3 half = 0.5 * o.size;
+    if (std::abs(o.pose.translation().z() + z_extent(o.pose, half) - table_top) > 0.01) continue;
+    edge = std::max(edge, o.pose.translation().y() + y_extent(o.pose, half));
   }
   if (!r.stations.empty()) {
     for (const auto& s : r.stations) x += s.second.translation().x();
     x /= static_cast<double>(r.stations.size());
-    z = r.stations.front().second.translation().z();
-    for (const auto& s : r.stations) z = std::min(z, s.second.translation().z());
+    if (edge < -1e8) {
+      for (const auto& s : r.stations) edge = std::max(edge, s.second.translation().y());
+      edge += 0.15;
+    }
   } else if (!r.targets.empty()) {
-    z = r.targets.front().second.translation().z();
+    x = r.targets.front().second.translation().x();
   }
-  if (ymax < -1e8) ymax = 0.3;
+  if (edge < -1e8) edge = 0.3;
   std::vector<Pose> out;
-  const double T = r.plank_size.z(), W = r.plank_size.y();
   for (std::size_t i = 0; i < a.planks.size(); ++i) {
-    const std::size_t col = i / 10, lev = i % 10;
-    out.push_back(translation(x, ymax + 0.05 + (static_cast<double>(col) + 0.5) * (W + 0.01), z + static_cast<double>(lev) * T));
+    const auto col = static_cast<double>(i / 10), lev = static_cast<double>(i % 10);
+    out.push_back(translation(x, edge - 0.02 - h.y() - col * (2 * h.y() + 0.01), table_top + h.z() + lev * 2 * h.z()));
   }
   return out;
 }

@@ -179,8 +179,9 @@ inline constexpr const char* page_script = R"plk(
     bounds.getCenter(c);
     bounds.getSize(size);
     orbit.target.copy(c);
-    orbit.dist = Math.max(0.6, 1.5 * Math.max(size.x, size.y, size.z));
-    if (D.structure_center) orbit.target.set(0.5 * (D.structure_center[0] + c.x), 0.5 * (D.structure_center[1] + c.y), D.structure_center[2]);
+    orbit.dist = Math.max(0.6, 1.7 * Math.max(size.x, size.y, size.z));
+    if (D.structure_center) orbit.target.set(0.5 * (D.structure_center[0] + c.x), 0.5 * (D.structure_center[1] + c.y),
+                                             0.5 * (D.structure_center[2] + c.z));
   }
   function placeCamera() {
     const ce = Math.cos(orbit.el);

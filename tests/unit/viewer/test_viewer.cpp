@@ -98,7 +98,7 @@ std::filesystem::path temp_dir(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("viewer: result.json reader keeps what the page draws", "[viewer]") {
+TEST_CASE("result.json reader keeps what the page draws", "[viewer]") {
   const auto r = pv::parse_build_record(sample_result().dump());
   CHECK(r.robot == "yumi");
   CHECK(r.joint_names.size() == 16);
@@ -113,7 +113,7 @@ TEST_CASE("viewer: result.json reader keeps what the page draws", "[viewer]") {
   CHECK(r.success);
 }
 
-TEST_CASE("viewer: malformed result.json gives stable error ids", "[viewer]") {
+TEST_CASE("malformed result.json gives stable error ids", "[viewer]") {
   auto with = [](auto edit) {
     auto j = sample_result();
     edit(j);
@@ -140,7 +140,7 @@ TEST_CASE("viewer: malformed result.json gives stable error ids", "[viewer]") {
   CHECK(error_id([&] { (void)pv::make_animation(r, pv::AnimationOptions{0.0}); }) == "plankton.viewer.options");
 }
 
-TEST_CASE("viewer: frames are resampled, include the events and the end, and match forward kinematics", "[viewer]") {
+TEST_CASE("frames are resampled, include the events and the end, and match forward kinematics", "[viewer]") {
   const auto a = pv::make_animation(pv::parse_build_record(sample_result().dump()), pv::AnimationOptions{10.0});
   REQUIRE(!a.times.empty());
   CHECK(a.times.front() == 0.0);
@@ -162,7 +162,7 @@ TEST_CASE("viewer: frames are resampled, include the events and the end, and mat
   }
 }
 
-TEST_CASE("viewer: links are coloured by the arm that moves them, fingers are marked", "[viewer]") {
+TEST_CASE("links are coloured by the arm that moves them, fingers are marked", "[viewer]") {
   const auto a = pv::make_animation(pv::parse_build_record(sample_result().dump()));
   auto find = [&](const std::string& n) -> const pv::LinkDrawing& {
     for (const auto& l : a.links)
@@ -179,7 +179,7 @@ TEST_CASE("viewer: links are coloured by the arm that moves them, fingers are ma
   for (const auto& l : a.links) CHECK(!l.shapes.empty());
 }
 
-TEST_CASE("viewer: a held plank keeps its pose relative to the TCP and ends at its target", "[viewer]") {
+TEST_CASE("a held plank keeps its pose relative to the TCP and ends at its target", "[viewer]") {
   const auto a = pv::make_animation(pv::parse_build_record(sample_result().dump()), pv::AnimationOptions{10.0});
   REQUIRE(a.planks.size() == 1);
   const auto& p = a.planks[0];
@@ -202,7 +202,7 @@ TEST_CASE("viewer: a held plank keeps its pose relative to the TCP and ends at i
   CHECK(p.placed_pose.isApprox(p.target, 1e-9));
 }
 
-TEST_CASE("viewer: plan actions get time spans from the events", "[viewer]") {
+TEST_CASE("plan actions get time spans from the events", "[viewer]") {
   const auto a = pv::make_animation(pv::parse_build_record(sample_result().dump()));
   REQUIRE(a.actions.size() == 3);
   CHECK(a.actions[0].kind == "station");
@@ -218,7 +218,7 @@ TEST_CASE("viewer: plan actions get time spans from the events", "[viewer]") {
   CHECK(a.actions[2].end == 2.0);
 }
 
-TEST_CASE("viewer: a failed build (empty trajectory) still gives a page", "[viewer]") {
+TEST_CASE("a failed build (empty trajectory) still gives a page", "[viewer]") {
   auto j = sample_result();
   j["trajectory"]["points"] = nlohmann::json::array();
   j["events"] = nlohmann::json::array();
@@ -232,7 +232,7 @@ TEST_CASE("viewer: a failed build (empty trajectory) still gives a page", "[view
   CHECK(html.find("\"success\":false") != std::string::npos);
 }
 
-TEST_CASE("viewer: the page is self-contained and its data reads back", "[viewer]") {
+TEST_CASE("the page is self-contained and its data reads back", "[viewer]") {
   auto j = sample_result();
   j["plan"][0] = "(human_place_plank p1 s1) </script><script>alert(1)</script>";
   const auto a = pv::make_animation(pv::parse_build_record(j.dump()));
@@ -261,7 +261,7 @@ TEST_CASE("viewer: the page is self-contained and its data reads back", "[viewer
   CHECK(d["three_js_version"] == pv::three_js_version);
 }
 
-TEST_CASE("viewer: three.js must be the self-contained CommonJS build", "[viewer]") {
+TEST_CASE("three.js must be the self-contained CommonJS build", "[viewer]") {
   CHECK(error_id([] { (void)pv::inline_three_js("export { WebGLRenderer };"); }) == "plankton.viewer.three_js.invalid");
   CHECK(error_id([] { (void)pv::inline_three_js("exports.WebGLRenderer = 1; // </script>"); }) ==
         "plankton.viewer.three_js.invalid");
@@ -275,7 +275,7 @@ TEST_CASE("viewer: three.js must be the self-contained CommonJS build", "[viewer
   CHECK_NOTHROW(pv::inline_three_js(s.text));
 }
 
-TEST_CASE("viewer: write_viewer reads DIR/result.json and writes DIR/viewer.html", "[viewer]") {
+TEST_CASE("write_viewer reads DIR/result.json and writes DIR/viewer.html", "[viewer]") {
   const auto dir = temp_dir("write");
   {
     std::ofstream f(dir / "result.json");
