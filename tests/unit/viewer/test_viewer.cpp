@@ -6,8 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace pv = plankton::viewer;
 namespace kin = plankton::kinematics;
@@ -291,4 +297,57 @@ TEST_CASE("write_viewer reads DIR/result.json and writes DIR/viewer.html", "[vie
   CHECK(error_id([&] { (void)pv::write_viewer(empty, o); }) == "plankton.viewer.result.io");
   std::filesystem::remove_all(dir);
   std::filesystem::remove_all(empty);
+}
+
+namespace {
+std::filesystem::path plankton_program() {
+  const char* bin = std::getenv("PLANKTON_BIN");
+  if (!bin) return {};
+  const auto p = std::filesystem::path(bin) / "plankton";
+  return std::filesystem::exists(p) ? p : std::filesystem::path{};
+}
+std::pair<int, std::string> run_cmd(const std::string& cmd) {
+  std::string out;
+  FILE* f = popen((cmd + " 2>/dev/null").c_str(), "r");
+  if (!f) return {-1, out};
+  std::array<char, 4096> buf{};
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), f)) > 0;) out.append(buf.data(), n);
+  const int status = pclose(f);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+}  // namespace
+
+TEST_CASE("plankton view and structure export svg|png end to end", "[viewer][cli]") {
+  const auto p = plankton_program();
+  if (p.empty()) {
+    WARN("PLANKTON_BIN not set or the plankton program not built: skipped");
+    return;
+  }
+  const auto dir = temp_dir("cli");
+  {
+    std::ofstream f(dir / "result.json");
+    f << sample_result().dump();
+  }
+  const auto [rc, out] = run_cmd(p.string() + " view " + dir.string());
+  if (rc == 3 && !std::filesystem::exists(std::filesystem::path(PLANKTON_SOURCE_DIR) / "tests/browser/node_modules/three/build/three.cjs")) {
+    WARN("three.js not installed (scripts/setup_browser.sh) and not embedded: plankton view not checked");
+    return;
+  }
+  REQUIRE(rc == 0);
+  CHECK(out == (dir / "viewer.html").string() + "\n");
+  std::ifstream in(dir / "viewer.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(html.find("REVISION = '180'") != std::string::npos);  // the program carries three.js
+  CHECK(html.find("window.plankton = {") != std::string::npos);
+  CHECK(run_cmd(p.string() + " view " + (dir / "missing").string()).first == 3);
+  CHECK(run_cmd(p.string() + " view " + dir.string() + " --fps 0").first == 2);
+  CHECK(run_cmd(p.string() + " structure export pi --format svg --out " + (dir / "pi.svg").string()).first == 0);
+  CHECK(run_cmd(p.string() + " structure export pi --format png --width 200 --out " + (dir / "pi.png").string()).first == 0);
+  CHECK(run_cmd(p.string() + " structure export pi --format bmp --out " + (dir / "pi.bmp").string()).first == 2);
+  CHECK(std::filesystem::file_size(dir / "pi.svg") > 1000);
+  std::ifstream png(dir / "pi.png", std::ios::binary);
+  std::string sig(8, '\0');
+  png.read(sig.data(), 8);
+  CHECK(sig == "\x89PNG\r\n\x1a\n");
+  std::filesystem::remove_all(dir);
 }
