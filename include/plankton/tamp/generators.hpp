@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <plankton/collision/checker.hpp>
+#include <plankton/motion/cartesian.hpp>
 #include <plankton/core/pose.hpp>
 #include <plankton/kinematics/ik.hpp>
 #include <plankton/tamp/generator.hpp>
@@ -108,39 +109,30 @@ class IkGenerator {
 
 /// Settings of a straight-line Cartesian move.
 struct LineSettings {
-  double step = 0.004;       ///< TCP translation per IK step (m)
-  double angle_step = 0.05;  ///< TCP rotation per IK step (rad)
-  double max_joint_jump = 0.15;  ///< largest joint change between two IK steps (rad); more = branch switch
+  double step = 0.004;           ///< TCP translation per step (m)
+  double angle_step = 0.05;      ///< TCP rotation per step (rad)
+  double max_joint_jump = 0.1;   ///< largest joint change between two steps (rad); more = branch switch
 };
 
 /// Joint path that moves the TCP on the straight line (linear position, slerp orientation) from its pose at
-/// `q0` to `goal`, every step solved by IK on the branch of the previous one and checked for joint continuity,
-/// limits and collisions (motion check between steps). Empty when the line is infeasible.
+/// `q0` to `goal`: `motion::cartesian_line` (damped least squares seeded from the previous step, so the arm stays
+/// on its IK branch) with joint-continuity, limit and collision checks (motion check between steps). Empty when
+/// the line is infeasible; `why` (optional) receives the reason.
 template <class M>
 [[nodiscard]] std::vector<typename M::Config> cartesian_line(collision::RobotChecker<M>& checker,
                                                              const typename M::Config& q0, const Pose& goal,
-                                                             const LineSettings& s = {}) {
-  using Config = typename M::Config;
-  const Pose start = checker.robot().tcp(q0);
-  const double dist = translation_distance(start, goal), ang = rotation_distance(start, goal);
-  const int n = std::max(1, static_cast<int>(std::ceil(std::max(dist / s.step, ang / s.angle_step))));
-  const Quat qa(start.linear()), qb(goal.linear());
-  std::vector<Config> path{q0};
-  kinematics::IkOptions o;
-  o.budget = Budget::of_seconds(0.01);
-  for (int k = 1; k <= n; ++k) {
-    const double f = static_cast<double>(k) / n;
-    Pose T = Pose::Identity();
-    T.linear() = qa.slerp(f, qb).toRotationMatrix();
-    T.translation() = (1 - f) * start.translation() + f * goal.translation();
-    const auto r = solve_ik_near(checker.robot(), T, path.back(), o);
-    if (r.solutions.empty()) return {};
-    const Config& q = r.solutions.front();  // nearest to the previous step
-    if ((q - path.back()).cwiseAbs().maxCoeff() > s.max_joint_jump) return {};
-    if (!checker.is_motion_valid(path.back(), q)) return {};
-    path.push_back(q);
-  }
-  return path;
+                                                             const LineSettings& s = {},
+                                                             motion::CartesianFailure* why = nullptr) {
+  motion::CartesianSettings cs;
+  cs.max_translation_step = s.step;
+  cs.max_rotation_step = s.angle_step;
+  cs.max_joint_step = s.max_joint_jump;
+  cs.position_tolerance = 1e-5;
+  cs.orientation_tolerance = 1e-4;
+  auto r = motion::cartesian_line(checker.robot(), checker, q0, goal, cs);
+  if (why) *why = r.failure;
+  if (!r.ok()) return {};
+  return std::move(r.path);
 }
 
 }  // namespace plankton::tamp

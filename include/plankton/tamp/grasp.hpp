@@ -37,8 +37,13 @@ struct GripperSpec {
   double palm_margin = 0.003;   ///< keep the part's near face this far in front of the palm (the pads' back end, m)
 
   /// YuMi Smart Gripper with servo fingers: TCP = gripper_*_base + 0.1142 z, fingers close along x, tips at
-  /// 0.1359 (KINEMATICS.md §1.3).
-  [[nodiscard]] static GripperSpec yumi() noexcept { return {}; }
+  /// 0.1359 (KINEMATICS.md §1.3). The usable pad length ends where the gripper base's collision box ends
+  /// (z = 0.0931, KINEMATICS.md §3.1: the finger rails), not at the finger root (0.0837): 0.1359 - 0.0931.
+  [[nodiscard]] static GripperSpec yumi() noexcept {
+    GripperSpec g;
+    g.pad_length = 0.1359 - 0.0931;
+    return g;
+  }
   /// Fetch gripper: TCP = gripper_link, approach +x, closing along y, pads x in [-0.029, 0.031], gap <= 0.10 m
   /// (KINEMATICS.md §2.3).
   [[nodiscard]] static GripperSpec fetch() noexcept {

@@ -131,7 +131,7 @@ class RefineWorld {
     const long key = g * 100000L + std::lround(gap * 1e4);
     auto it = checkers_.find(key);
     if (it == checkers_.end()) {
-      collision::CheckerSettings cs;
+      collision::CheckerSettings cs = checker_settings(setup_->groups[static_cast<std::size_t>(g)].model);
       cs.resolution = settings_.resolution;
       auto c = std::make_unique<collision::RobotChecker<M>>(with_gripper(setup_->groups[static_cast<std::size_t>(g)].model, gap),
                                                             collision::World{}, cs);
@@ -299,6 +299,7 @@ template <class M>
   // transfer motion, transit motion
   std::size_t f_down = 0, f_retreat = 0, f_home = 0, f_pick = 0, f_approach = 0, f_lift = 0, f_transfer = 0, f_transit = 0;
   IkRejections pick_all;
+  std::map<std::string, std::size_t> line_why;  // straight-line failures by phase and reason (for the log)
   double planner_s = 0;
   std::uint64_t mseed = req.seed * 7919 + 17;
   why = {};
@@ -322,8 +323,10 @@ template <class M>
     for (const Config& q_put : put_sols) {
       auto& hold2 = world.checker(req.group, hold_gap);
       hold2.attach(req.plank, held, tcp_T_object);
-      auto down = cartesian_line(hold2, q_put, lifted(T_put, s.pre_put), s.line);
+      motion::CartesianFailure df{};
+      auto down = cartesian_line(hold2, q_put, lifted(T_put, s.pre_put), s.line, &df);
       if (down.empty()) {
+        ++line_why["down " + std::string(motion::to_string(df))];
         ++f_down;
         continue;
       }
@@ -331,8 +334,13 @@ template <class M>
       // retreat with the gripper open, the plank now an obstacle at its target
       world.add({req.plank, full, req.target, true});
       auto& open = world.checker(req.group, open_gap);
-      std::vector<Config> retreat = open.is_valid(q_put) ? cartesian_line(open, q_put, backed_off(T_put, spec, s.approach), s.line)
+          motion::CartesianFailure rf = motion::CartesianFailure::invalid_start;
+      std::vector<Config> retreat = open.is_valid(q_put) ? cartesian_line(open, q_put, backed_off(T_put, spec, s.approach), s.line, &rf)
                                                          : std::vector<Config>{};
+      if (retreat.empty()) {
+        ++line_why["retreat " + std::string(motion::to_string(rf))];
+        if (rf == motion::CartesianFailure::invalid_start) ++line_why["retreat start: " + open.explain(q_put).describe()];
+      }
       std::vector<Config> home;
       if (retreat.empty()) ++f_retreat;
       if (!retreat.empty() && req.go_home) {
@@ -340,6 +348,7 @@ template <class M>
         if (home.empty()) {
           retreat.clear();
           ++f_home;
+          if (!open.is_valid(grp.home)) ++line_why["home pose in collision: " + open.explain(grp.home).describe()];
         }
       }
       world.remove(req.plank);
@@ -427,7 +436,12 @@ template <class M>
                                                       ", approach " + std::to_string(f_approach) + ", lift " + std::to_string(f_lift) +
                                                       ", transfer " + std::to_string(f_transfer) + ", transit " + std::to_string(f_transit) + "; " +
                                                       std::to_string(put_why.in_collision) + " put-down IK solutions in collision" +
-                                                      (put_why.pairs.empty() ? std::string() : ": " + put_why.top_pairs()) + ")"};
+                                                      (put_why.pairs.empty() ? std::string() : ": " + put_why.top_pairs()) +
+                                                      [&] {
+                                                        std::string l;
+                                                        for (const auto& [k, n] : line_why) l += "; " + k + " x" + std::to_string(n);
+                                                        return l;
+                                                      }() + ")"};
   }
   return std::nullopt;
 }

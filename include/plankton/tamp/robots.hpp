@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include <plankton/collision/checker.hpp>
+#include <plankton/collision/presets.hpp>
 #include <plankton/core/pose.hpp>
 #include <plankton/core/random.hpp>
 #include <plankton/kinematics/fetch.hpp>
@@ -27,41 +28,32 @@
 
 namespace plankton::tamp {
 
-/// The YuMi arm view refinement plans with: `kinematics::YumiArm` plus two allowed-collision pairs per arm,
-/// `yumi_body` - `yumi_link_2_*` and `yumi_link_5_*` - `gripper_*_base` (see `yumi_extra_allowed`). The capsule fitted to link 2 (KINEMATICS.md §3.1) overlaps the shoulder box of
-/// the body's three-box split in most configurations, including ABB's calibration pose (the real link sits in
-/// the shoulder housing next to joint 1), so without the pair almost no configuration is valid.
-/// `verify_result` allows the same pair (`yumi_extra_allowed`).
+/// The YuMi arm view refinement plans with: `kinematics::YumiArm` (one 7-DOF arm, the other one frozen at its
+/// tucked configuration). Its checkers use `collision::yumi_checker_settings()` (see `checker_settings`), the
+/// allowed-collision additions that the compiled collision fits need; `verify_result` allows the same pairs.
 class YumiPlanningArm : public kinematics::YumiArm {
  public:
   /// View of `arm` (see `kinematics::YumiArm`).
-  explicit YumiPlanningArm(kinematics::Arm arm, double gripper_opening = 0.0) : kinematics::YumiArm(arm, gripper_opening) {
-    for (const char* s : {"l", "r"}) {
-      extra_.emplace_back(link_index("yumi_body"), link_index(std::string("yumi_link_2_") + s));
-      extra_.emplace_back(link_index(std::string("yumi_link_5_") + s), link_index(std::string("gripper_") + s + "_base"));
-    }
-  }
-  /// The SRDF pairs of `kinematics::YumiArm` plus `yumi_extra_allowed`.
-  [[nodiscard]] bool allowed_collision(int a, int b) const noexcept {
-    if (kinematics::YumiArm::allowed_collision(a, b)) return true;
-    for (const auto& [x, y] : extra_)
-      if ((a == x && b == y) || (a == y && b == x)) return true;
-    return false;
-  }
-
- private:
-  std::vector<std::pair<int, int>> extra_;
+  explicit YumiPlanningArm(kinematics::Arm arm, double gripper_opening = 0.0) : kinematics::YumiArm(arm, gripper_opening) {}
 };
 
-/// Link pairs (names) that the YuMi planning model allows beyond the SRDF (see `YumiPlanningArm`):
-/// `yumi_body` - `yumi_link_2_*` and `yumi_link_5_*` - `gripper_*_base` (two links apart across the wrist; their
-/// fitted capsule and box overlap whenever joint 6 bends, 43% of random configurations).
-[[nodiscard]] inline bool yumi_extra_allowed(std::string_view a, std::string_view b) noexcept {
-  auto one = [](std::string_view x, std::string_view y) {
-    return (x == "yumi_body" && (y == "yumi_link_2_l" || y == "yumi_link_2_r")) ||
-           (x == "yumi_link_5_l" && y == "gripper_l_base") || (x == "yumi_link_5_r" && y == "gripper_r_base");
-  };
-  return one(a, b) || one(b, a);
+/// Checker settings of a YuMi planning model: the collision presets' allowed pairs.
+[[nodiscard]] inline collision::CheckerSettings checker_settings(const YumiPlanningArm&, collision::CheckerSettings s = {}) {
+  return collision::yumi_checker_settings(s);
+}
+
+/// Checker settings of Fetch: the SRDF pairs of the model only.
+[[nodiscard]] inline collision::CheckerSettings checker_settings(const kinematics::Fetch&, collision::CheckerSettings s = {}) {
+  return s;
+}
+
+/// Link pairs (names) that the planning checkers of `robot` ("yumi" / "fetch") allow beyond the model's SRDF pairs.
+[[nodiscard]] inline bool preset_allowed(std::string_view robot, std::string_view a, std::string_view b) {
+  if (robot != "yumi") return false;
+  static const collision::CheckerSettings s = collision::yumi_checker_settings();
+  for (const auto& [x, y] : s.allowed_pairs)
+    if ((x == a && y == b) || (x == b && y == a)) return true;
+  return false;
 }
 
 /// One independently planned arm (plus torso for Fetch) of a robot.
@@ -154,44 +146,9 @@ struct RobotSetup {
   return m;
 }
 
-/// Tucked pose of a YuMi arm, where it waits while the other arm works: the first collision-free pose found by
-/// a seeded search around ABB's calibration pose (which the fitted collision model reports in collision), both
-/// arms mirrored, TCP at least 5 cm above the table and beside the body (|y| >= 0.15, x <= 0.35), clearance
-/// >= 1 cm to the body, the other arm and the default scene. Deterministic; computed once per process.
-[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_pose(kinematics::Arm a) {
-  using C7 = Eigen::Matrix<double, 7, 1>;
-  static const C7 left = [] {
-    auto mirror = [](C7 q) {
-      for (int i : {0, 2, 4, 6}) q[i] = -q[i];
-      return q;
-    };
-    const C7 cal = kinematics::yumi_calibration_pose(kinematics::Arm::left);
-    YumiPlanningArm L(kinematics::Arm::left, 0.02), R(kinematics::Arm::right, 0.02);
-    const WorkScene scene = default_scene(RobotKind::yumi);
-    Rng rng(0x7c4e);
-    for (int it = 0; it < 3000; ++it) {
-      const double sigma = 0.05 + 1.5 * std::min(1.0, it / 20000.0);
-      C7 q = cal;
-      for (int i = 0; i < 7; ++i) q[i] += rng.normal(0, sigma);
-      L.clamp(q);
-      const C7 qr = mirror(q);
-      if (!R.within_limits(qr)) continue;
-      const Vec3 t = L.tcp(q).translation();
-      if (t.z() < scene.surface.z + 0.05 || t.y() < 0.15 || t.x() > 0.35) continue;
-      L.set_other_arm(qr);
-      R.set_other_arm(q);
-      collision::RobotChecker<YumiPlanningArm> cl(L, scene.obstacles.to_world()), cr(R, scene.obstacles.to_world());
-      if (!cl.is_valid(q) || !cr.is_valid(qr)) continue;
-      if (cl.clearance(q).distance < 0.01 || cl.self_clearance(q).distance < 0.01 || cr.self_clearance(qr).distance < 0.01) continue;
-      return q;
-    }
-    return cal;
-  }();
-  C7 q = left;
-  if (a == kinematics::Arm::right)
-    for (int i : {0, 2, 4, 6}) q[i] = -q[i];
-  return q;
-}
+/// Tucked pose of a YuMi arm, where it waits while the other arm works (the collision presets' tuck pose,
+/// collision-free with both arms tucked).
+[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_pose(kinematics::Arm a) { return collision::yumi_tuck_pose(a); }
 
 /// YuMi: whole configuration = the 14 arm joints (left arm then right arm, URDF chain order) and the two
 /// gripper joints (`gripper_l_joint`, `gripper_r_joint`: per-finger opening), exactly `kinematics::Yumi`'s.

@@ -5,7 +5,7 @@
 /// The code path shares nothing with the planner's checks: it uses the *whole-robot* models
 /// (`kinematics::Yumi` with both arms and grippers in the configuration, `kinematics::Fetch` with its fingers
 /// set per state), builds its own link bodies and self-collision pairs (SRDF-allowed, rigid and YuMi's
-/// body - link 2 pairs skipped, see `YumiPlanningArm`)
+/// pairs of the collision presets skipped, see `preset_allowed`)
 /// and its own world, and interpolates every trajectory segment at a fine resolution (default 0.01 rad) where
 /// the planner checked at 0.02 rad. It checks:
 ///  - the trajectory: `t` strictly increasing, joint steps <= 0.05, positions and velocities within the URDF
@@ -21,9 +21,11 @@
 #pragma once
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,7 @@
 #include <plankton/kinematics/fetch.hpp>
 #include <plankton/kinematics/yumi.hpp>
 #include <plankton/tamp/result.hpp>
+#include <plankton/tamp/robots.hpp>
 
 namespace plankton::tamp {
 
@@ -139,7 +142,7 @@ class Replayer {
       for (std::size_t j = i + 1; j < bodies_.size(); ++j) {
         const int a = bodies_[i].link, b = bodies_[j].link;
         if (a == b || m_.allowed_collision(a, b)) continue;
-        if (yumi_extra_allowed(m_.link(a).name, m_.link(b).name)) continue;
+        if (preset_allowed(f_.robot, m_.link(a).name, m_.link(b).name)) continue;
         bool rigid = true;
         const Pose r0 = samples[0][static_cast<std::size_t>(a)].inverse() * samples[0][static_cast<std::size_t>(b)];
         for (std::size_t k = 1; k < samples.size() && rigid; ++k) {
@@ -148,6 +151,22 @@ class Replayer {
         }
         if (!rigid) pairs_.emplace_back(i, j);
       }
+    // pairs that collide in >= 95% of random configurations are treated as adjacent, as MoveIt's setup assistant
+    // does when it writes an SRDF (the fitted primitives of neighbouring links overlap by construction)
+    {
+      std::vector<int> hits(pairs_.size(), 0);
+      const int n_samples = 200;
+      for (int k = 0; k < n_samples; ++k) {
+        m_.fk(m_.random_config(rng), ws_);
+        for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+        for (std::size_t p = 0; p < pairs_.size(); ++p)
+          hits[p] += collision::intersect(bodies_[pairs_[p].first].body, bodies_[pairs_[p].second].body) ? 1 : 0;
+      }
+      std::vector<std::pair<std::size_t, std::size_t>> kept;
+      for (std::size_t p = 0; p < pairs_.size(); ++p)
+        if (hits[p] < 0.95 * n_samples) kept.push_back(pairs_[p]);
+      pairs_ = std::move(kept);
+    }
     // ---- world -----------------------------------------------------------------------------------------
     for (const auto& o : f_.scene.objects) world_.add(o.id, o.geometry, o.pose);
     return true;
@@ -287,6 +306,34 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
   std::map<std::size_t, double> last_grasp_at;       // station -> time of the last grasp there
   const collision::Geometry full = collision::Geometry::box(f.plank.length, f.plank.width, f.plank.thickness);
   std::vector<std::pair<double, std::size_t>> station_planks;  // appear time, grasp event
+  // plank -> number of put-down actions before its (human_place_plank p s) in the plan; release event times
+  std::map<std::string, std::size_t> placed_after;
+  {
+    std::size_t put_downs = 0;
+    for (const auto& a : f.plan) {
+      std::istringstream is(a);
+      std::string name, plank;
+      is >> name >> plank;
+      if (!name.empty() && name.front() == '(') name.erase(0, 1);
+      if (!plank.empty() && plank.back() == ')') plank.pop_back();
+      if (name == "human_place_plank") {
+        // the PDDL object is the plank id made a PDDL name (lower case, other characters replaced)
+        auto key = [](const std::string& x) {
+          std::string k;
+          for (char c : x)
+            if (std::isalnum(static_cast<unsigned char>(c))) k += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+          return k;
+        };
+        for (const auto& [id, pose] : f.targets)
+          if (key(id) == key(plank) || key("p-" + id) == key(plank)) placed_after.emplace(id, put_downs);
+      } else if (name.rfind("put_down", 0) == 0) {
+        ++put_downs;
+      }
+    }
+  }
+  std::vector<double> release_times;
+  for (const auto& ev : f.events)
+    if (ev.type == "release") release_times.push_back(ev.t);
   for (std::size_t e = 0; e < f.events.size(); ++e) {
     if (f.events[e].type != "grasp") continue;
     int found = -1;
@@ -297,7 +344,10 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
       continue;
     }
     const auto s = static_cast<std::size_t>(found);
-    const double t_appear = last_grasp_at.count(s) ? last_grasp_at[s] : -1.0;
+    double t_appear = last_grasp_at.count(s) ? last_grasp_at[s] : -1.0;
+    // the plan says when the person puts the plank down: after the put-downs that precede its human_place action
+    if (const auto it = placed_after.find(f.events[e].plank); it != placed_after.end())
+      t_appear = std::max(t_appear, it->second == 0 ? -1.0 : (it->second <= release_times.size() ? release_times[it->second - 1] : t_appear));
     last_grasp_at[s] = f.events[e].t;
     station_planks.emplace_back(t_appear, e);
   }
@@ -361,7 +411,9 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
             }
             ++releases[k];
             present[k] = 1;
-            if (!rp.world().contains(ev.plank)) rp.world().add(ev.plank, full, now);
+            // a released plank touches the fingers that just let go of it and the planks it rests on: it is an
+            // obstacle from now on, checked plank_shrink smaller per side (the tolerance for touching contacts)
+            if (!rp.world().contains(ev.plank)) rp.world().add(ev.plank, held_geom, now);
             if (analysis) {
               ++rep.stability_checks;
               const auto sr = keva::check_stability(st, *analysis, present);
