@@ -2,6 +2,7 @@
 # SPDX-License-Identifier: MIT
 # Configure and build plankton (Release) into build/ (or $PLANKTON_BUILD_DIR).
 #   scripts/build.sh [--sanitize] [--bench] [extra cmake args...]
+#   PLANKTON_TARGETS="t1 t2" scripts/build.sh   builds only those targets
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PLANKTON_BUILD_DIR:-$root/build}"
@@ -16,5 +17,10 @@ done
 launcher=()
 if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S "$root" -B "$build" "${args[@]}" "${launcher[@]}" >/dev/null
-cmake --build "$build" -j "$(nproc)"
+if [ -n "${PLANKTON_TARGETS:-}" ]; then
+  # shellcheck disable=SC2086
+  cmake --build "$build" -j "$(nproc)" --target ${PLANKTON_TARGETS}
+else
+  cmake --build "$build" -j "$(nproc)"
+fi
 echo "build: $build"
