@@ -351,3 +351,38 @@ TEST_CASE("plankton view and structure export svg|png end to end", "[viewer][cli
   CHECK(sig == "\x89PNG\r\n\x1a\n");
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("a Fetch record animates with the torso and fingers moved by name", "[viewer]") {
+  const kin::Fetch f;
+  pv::BuildRecord r;
+  r.robot = "fetch";
+  r.base_frame = "base_link";
+  for (auto n : f.joint_names()) r.joint_names.emplace_back(n);
+  r.joint_names.emplace_back("l_gripper_finger_joint");
+  r.joint_names.emplace_back("r_gripper_finger_joint");
+  r.tcp.push_back({"arm", "gripper_link", Pose::Identity()});
+  r.plank_size = Vec3(0.11768, 0.02324, 0.00775);
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(10), q1 = q0;
+  q0[0] = 0.1;
+  q1[0] = 0.3;  // torso up
+  q1[8] = q1[9] = 0.04;  // fingers open
+  r.times = {0.0, 1.0};
+  r.q = {q0, q1};
+  r.success = true;
+  const auto a = pv::make_animation(r, pv::AnimationOptions{4.0});
+  CHECK(a.times.size() == 5);
+  bool finger = false, arm = false;
+  for (const auto& l : a.links) {
+    finger = finger || (l.finger && l.group == "arm");
+    arm = arm || (l.name == "gripper_link" && l.group == "arm");
+  }
+  CHECK(finger);
+  CHECK(arm);
+  // the finger links move apart between the first and the last frame, the base does not move
+  kin::Fetch open(0.04);
+  auto ws = open.make_workspace();
+  kin::Fetch::Config c = q1.head<8>();
+  open.fk(c, ws);
+  for (std::size_t l = 0; l < a.links.size(); ++l)
+    CHECK(a.link_poses.back()[l].isApprox(ws.link_pose(open.link_index(a.links[l].name)), 1e-9));
+}
