@@ -6,11 +6,23 @@ Reads the official URDF/SRDF files (joint origins, axes, limits, mimic tags, dis
 collision fits of KINEMATICS.md section 3 from a robots/ folder (default ../shared/robots) and prints C++ rows.
 Only derived numbers are emitted; the description files themselves are never copied.
 
-usage: tools/gen_robot_data.py yumi|fetch [--robots DIR] > rows.txt
+For YuMi it also fits the multi-primitive collision model (`shapes` rows) to the official collision meshes
+(`yumi/meshes/coarse/*.stl`, `yumi/meshes/gripper/coarse/*.stl`), see `yumi_mesh_fits`. Method: each mesh is cut
+into cells by planes (slabs along one direction, or a slab grid whose cells all span the mesh in a third
+direction); every triangle is clipped to every cell, and each cell gets the smallest primitive (box, capsule or
+cylinder; axis from a 60-direction search, exact minimum enclosing circle / minimum-area rectangle across it)
+that bounds all clipped vertices. A compact solid lies in the convex hull of its boundary, so the union of the
+cell primitives bounds the whole link, interior included. The script re-checks that every mesh vertex lies in
+its cell's primitive. Python standard library only.
+
+usage: tools/gen_robot_data.py yumi|fetch [--robots DIR] [--no-mesh-fits] > rows.txt
 """
 import argparse
+import math
 import os
+import random
 import re
+import struct
 import sys
 import xml.etree.ElementTree as ET
 
@@ -83,9 +95,403 @@ def fits(md, section):
     return rows
 
 
+# ---------------------------------------------------------------------------------------------------------------
+# Multi-primitive collision fits from the collision meshes (YuMi).
+
+def read_stl(path):
+    """Triangles of a binary or ASCII STL file, as tuples of three (x, y, z) vertices."""
+    d = open(path, "rb").read()
+    if len(d) >= 84:
+        n = struct.unpack_from("<I", d, 80)[0]
+        if 84 + 50 * n == len(d):
+            out = []
+            for i in range(n):
+                v = struct.unpack_from("<12f", d, 84 + 50 * i)
+                out.append((v[3:6], v[6:9], v[9:12]))
+            return out
+    vs = [tuple(float(x) for x in ln.split()[1:4]) for ln in d.decode("ascii", "replace").splitlines()
+          if ln.strip().startswith("vertex")]
+    return [tuple(vs[i:i + 3]) for i in range(0, len(vs) - 2, 3)]
+
+def dot(a, b): return a[0]*b[0]+a[1]*b[1]+a[2]*b[2]
+def sub(a, b): return (a[0]-b[0], a[1]-b[1], a[2]-b[2])
+def add(a, b): return (a[0]+b[0], a[1]+b[1], a[2]+b[2])
+def mul(a, s): return (a[0]*s, a[1]*s, a[2]*s)
+def cross(a, b): return (a[1]*b[2]-a[2]*b[1], a[2]*b[0]-a[0]*b[2], a[0]*b[1]-a[1]*b[0])
+def norm(a): return math.sqrt(dot(a, a))
+def unit(a): n = norm(a); return mul(a, 1.0/n)
+
+def clip(poly, d, lo, hi):
+    """Clip a convex polygon to the slab lo <= d.p <= hi."""
+    for c, sgn in ((lo, 1.0), (hi, -1.0)):
+        out = []
+        n = len(poly)
+        for i in range(n):
+            p, q = poly[i], poly[(i + 1) % n]
+            fp, fq = sgn * (dot(d, p) - c), sgn * (dot(d, q) - c)
+            if fp >= 0: out.append(p)
+            if (fp >= 0) != (fq >= 0):
+                s = fp / (fp - fq)
+                out.append(add(p, mul(sub(q, p), s)))
+        poly = out
+        if not poly: return []
+    return poly
+
+def fib_dirs(n):
+    """n directions on the upper hemisphere (Fibonacci lattice)."""
+    g = math.pi * (3 - math.sqrt(5))
+    out = []
+    for i in range(n):
+        z = 1 - (i + 0.5) / n
+        r = math.sqrt(max(0.0, 1 - z*z))
+        out.append((r*math.cos(g*i), r*math.sin(g*i), z))
+    return out
+
+def basis(d):
+    a = (1.0, 0, 0) if abs(d[0]) < 0.9 else (0, 1.0, 0)
+    u = unit(cross(d, a)); v = cross(d, u)
+    return u, v
+
+def hull2(pts):
+    pts = sorted(set(pts))
+    if len(pts) <= 2: return pts
+    def half(it):
+        h = []
+        for p in it:
+            while len(h) >= 2 and (h[-1][0]-h[-2][0])*(p[1]-h[-2][1]) - (h[-1][1]-h[-2][1])*(p[0]-h[-2][0]) <= 0: h.pop()
+            h.append(p)
+        return h
+    lo, up = half(pts), half(reversed(pts))
+    return lo[:-1] + up[:-1]
+
+def mec(pts):
+    """Minimum enclosing circle (Welzl, iterative, deterministic shuffle)."""
+    P = list(pts); random.Random(1).shuffle(P)
+    def circ2(a, b):
+        c = ((a[0]+b[0])/2, (a[1]+b[1])/2); return c, math.dist(a, c)
+    def circ3(a, b, c):
+        ax, ay = a; bx, by = b; cx, cy = c
+        dd = 2*(ax*(by-cy)+bx*(cy-ay)+cx*(ay-by))
+        if abs(dd) < 1e-18: 
+            best = max((circ2(a, b), circ2(a, c), circ2(b, c)), key=lambda t: t[1]); return best
+        ux = ((ax*ax+ay*ay)*(by-cy)+(bx*bx+by*by)*(cy-ay)+(cx*cx+cy*cy)*(ay-by))/dd
+        uy = ((ax*ax+ay*ay)*(cx-bx)+(bx*bx+by*by)*(ax-cx)+(cx*cx+cy*cy)*(bx-ax))/dd
+        return (ux, uy), math.dist((ux, uy), a)
+    def inside(c, p): return math.dist(c[0], p) <= c[1] + 1e-12
+    c = (P[0], 0.0)
+    for i in range(1, len(P)):
+        if inside(c, P[i]): continue
+        c = (P[i], 0.0)
+        for j in range(i):
+            if inside(c, P[j]): continue
+            c = circ2(P[i], P[j])
+            for k in range(j):
+                if not inside(c, P[k]): c = circ3(P[i], P[j], P[k])
+    return c
+
+def capsule_for(pts, d):
+    """Smallest-radius capsule with axis d bounding pts: (volume, a, b, r)."""
+    u, v = basis(d)
+    p2 = [(dot(p, u), dot(p, v)) for p in pts]
+    (cu, cv), r = mec(hull2(p2))
+    r *= 1 + 1e-9
+    best = None
+    for rr in (r, r * 1.03, r * 1.07, r * 1.12):
+        lo, hi = float("inf"), -float("inf")
+        for p, (pu, pv) in zip(pts, p2):
+            t = dot(p, d)
+            h = math.sqrt(max(0.0, rr*rr - (pu-cu)**2 - (pv-cv)**2))
+            lo = min(lo, t + h); hi = max(hi, t - h)
+        if lo > hi: lo = hi = 0.5 * (lo + hi)
+        vol = math.pi * rr * rr * (hi - lo) + 4.0 / 3.0 * math.pi * rr**3
+        if best is None or vol < best[0]:
+            base = add(mul(u, cu), mul(v, cv))
+            best = (vol, add(base, mul(d, lo)), add(base, mul(d, hi)), rr)
+    return best
+
+def cylinder_for(pts, d):
+    """Smallest cylinder with axis d bounding pts: (volume, centre, d, r, h)."""
+    u, v = basis(d)
+    p2 = [(dot(p, u), dot(p, v)) for p in pts]
+    (cu, cv), r = mec(hull2(p2))
+    r *= 1 + 1e-9
+    ts = [dot(p, d) for p in pts]
+    lo, hi = min(ts), max(ts)
+    c = add(add(mul(u, cu), mul(v, cv)), mul(d, (lo + hi) / 2))
+    return (math.pi * r * r * (hi - lo), c, d, r, hi - lo)
+
+def rect_for(p2):
+    """Minimum-area rectangle of 2-D points (rotating calipers over hull edges): (area, angle, lo, hi)."""
+    h = hull2(p2)
+    best = None
+    for i in range(len(h)):
+        ex, ey = h[(i+1) % len(h)][0]-h[i][0], h[(i+1) % len(h)][1]-h[i][1]
+        n = math.hypot(ex, ey)
+        if n < 1e-12: continue
+        c, s = ex/n, ey/n
+        xs = [c*x+s*y for x, y in h]; ys = [-s*x+c*y for x, y in h]
+        a = (max(xs)-min(xs))*(max(ys)-min(ys))
+        if best is None or a < best[0]: best = (a, (c, s))
+    return best
+
+def box_for(pts, d):
+    """Oriented box with one axis d and the min-area rectangle across: (volume, centre, axes, half)."""
+    u, v = basis(d)
+    p2 = [(dot(p, u), dot(p, v)) for p in pts]
+    r = rect_for(p2)
+    if r is None: return None
+    c, s = r[1]
+    e1 = add(mul(u, c), mul(v, s)); e2 = add(mul(u, -s), mul(v, c))
+    return box_axes(pts, (e1, e2, d))
+
+def box_axes(pts, ax):
+    lo = [min(dot(p, a) for p in pts) for a in ax]; hi = [max(dot(p, a) for p in pts) for a in ax]
+    half = [(h - l) / 2 for l, h in zip(lo, hi)]
+    cen = (0.0, 0.0, 0.0)
+    for a, l, h in zip(ax, lo, hi): cen = add(cen, mul(a, (l + h) / 2))
+    return (8*half[0]*half[1]*half[2], cen, ax, half)
+
+def support(pts, dirs):
+    """Points extreme along +-each direction (an inner approximation of the hull, for the search only)."""
+    keep = set()
+    for d in dirs:
+        keep.add(max(pts, key=lambda p: dot(p, d))); keep.add(min(pts, key=lambda p: dot(p, d)))
+    return list(keep)
+
+SEARCH = fib_dirs(120)
+SUPPORT = fib_dirs(300)
+AXES = [(1.0, 0, 0), (0, 1.0, 0), (0, 0, 1.0)]
+
+def pca(pts):
+    n = len(pts); m = mul(tuple(map(sum, zip(*pts))), 1.0/n)
+    C = [[0.0]*3 for _ in range(3)]
+    for p in pts:
+        q = sub(p, m)
+        for i in range(3):
+            for j in range(3): C[i][j] += q[i]*q[j]
+    v = (1.0, 0.7, 0.3)
+    for _ in range(100):
+        w = tuple(sum(C[i][j]*v[j] for j in range(3)) for i in range(3)); v = unit(w)
+    return v
+
+def fit_piece(pts, allow=("capsule", "box", "cylinder")):
+    """Best primitive bounding pts: ('capsule', vol, a, b, r) or ('box', vol, centre, axes, half)."""
+    sp = support(pts, SUPPORT)
+    cands = SEARCH + AXES + [pca(pts)]
+    best = None
+    if "capsule" in allow:
+        d = min(cands, key=lambda d: capsule_for(sp, d)[0])
+        c = capsule_for(pts, d)
+        best = ("capsule", c[0], c[1], c[2], c[3])
+    if "cylinder" in allow:
+        d = min(cands, key=lambda d: cylinder_for(sp, d)[0])
+        c = cylinder_for(pts, d)
+        if best is None or c[0] < best[1]: best = ("cylinder",) + c
+    if "box" in allow:
+        b = box_axes(pts, AXES)  # axis-aligned in the link frame
+        for d in [min(cands, key=lambda d: (box_for(sp, d) or (9e9,))[0])]:
+            ob = box_for(pts, d)
+            if ob and ob[0] < b[0] * 0.97: b = ob
+        if best is None or b[0] < best[1]: best = ("box", b[0], b[1], b[2], b[3])
+    return best
+
+
+SEARCH = fib_dirs(60)
+SUPPORT = fib_dirs(150)
+X, Y, Z = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
+
+
+def quat_from_axes(ax):
+    """Quaternion (x, y, z, w) of the rotation whose columns are the (right-handed) axes."""
+    e1, e2, e3 = ax
+    if dot(cross(e1, e2), e3) < 0:
+        e3 = mul(e3, -1)
+    m = [[e1[0], e2[0], e3[0]], [e1[1], e2[1], e3[1]], [e1[2], e2[2], e3[2]]]
+    tr = m[0][0] + m[1][1] + m[2][2]
+    if tr > 0:
+        s = math.sqrt(tr + 1) * 2
+        return ((m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s, s / 4)
+    i = max(range(3), key=lambda k: m[k][k])
+    j, k = (i + 1) % 3, (i + 2) % 3
+    s = math.sqrt(1 + m[i][i] - m[j][j] - m[k][k]) * 2
+    q = [0.0, 0.0, 0.0, 0.0]
+    q[i] = s / 4
+    q[j] = (m[j][i] + m[i][j]) / s
+    q[k] = (m[k][i] + m[i][k]) / s
+    q[3] = (m[k][j] - m[j][k]) / s
+    return tuple(q)
+
+
+def cell_points(tris, planes):
+    """Vertices of the triangles clipped to the intersection of the slabs [(direction, lo, hi), ...]."""
+    pts = []
+    for t in tris:
+        p = list(t)
+        for d, lo, hi in planes:
+            p = clip(p, d, lo, hi)
+            if not p:
+                break
+        pts.extend(p)
+    return list(set(pts))
+
+
+def forced(pts, kind, d):
+    """Primitive of a given kind and axis bounding pts."""
+    if kind == "cylinder":
+        return ("cylinder",) + cylinder_for(pts, d)
+    if kind == "aabb":
+        return ("box",) + box_axes(pts, (X, Y, Z))
+    raise ValueError(kind)
+
+
+def contains(f, p, tol=1e-9):
+    """True if point p lies in primitive f (as returned by fit_piece/forced)."""
+    if f[0] == "capsule":
+        a, b, r = f[2], f[3], f[4]
+        ab = sub(b, a)
+        L2 = dot(ab, ab)
+        t = 0.0 if L2 < 1e-18 else max(0.0, min(1.0, dot(sub(p, a), ab) / L2))
+        return norm(sub(p, add(a, mul(ab, t)))) <= r + tol
+    if f[0] == "cylinder":
+        c, d, r, h = f[2], f[3], f[4], f[5]
+        q = sub(p, c)
+        t = dot(q, d)
+        return abs(t) <= h / 2 + tol and norm(sub(q, mul(d, t))) <= r + tol
+    c, ax, h = f[2], f[3], f[4]
+    q = sub(p, c)
+    return all(abs(dot(q, a)) <= hh + tol for a, hh in zip(ax, h))
+
+
+def fit_cells(tris, cells):
+    """One primitive per cell: cells = [(planes, kind, axis)]; kind None (best of all), a tuple of allowed kinds,
+    or "cylinder"/"aabb" with the given axis."""
+    out = []
+    for planes, kind, d in cells:
+        pts = cell_points(tris, planes)
+        if not pts:
+            continue
+        f = fit_piece(pts) if kind is None else fit_piece(pts, kind) if isinstance(kind, tuple) else forced(pts, kind, d)
+        for p in pts:
+            if not contains(f, p):
+                raise SystemExit("fit does not bound its cell: %r" % (p,))
+        out.append(f)
+    return out
+
+
+def fit_search(tris, allow=("capsule", "box", "cylinder")):
+    """The slab split (direction, cut fractions) with the smallest total primitive volume."""
+    pts = list(set(v for t in tris for v in t))
+    best = None
+    for d, fr in [("pca", []), ("pca", [0.5]), ("pca", [0.33, 0.67]), (X, [0.5]), (Y, [0.5]), (Z, [0.5]),
+                  (Y, [0.35]), (Y, [0.65]), (Z, [0.35]), (Z, [0.65])]:
+        if d == "pca":
+            d = pca(pts)
+        ts = [dot(p, d) for p in pts]
+        lo, hi = min(ts) - 1e-9, max(ts) + 1e-9
+        cuts = [lo] + [lo + x * (hi - lo) for x in fr] + [hi]
+        fits = fit_cells(tris, [([(d, a, b)], allow, None) for a, b in zip(cuts[:-1], cuts[1:])])
+        v = sum(f[1] for f in fits)
+        if best is None or v < best[0]:
+            best = (v, fits)
+    return best[1]
+
+
+def shape_row(link, f):
+    """C++ ShapeRow: link, type, centre, quaternion (x, y, z, w), half extents, radius, length (all link frame).
+    Sizes are rounded up by 1 um so that the printed numbers stay conservative."""
+    g = lambda v: "%.9g" % v
+    up = lambda v: "%.9g" % (v + 1e-6) if v > 0 else "0.0"
+    if f[0] == "capsule":
+        a, b, r = f[2], f[3], f[4]
+        c = mul(add(a, b), 0.5)
+        L = norm(sub(b, a))
+        d = unit(sub(b, a)) if L > 1e-12 else Z
+        u, v = basis(d)
+        q, kind, half, length = quat_from_axes((u, v, d)), "capsule", (0.0, 0.0, 0.0), L
+    elif f[0] == "cylinder":
+        c, d, r, length = f[2], f[3], f[4], f[5] + 2e-6
+        u, v = basis(d)
+        q, kind, half = quat_from_axes((u, v, d)), "cylinder", (0.0, 0.0, 0.0)
+    else:
+        c, ax, half = f[2], f[3], f[4]
+        q, kind, r, length = quat_from_axes(ax), "box", 0.0, 0.0
+    return '    {"%s", ShapeType::%s, {%s}, {%s}, {%s}, %s, %s},' % (
+        link, kind, ", ".join(map(g, c)), ", ".join(map(g, q)), ", ".join(map(up, half)), up(r), g(length))
+
+
+def yumi_mesh_fits(robots):
+    """Rows of the YuMi collision model (right-arm link names; the left arm uses the same meshes and frames)."""
+    m = robots + "/yumi/meshes/"
+    rows = []
+    body = read_stl(m + "coarse/body.stl")
+    # z slabs (fine where the base plate and the chest slope); above the waist also y slabs, finer under the
+    # rounded top. Every cell spans the whole body in x.
+    zc = [-0.1001, -0.03, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08, 0.1, 0.28, 0.30, 0.32, 0.34, 0.38, 0.41, 0.43, 0.45, 0.4711]
+    y_chest = [-0.14, -0.09, -0.04, 0.04, 0.09, 0.14]
+    y_top = [-0.14, -0.11, -0.08, -0.04, 0.04, 0.08, 0.11, 0.14]
+    cells = []
+    for lo, hi in zip(zc[:-1], zc[1:]):
+        ys = y_top if lo >= 0.41 - 1e-9 else (y_chest if lo >= 0.28 - 1e-9 else [-1.0, 1.0])
+        for a, b in zip(ys[:-1], ys[1:]):
+            cells.append(([(Z, lo, hi), (Y, a, b)], "aabb", None))
+    rows += [shape_row("yumi_body", f) for f in fit_cells(body, cells)]
+    links = [("yumi_link_1_r", "coarse/link_1.stl"), ("yumi_link_2_r", "coarse/link_2.stl"),
+             ("yumi_link_3_r", "coarse/link_3.stl"), ("yumi_link_4_r", "coarse/link_4.stl"),
+             ("yumi_link_5_r", "coarse/link_5.stl"), ("yumi_link_6_r", "coarse/link_6.stl"),
+             ("yumi_link_7_r", "coarse/link_7.stl"), ("gripper_r_base", "gripper/coarse/base.stl"),
+             ("gripper_r_finger_r", "gripper/coarse/finger.stl"), ("gripper_r_finger_l", "gripper/coarse/finger.stl")]
+    for link, path in links:
+        tris = read_stl(m + path)
+        if link == "yumi_link_3_r":
+            # elbow: three z slabs, rounded primitives (box corners reach the body at ABB's calibration pose)
+            pts = list(set(v for t in tris for v in t))
+            lo, hi = min(p[2] for p in pts) - 1e-9, max(p[2] for p in pts) + 1e-9
+            cuts = [lo, lo + (hi - lo) / 3, lo + 2 * (hi - lo) / 3, hi]
+            fits = [fit_piece(cell_points(tris, [(Z, a, b)]), ("capsule", "cylinder")) for a, b in zip(cuts[:-1], cuts[1:])]
+            for f, (a, b) in zip(fits, zip(cuts[:-1], cuts[1:])):
+                if not all(contains(f, p) for p in cell_points(tris, [(Z, a, b)])):
+                    raise SystemExit("link 3 fit does not bound its cell")
+        elif link == "yumi_link_5_r":
+            # wrist fork: base ring, plate, and the fork end around the joint-5 axis (link-5 y) as two cylinders
+            # (inner 4.5 mm next to link 7, outer rest)
+            end = [(Z, 0.085, 0.1324)]
+            fits = fit_cells(tris, [([(Z, -1e-9, 0.045)], None, None), ([(Z, 0.045, 0.085)], None, None),
+                                    (end + [(Y, -0.031, 1.0)], "cylinder", Y), (end + [(Y, -1.0, -0.031)], "cylinder", Y)])
+        elif "finger" in link:
+            fits = fit_cells(tris, [([(Z, -1.0, 1.0)], None, None)])
+        else:
+            fits = fit_search(tris)
+        rows += [shape_row(link, f) for f in fits]
+    return rows
+
+
+def fetch_mesh_fits(robots):
+    """Rows of Fetch's multi-primitive torso (`torso_lift_link`) and arm links: the single torso box of KINEMATICS.md 3.2 covers the
+    shoulder's whole sweep, so the official tuck pose collides. z slabs; the front chest block (|y| < 0.06,
+    z 0.17-0.33) and the head mount (|y| < 0.09, z > 0.48) get their own y slabs. Every cell spans the torso in x."""
+    tris = read_stl(robots + "/fetch/meshes/torso_lift_link_collision.STL")
+    third = [-0.18, -0.06, 0.06, 0.18]
+    head = [-0.18, -0.09, 0.09, 0.18]
+    bands = [(0.0, 0.17, [-0.18, 0.18]), (0.17, 0.33, third), (0.33, 0.44, [-0.18, 0.18]), (0.44, 0.46, head), (0.46, 0.48, head), (0.48, 0.54, head),
+             (0.54, 0.61, head)]
+    cells = [([(Z, lo, hi), (Y, a, b)], "aabb", None) for lo, hi, ys in bands for a, b in zip(ys[:-1], ys[1:])]
+    rows = [shape_row("torso_lift_link", f) for f in fit_cells(tris, cells)]
+    # the arm links (round joint hubs): the slab search of the YuMi links with capsules/cylinders only (the
+    # corners of their single boxes reach the torso in the official tuck pose)
+    for link in ["shoulder_lift_link", "upperarm_roll_link", "elbow_flex_link", "forearm_roll_link", "wrist_flex_link"]:
+        tris = read_stl(robots + "/fetch/meshes/%s_collision.STL" % link)
+        if link == "shoulder_lift_link":  # the hub around the lift axis (y) as a cylinder, then the arm stub
+            fits = fit_cells(tris, [([(X, -1.0, 0.06)], "cylinder", Y), ([(X, 0.06, 1.0)], ("capsule", "cylinder"), None)])
+        else:
+            fits = fit_search(tris, ("capsule", "cylinder"))
+        rows += [shape_row(link, f) for f in fits]
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("robot", choices=["yumi", "fetch"])
+    ap.add_argument("--no-mesh-fits", action="store_true", help="skip the (slow, ~1 min) YuMi mesh fits")
     ap.add_argument("--robots", default=os.path.join(os.path.dirname(__file__), "..", "..", "shared", "robots"))
     a = ap.parse_args()
     r = a.robots
@@ -99,6 +505,12 @@ def main():
     print("\n".join(srdf_pairs(srdf)))
     print("// fits (link, capsule A, capsule B, radius, aabb min, aabb max, prefer capsule)")
     print("\n".join(fits(f"{r}/KINEMATICS.md", sec)))
+    if a.robot == "fetch" and not a.no_mesh_fits:
+        print("// shapes (link, type, centre, quaternion xyzw, half extents, radius, length), fitted to the meshes")
+        print("\n".join(fetch_mesh_fits(r)))
+    if a.robot == "yumi" and not a.no_mesh_fits:
+        print("// shapes (link, type, centre, quaternion xyzw, half extents, radius, length), fitted to the meshes")
+        print("\n".join(yumi_mesh_fits(r)))
 
 
 if __name__ == "__main__":

@@ -1,20 +1,21 @@
 // SPDX-License-Identifier: MIT
 /// @file collision/presets.hpp
 /// Checker presets for the robots plankton ships (YuMi single-arm views, Fetch): the tuck pose of the idle
-/// YuMi arm and the allowed-collision additions the compiled collision fits need.
+/// YuMi arm and the one allowed-collision addition the compiled collision fits still need.
 ///
-/// **YuMi tuck pose.** ABB's calibration pose (kinematics::yumi_calibration_pose) puts the arm's link 3 and 4
-/// into the body's fitted boxes, so the idle arm is held at the nearest collision-free configuration on a
-/// 0.05 rad grid around it (found by a seeded search; 1.2 mm self-clearance with the fits of `48679a4`):
-/// left (0.05, -2.2, 2.3, 0.5, 0, 0.7, 0), right (0, -2.25, -2.35, 0.5, 0, 0.7, 0), chain order.
+/// **YuMi tuck pose** = kinematics::yumi_tuck_configuration (collision-free with both arms tucked).
 ///
-/// **Allowed pairs (a workaround for conservative fits, not a property of the robot).** With the compiled
-/// capsule/box fits, three pairs per arm that the MoveIt SRDF checks with the real meshes collide far more
-/// often than the robot does (first violation over 5000 random left-arm configurations): `yumi_body` vs
-/// `yumi_link_2_*` 65% (the body's top box covers the shoulder; includes the calibration pose), `yumi_link_5_*`
-/// vs `gripper_*_base` 42% (across the two short wrist links), `yumi_link_2_*` vs `yumi_link_4_*` 16% (across
-/// link 3). With them checked, RRT-Connect failed 8 of 10 random queries in 2 s: the free space falls apart
-/// into thin slices. They are not checked until the fits are tightened (docs/collision.md).
+/// **Allowed pair (a limit of the fits, not a property of the robot).** The multi-primitive fits of
+/// detail/yumi_data.hpp (tools/gen_robot_data.py) bound the official collision meshes; with them, every SRDF-checked
+/// pair collides at rates near the mesh rates (2000 random left-arm configurations, right arm at the calibration
+/// pose, FCL on the fits vs FCL on the meshes, no configuration where a mesh pair collides and its fit pair does
+/// not: `yumi_body`-`yumi_link_2_l` 3.4% vs 0.9% (65% with the previous fits), `yumi_link_2_l`-`yumi_link_4_l`
+/// 2.4% vs 0.2% (16%), `yumi_link_5_l`-`gripper_l_base` 52% vs 9.1% (still conservative), any pair 62% vs 23%)
+/// except one: `yumi_link_5_*` vs `yumi_link_7_*` (the wrist fork
+/// and the flange, 3.4-4.3 mm apart on the meshes for every q5 >= -0.5 rad) collides in 91% of configurations
+/// with the fits, including ABB's calibration pose, against 9.8% with the meshes. That pair (two per robot) is
+/// not checked. In the same 2000 configurations, each of the 196 where the meshes of link 5 and link 7 touch is
+/// still reported invalid by another fit pair (mostly `yumi_link_5_*`-`gripper_*_base`, 7 mm behind the flange).
 #pragma once
 
 #include <string>
@@ -28,23 +29,16 @@
 
 namespace plankton::collision {
 
-/// The configuration (chain order) at which plankton holds an idle YuMi arm.
+/// The configuration (chain order) at which plankton holds an idle YuMi arm (kinematics::yumi_tuck_configuration).
 [[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_pose(kinematics::Arm arm) noexcept {
-  Eigen::Matrix<double, 7, 1> q;
-  if (arm == kinematics::Arm::left)
-    q << 0.05, -2.2, 2.3, 0.5, 0.0, 0.7, 0.0;
-  else
-    q << 0.0, -2.25, -2.35, 0.5, 0.0, 0.7, 0.0;
-  return q;
+  return kinematics::yumi_tuck_configuration(arm);
 }
 
-/// Checker settings for YuMi models (adds the shoulder/body pairs to the allowed-collision matrix).
+/// Checker settings for YuMi models: adds `yumi_link_5_*`-`yumi_link_7_*` (both arms) to the allowed pairs.
 [[nodiscard]] inline CheckerSettings yumi_checker_settings(CheckerSettings s = {}) {
   for (const char* side : {"l", "r"}) {
     const std::string x(side);
-    s.allowed_pairs.emplace_back("yumi_body", "yumi_link_2_" + x);
-    s.allowed_pairs.emplace_back("yumi_link_2_" + x, "yumi_link_4_" + x);
-    s.allowed_pairs.emplace_back("yumi_link_5_" + x, "gripper_" + x + "_base");
+    s.allowed_pairs.emplace_back("yumi_link_5_" + x, "yumi_link_7_" + x);
   }
   return s;
 }

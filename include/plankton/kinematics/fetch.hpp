@@ -71,8 +71,12 @@ class Fetch : public SerialChain<8> {
         s.shapes.emplace_back(f.link, Shape::cylinder_at(Vec3::Zero(), Vec3::UnitY(), 0.0603, 2 * 0.0448));
         continue;
       }
+      bool refit = false;  // links with multi-primitive mesh fits (below)
+      for (const auto& r : detail::fetch_data::shapes) refit = refit || n == r.link;
+      if (refit) continue;
       s.shapes.emplace_back(f.link, detail::preferred_shape(f));
     }
+    for (const auto& r : detail::fetch_data::shapes) s.shapes.emplace_back(r.link, detail::to_shape(r));
     for (const auto& p : detail::fetch_data::disabled_pairs) s.allowed_pairs.emplace_back(p.a, p.b);
     s.tcp_link = "gripper_link";
     s.gripper_links = {"l_gripper_finger_link", "r_gripper_finger_link"};

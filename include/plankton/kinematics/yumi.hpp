@@ -61,16 +61,12 @@ namespace detail {
     j.acceleration = j.type == JointType::prismatic ? 2.0 : (big ? 6.9813 : 3.1416);
     s.joints.push_back(std::move(j));
   }
-  for (const auto& f : yumi_data::fits) {
-    if (std::string_view(f.link) == "yumi_body") {
-      // Three-box split of KINEMATICS.md §3.1 (bounds every triangle; 73.5 L instead of 113 L).
-      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3582, -0.1997, -0.100}, {0.1349, 0.1997, 0.100}));
-      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3598, -0.1171, 0.100}, {-0.0582, 0.1174, 0.300}));
-      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3607, -0.1302, 0.300}, {0.0881, 0.1302, 0.471}));
-      continue;
-    }
-    s.shapes.emplace_back(f.link, preferred_shape(f));
-    s.shapes.emplace_back(yumi_mirror_name(f.link), preferred_shape(f));
+  // Multi-primitive fit of the collision meshes (detail/yumi_data.hpp `shapes`, tools/gen_robot_data.py): 53 boxes
+  // for the body, 1-3 boxes/capsules/cylinders per arm link, each bounding its part of the mesh.
+  for (const auto& r : yumi_data::shapes) {
+    const Shape sh = to_shape(r);
+    s.shapes.emplace_back(r.link, sh);
+    if (std::string_view(r.link) != "yumi_body") s.shapes.emplace_back(yumi_mirror_name(r.link), sh);
   }
   for (const auto& p : yumi_data::disabled_pairs) s.allowed_pairs.emplace_back(p.a, p.b);
   return s;
@@ -83,6 +79,19 @@ namespace detail {
   Eigen::Matrix<double, 7, 1> q;
   q << 0.0, -2.2689280275926285, (a == Arm::left ? 1.0 : -1.0) * 2.356194490192345, 0.5235987755982988, 0.0,
       0.6981317007977318, 0.0;
+  return q;
+}
+
+/// plankton's tucked configuration of one arm (chain order), where an idle arm waits: ABB's calibration pose
+/// moved to the collision-free configuration with the largest self-clearance (4.0 mm, closest pair
+/// `yumi_link_5_*`/`gripper_*_base`) among 4000 seeded samples on a 0.01 rad grid around it, with both arms tucked
+/// (mirror images: joints 1, 7, 4, 6 change sign) and the TCP beside the body (left TCP at (0.127, 0.257, 0.264)
+/// in `yumi_body`). Checked against the body and the other tucked arm with the compiled fits, the SRDF pairs and
+/// `collision::yumi_checker_settings()` (tests/unit/collision/test_fits.cpp).
+[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_configuration(Arm a) noexcept {
+  const double s = a == Arm::left ? 1.0 : -1.0;
+  Eigen::Matrix<double, 7, 1> q;
+  q << s * 0.04, -1.85, s * 1.90, 0.58, s * 0.04, 1.25, s * -0.24;
   return q;
 }
 

@@ -62,7 +62,8 @@ TEST_CASE("YuMi: allowed pairs are respected (robot ACM, SRDF pairs, runtime add
   REQUIRE(body >= 0);
   CHECK(y.allowed_collision(body, l1));   // adjacent
   CHECK_FALSE(y.allowed_collision(body, l2));
-  // with the preset the shoulder link is never reported against the body; without it, it is (the fit issue)
+  // with the preset the wrist flange (link 7) is never reported against the fork (link 5); without it, it is
+  // (the one pair the fits cannot separate, collision/presets.hpp)
   RobotChecker<YumiArm> strict(y, World{});
   Rng rng(11);
   int strict_body_l2 = 0, preset_body_l2 = 0;
@@ -70,8 +71,8 @@ TEST_CASE("YuMi: allowed pairs are respected (robot ACM, SRDF pairs, runtime add
     YumiArm::Config q;
     for (int i = 0; i < 7; ++i) q[i] = rng.uniform(y.lower()[i], y.upper()[i]);
     const auto a = strict.explain(q), b = c.explain(q);
-    strict_body_l2 += a.violation == Violation::self && ((a.a == "yumi_link_2_l" && a.b == "yumi_body") || (a.b == "yumi_link_2_l" && a.a == "yumi_body"));
-    preset_body_l2 += b.violation == Violation::self && ((b.a == "yumi_link_2_l" && b.b == "yumi_body") || (b.b == "yumi_link_2_l" && b.a == "yumi_body"));
+    strict_body_l2 += a.violation == Violation::self && ((a.a == "yumi_link_5_l" && a.b == "yumi_link_7_l") || (a.b == "yumi_link_5_l" && a.a == "yumi_link_7_l"));
+    preset_body_l2 += b.violation == Violation::self && ((b.a == "yumi_link_5_l" && b.b == "yumi_link_7_l") || (b.b == "yumi_link_5_l" && b.a == "yumi_link_7_l"));
     // an SRDF-disabled pair is never the reason
     for (const auto* rep : {&a, &b})
       CHECK_FALSE(((rep->a == "yumi_link_1_l" && rep->b == "yumi_link_3_l") || (rep->a == "yumi_link_3_l" && rep->b == "yumi_link_1_l")));

@@ -216,16 +216,32 @@ TEST_CASE("collision data: shapes, allowed pairs, gripper links", "[kinematics][
   const YumiArm y(Arm::left);
   const int body = y.link_index("yumi_body");
   REQUIRE(body == 0);
-  CHECK(y.link(body).shapes.size() == 3);  // the three-box split
+  CHECK(y.link(body).shapes.size() == 53);  // mesh cells (tools/gen_robot_data.py yumi_mesh_fits)
   for (int i = 0; i < y.link_count(); ++i) {
     const std::string n(y.link(i).name);
-    if (n.rfind("yumi_link_", 0) == 0 || n.rfind("gripper_", 0) == 0) CHECK(y.link(i).shapes.size() == 1);
+    const auto& sh = y.link(i).shapes;
+    if (n.rfind("yumi_link_", 0) == 0 || n.rfind("gripper_", 0) == 0) {
+      CHECK(sh.size() >= 1);
+      CHECK(sh.size() <= 4);
+    }
+    for (const auto& s : sh) {  // well-formed primitives of a few centimetres
+      CHECK(s.origin.linear().determinant() == Approx(1.0));
+      if (s.type == ShapeType::box) CHECK((s.half_extents.array() > 0).all());
+      if (s.type != ShapeType::box) CHECK(s.radius > 0.0);
+      if (s.type != ShapeType::box) CHECK(s.radius < 0.1);
+    }
   }
   const int l1 = y.link_index("yumi_link_1_l"), l2 = y.link_index("yumi_link_2_l"), l4 = y.link_index("yumi_link_4_l");
   const int l6 = y.link_index("yumi_link_6_l"), r6 = y.link_index("yumi_link_6_r");
-  CHECK(y.link(l1).shapes[0].type == ShapeType::capsule);
-  CHECK(y.link(l1).shapes[0].radius == Approx(0.0675));
-  CHECK(y.link(l6).shapes[0].type == ShapeType::box);
+  // left and right links carry the same primitives (same meshes, same link frames)
+  REQUIRE(y.link(l6).shapes.size() == y.link(r6).shapes.size());
+  for (std::size_t k = 0; k < y.link(l6).shapes.size(); ++k)
+    CHECK(y.link(l6).shapes[k].origin.isApprox(y.link(r6).shapes[k].origin));
+  // link 5: base ring, plate, and two cylinders about the joint-5 axis (link-5 y)
+  const auto& l5 = y.link(y.link_index("yumi_link_5_l")).shapes;
+  REQUIRE(l5.size() == 4);
+  CHECK(l5[3].type == ShapeType::cylinder);
+  CHECK(std::abs((l5[3].origin.linear() * Vec3::UnitZ()).y()) == Approx(1.0));
   CHECK(y.allowed_collision(l1, l2));  // adjacent
   CHECK(y.allowed_collision(l2, l1));
   CHECK(!y.allowed_collision(l6, r6));

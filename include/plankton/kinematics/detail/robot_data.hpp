@@ -46,8 +46,32 @@ struct FitRow {
   bool prefer_capsule;    ///< true: the capsule is the smaller primitive
 };
 
+/// One collision primitive of a multi-primitive link fit (tools/gen_robot_data.py `yumi_mesh_fits`), link frame.
+struct ShapeRow {
+  const char* link;     ///< link name
+  ShapeType type;       ///< box, capsule or cylinder
+  double centre[3];     ///< shape-frame origin in the link frame
+  double quat[4];       ///< shape-frame orientation (x, y, z, w); capsule/cylinder axis = shape z
+  double half[3];       ///< box half extents (0 otherwise)
+  double radius;        ///< capsule/cylinder radius (0 for boxes)
+  double length;        ///< capsule cap-centre distance / cylinder height (0 for boxes)
+};
+
 /// Vec3 from a C array.
 [[nodiscard]] inline Vec3 v3(const double (&a)[3]) noexcept { return Vec3(a[0], a[1], a[2]); }
+
+/// Shape from a generated multi-primitive row.
+[[nodiscard]] inline Shape to_shape(const ShapeRow& r) noexcept {
+  Shape s;
+  s.type = r.type;
+  s.origin = Pose::Identity();
+  s.origin.translation() = v3(r.centre);
+  s.origin.linear() = Eigen::Quaterniond(r.quat[3], r.quat[0], r.quat[1], r.quat[2]).normalized().toRotationMatrix();
+  s.half_extents = v3(r.half);
+  s.radius = r.radius;
+  s.length = r.length;
+  return s;
+}
 
 /// JointSpec from a generated row.
 [[nodiscard]] inline JointSpec to_spec(const JointRow& r) {
