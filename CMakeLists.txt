@@ -125,7 +125,9 @@ endif()
 # which alone gets PLANKTON_WITH_TORCH and the torch include directories; the executables link torch.
 # ---------------------------------------------------------------------------
 set(PLANKTON_HAS_TORCH OFF)
-if(PLANKTON_WITH_TORCH)
+if(PLANKTON_WITH_TORCH AND PLANKTON_SANITIZE)
+  message(STATUS "plankton: learning without torch in the sanitizer build (libtorch is not instrumented)")
+elseif(PLANKTON_WITH_TORCH)
   find_package(Torch QUIET)
   if(Torch_FOUND)
     add_library(plankton_learning_torch INTERFACE)
