@@ -22,8 +22,9 @@
 namespace plankton::kinematics {
 
 /// Analytic Fetch IK (model kept by reference; it must outlive the solver).
-class FetchIk {
+class FetchIk : public IkSolverBase<FetchIk, Fetch> {
  public:
+  using IkSolverBase<FetchIk, Fetch>::ik_all;  // (target, options); ik_near comes from the base too
   using Config = Fetch::Config;     ///< torso + 7 arm joints
   using Result = IkResult<8>;       ///< result type
   static constexpr double default_pan_resolution = 0.02;  ///< pan sweep step (rad)
@@ -132,15 +133,6 @@ class FetchIk {
     sink.finish(exhausted);
     res.stats.seconds = clock.elapsed();
     return res;
-  }
-  /// `ik_all` seeded at the middle of the joint limits.
-  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
-    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
-  }
-  /// First solution of the sweep that starts at the seed's torso and pan.
-  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
-    o.first_only = true;
-    return ik_all(target, seed, o);
   }
   /// The model.
   [[nodiscard]] const Fetch& robot() const noexcept { return r_; }

@@ -178,10 +178,35 @@ bool lm_solve(const R& r, const Pose& target, typename R::Config& q, int max_ite
 
 }  // namespace detail
 
+/// The overloads every IK solver shares (CRTP): `Derived` implements `ik_all(target, seed, options)` and
+/// `robot()`; this base adds `ik_all(target, options)` (seeded at the middle of the joint limits) and
+/// `ik_near(target, seed, options)` (first solution only). Derived classes write `using IkSolverBase::ik_all;`.
+template <class Derived, class Robot>
+class IkSolverBase {
+ public:
+  using Config = typename Robot::Config;  ///< configuration type
+  using Result = IkResult<Robot::dof>;    ///< result type
+
+  /// `ik_all` seeded at the middle of the joint limits.
+  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
+    const Robot& r = self().robot();
+    return self().ik_all(target, Config((r.lower() + r.upper()) / 2), o);
+  }
+  /// The first solution (`o.first_only`), searched from `seed` as the solver's `ik_all` does.
+  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
+    o.first_only = true;
+    return self().ik_all(target, seed, o);
+  }
+
+ private:
+  [[nodiscard]] const Derived& self() const noexcept { return static_cast<const Derived&>(*this); }
+};
+
 /// Generic numeric IK for any `IkRobot` (the fallback for every `SerialChain`, and the benchmark baseline).
 template <IkRobot R>
-class NumericIk {
+class NumericIk : public IkSolverBase<NumericIk<R>, R> {
  public:
+  using IkSolverBase<NumericIk<R>, R>::ik_all;
   using Config = typename R::Config;  ///< configuration type
   using Result = IkResult<R::dof>;    ///< result type
 
@@ -214,15 +239,8 @@ class NumericIk {
     res.stats.seconds = clock.elapsed();
     return res;
   }
-  /// `ik_all` seeded at the middle of the joint limits.
-  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
-    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
-  }
-  /// The first solution found from `seed` (then random restarts), within the budget.
-  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
-    o.first_only = true;
-    return ik_all(target, seed, o);
-  }
+  /// The model.
+  [[nodiscard]] const R& robot() const noexcept { return r_; }
 
  private:
   const R& r_;

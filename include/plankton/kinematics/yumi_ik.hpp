@@ -24,8 +24,9 @@
 namespace plankton::kinematics {
 
 /// Free-joint (j7) sweep + locked 6R Levenberg-Marquardt IK for a `YumiArm` (kept by reference).
-class YumiIk {
+class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
  public:
+  using IkSolverBase<YumiIk, YumiArm>::ik_all;  // (target, options); ik_near comes from the base too
   using Config = YumiArm::Config;  ///< 7 joints, chain order
   using Result = IkResult<7>;      ///< result type
   static constexpr int free_index = 2;                     ///< chain position of yumi_joint_7_*
@@ -109,15 +110,6 @@ class YumiIk {
     sink.finish(exhausted);
     res.stats.seconds = clock.elapsed();
     return res;
-  }
-  /// `ik_all` seeded at the middle of the joint limits.
-  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
-    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
-  }
-  /// First solution: the unlocked iteration from the seed, then unlocked random restarts.
-  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
-    o.first_only = true;
-    return ik_all(target, seed, o);
   }
   /// The model.
   [[nodiscard]] const YumiArm& robot() const noexcept { return r_; }
