@@ -393,10 +393,11 @@ inline constexpr const char* page_script = R"plk(
     planks: () => planks.map(p => {
       const q = p.mesh.quaternion, g = p.d.target;
       const dp = Math.hypot(p.mesh.position.x - g[0], p.mesh.position.y - g[1], p.mesh.position.z - g[2]);
-      const dq = Math.min(1, Math.abs(q.x * g[3] + q.y * g[4] + q.z * g[5] + q.w * g[6]) /
-                             Math.hypot(g[3], g[4], g[5], g[6]));
+      // rotation error up to the box's symmetry (180 deg about any of its axes leaves a plank where it was)
+      const r = new T.Quaternion(g[3], g[4], g[5], g[6]).normalize().invert().multiply(q.clone().normalize());
+      const c = Math.min(1, Math.max(Math.abs(r.x), Math.abs(r.y), Math.abs(r.z), Math.abs(r.w)));
       return { id: p.d.id, state: p.state, position: p.mesh.position.toArray(), quaternion: q.toArray(), target: g.slice(),
-               error_m: dp, error_deg: 2 * Math.acos(dq) * deg };
+               error_m: dp, error_deg: 2 * Math.acos(c) * deg, error_deg_raw: 2 * Math.acos(Math.min(1, Math.abs(r.w))) * deg };
     }),
   };
 
