@@ -367,6 +367,11 @@ class RobotChecker {
     // place the static bodies once
     robot_.fk(tmp_, ws_);
     for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+    aabbs_.clear();
+    for (const auto& b : bodies_) aabbs_.push_back(b.body.aabb());
+    witness_self_ = std::numeric_limits<std::size_t>::max();
+    witness_world_ = nullptr;
+    world_cache_version_ = std::numeric_limits<std::uint64_t>::max();
     std::vector<char> extra(static_cast<std::size_t>(nl) * static_cast<std::size_t>(nl), 0);
     auto link_named = [&](const std::string& n) {
       for (int l = 0; l < nl; ++l)
@@ -409,6 +414,35 @@ class RobotChecker {
       }
       self_pairs_ = std::move(kept);
     }
+    // hot-path grouping: pairs of two moving bodies are tested one by one; the pairs of a moving body with static
+    // bodies (YuMi's body and tucked arm) sit behind the union AABB of those static partners (fixed)
+    moving_pairs_.clear();
+    groups_.clear();
+    group_pairs_.clear();
+    {
+      std::vector<std::vector<std::uint32_t>> partners(moving_count_);
+      for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+        const auto [i, j] = self_pairs_[p];
+        const std::size_t lo_i = std::min(i, j), hi_j = std::max(i, j);
+        if (hi_j < moving_count_ || lo_i >= moving_count_)
+          moving_pairs_.push_back(static_cast<std::uint32_t>(p));
+        else
+          partners[lo_i].push_back(static_cast<std::uint32_t>(p));
+      }
+      for (std::size_t i = 0; i < moving_count_; ++i) {
+        if (partners[i].empty()) continue;
+        PairGroup g{i, aabbs_[std::max(self_pairs_[partners[i][0]].first, self_pairs_[partners[i][0]].second)],
+                    static_cast<std::uint32_t>(group_pairs_.size()), 0};
+        for (std::uint32_t p : partners[i]) {
+          const Aabb& b = aabbs_[std::max(self_pairs_[p].first, self_pairs_[p].second)];
+          g.box.lo = g.box.lo.cwiseMin(b.lo);
+          g.box.hi = g.box.hi.cwiseMax(b.hi);
+          group_pairs_.push_back(p);
+        }
+        g.end = static_cast<std::uint32_t>(group_pairs_.size());
+        groups_.push_back(g);
+      }
+    }
     // held objects ignore the gripper links and the link the TCP is fixed to
     ignore_for_attached_.assign(static_cast<std::size_t>(nl), 0);
     for (int g : robot_.gripper_links())
@@ -422,11 +456,50 @@ class RobotChecker {
     for (std::size_t k = 0; k < moving_count_; ++k) {
       auto& b = bodies_[k];
       b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+      aabbs_[k] = b.body.aabb();
     }
     if (!attached_.empty()) {
       const Pose tcp = ws_.link_pose(robot_.tcp_link()) * robot_.tcp_offset();
       for (auto& a : attached_) a.body.set_pose(tcp * a.tcp_T_object);
     }
+  }
+
+  // Flat copies of the world's tight AABBs and their union, rebuilt when the world changes (hot-loop broadphase
+  // for small worlds; the union is an early-out for every size).
+  void refresh_world_cache() noexcept {
+    if (world_cache_version_ == world_.version()) return;
+    world_cache_version_ = world_.version();
+    world_boxes_.clear();
+    world_objects_.clear();
+    world_union_ = Aabb{Vec3::Constant(std::numeric_limits<double>::infinity()),
+                        Vec3::Constant(-std::numeric_limits<double>::infinity())};
+    for (std::size_t i = 0; i < world_.size(); ++i) {
+      const WorldObject& o = world_.object(i);
+      world_boxes_.push_back(o.body.aabb());
+      world_objects_.push_back(&o);
+      world_union_.lo = world_union_.lo.cwiseMin(o.body.aabb().lo);
+      world_union_.hi = world_union_.hi.cwiseMax(o.body.aabb().hi);
+    }
+    witness_world_ = nullptr;
+  }
+  // Moving body k vs the world (hot path, no names): union early-out, last witness, then flat scan or FCL tree.
+  bool moving_world_hit(std::size_t k) noexcept {
+    const Aabb& box = aabbs_[k];
+    if (!box.overlaps(world_union_)) return false;
+    if (world_objects_.size() > World::linear_threshold) {
+      const WorldObject* o = world_.first_hit(bodies_[k].body, settings_.narrowphase, &counters_.narrowphase);
+      return o != nullptr;
+    }
+    for (std::size_t i = 0; i < world_objects_.size(); ++i) {
+      if (!box.overlaps(world_boxes_[i])) continue;
+      ++counters_.narrowphase;
+      if (intersect(bodies_[k].body, world_objects_[i]->body, settings_.narrowphase)) {
+        witness_world_ = world_objects_[i];
+        witness_body_ = k;
+        return true;
+      }
+    }
+    return false;
   }
 
   bool world_hit(const Body& b, std::string* name, const std::vector<std::string>* skip = nullptr) noexcept {
@@ -453,12 +526,31 @@ class RobotChecker {
       }
     }
     place(q);
+    if (!report) {
+      // cheap first: the pair that made the last invalid state invalid (consecutive queries are close)
+      refresh_world_cache();
+      if (witness_world_ && witness_body_ < moving_count_) {
+        ++counters_.narrowphase;
+        if (intersect(bodies_[witness_body_].body, witness_world_->body, settings_.narrowphase)) return false;
+      }
+      if (settings_.self_collision && witness_self_ < self_pairs_.size()) {
+        const auto [i, j] = self_pairs_[witness_self_];
+        if (aabbs_[i].overlaps(aabbs_[j])) {
+          ++counters_.narrowphase;
+          if (intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
+        }
+      }
+    }
     std::string name;
     // robot vs world: moving links every time, static links once per world version
     const bool check_static = report || static_world_version_ != world_.version();
     const std::size_t nworld = check_static ? bodies_.size() : moving_count_;
     bool static_ok = true;
     for (std::size_t k = 0; k < nworld; ++k) {
+      if (!report && k < moving_count_) {
+        if (moving_world_hit(k)) return false;
+        continue;
+      }
       if (world_hit(bodies_[k].body, report ? &name : nullptr)) {
         if (k >= moving_count_) static_ok = false;
         if (report) {
@@ -475,9 +567,26 @@ class RobotChecker {
     }
     if (!static_world_ok_ && !report) return false;
     // self-collision
-    if (settings_.self_collision) {
-      for (const auto& [i, j] : self_pairs_) {
-        if (!bodies_[i].body.aabb().overlaps(bodies_[j].body.aabb())) continue;
+    if (settings_.self_collision && !report) {
+      auto hit = [&](std::uint32_t p) noexcept {
+        const auto [i, j] = self_pairs_[p];
+        if (!aabbs_[i].overlaps(aabbs_[j])) return false;
+        ++counters_.narrowphase;
+        if (!intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
+        witness_self_ = p;
+        return true;
+      };
+      for (std::uint32_t p : moving_pairs_)
+        if (hit(p)) return false;
+      for (const PairGroup& g : groups_) {
+        if (!aabbs_[g.body].overlaps(g.box)) continue;  // far from every static partner
+        for (std::uint32_t k = g.begin; k < g.end; ++k)
+          if (hit(group_pairs_[k])) return false;
+      }
+    } else if (settings_.self_collision) {  // report: pairs in their fixed order (deterministic names)
+      for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+        const auto [i, j] = self_pairs_[p];
+        if (!aabbs_[i].overlaps(aabbs_[j])) continue;  // contiguous AABBs: the loop stays in cache
         ++counters_.narrowphase;
         if (intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) {
           if (report) *report = {Violation::self, bodies_[i].name, bodies_[j].name, 0};
@@ -524,6 +633,22 @@ class RobotChecker {
   std::vector<AttachedObject> attached_;
   std::uint64_t static_world_version_ = std::numeric_limits<std::uint64_t>::max();
   bool static_world_ok_ = true;
+  struct PairGroup {
+    std::size_t body;            // moving body
+    Aabb box;                    // union of its static partners' AABBs
+    std::uint32_t begin, end;    // range in group_pairs_
+  };
+  std::vector<std::uint32_t> moving_pairs_;  // self_pairs_ indices of moving-moving pairs
+  std::vector<PairGroup> groups_;
+  std::vector<std::uint32_t> group_pairs_;   // self_pairs_ indices of moving-static pairs, grouped by moving body
+  std::vector<Aabb> aabbs_;  // tight AABB of bodies_[k], contiguous (moving ones refreshed by place())
+  std::vector<Aabb> world_boxes_;
+  std::vector<const WorldObject*> world_objects_;
+  Aabb world_union_{};
+  std::uint64_t world_cache_version_ = std::numeric_limits<std::uint64_t>::max();
+  const WorldObject* witness_world_ = nullptr;  // last world object a moving body hit (cleared with the cache)
+  std::size_t witness_body_ = 0;
+  std::size_t witness_self_ = std::numeric_limits<std::size_t>::max();  // last self pair that collided
   CheckCounters counters_{};
   Config tmp_;
 };

@@ -57,6 +57,7 @@ class World {
       manager_.clear();
       objects_.clear();
       copy_from(o);
+      ++version_;  // the contents changed: caches keyed on version() must not survive an assignment
     }
     return *this;
   }
@@ -69,6 +70,8 @@ class World {
       objects_ = std::move(o.objects_);
       o.manager_.clear();
       rebuild();
+      version_ = std::max(version_, o.version_) + 1;
+      ++o.version_;
     }
     return *this;
   }

@@ -5,7 +5,9 @@
 #include <plankton/collision.hpp>
 #include <plankton/kinematics/serial_chain.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 using namespace plankton;
@@ -239,4 +241,40 @@ TEST_CASE("RobotChecker: analytic and FCL narrowphase agree on random configurat
   copy.world().clear();
   CHECK(copy.is_valid(Arm::Config(0, 0, 0)));
   CHECK_FALSE(ana.is_valid(Arm::Config(0, 0, 0)));
+}
+
+TEST_CASE("RobotChecker: the hot path (last-witness test, flat world AABBs) answers as explain() does, also after world edits",
+          "[collision][checker]") {
+  RobotChecker<Arm> c(planar_arm(), table_world());
+  Rng rng(21);
+  int invalid = 0, compared = 0;
+  auto sweep = [&](int n) {
+    Arm::Config q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    for (int k = 0; k < n; ++k) {
+      // small steps (a witness pair stays relevant) with an occasional jump
+      const double step = k % 17 == 0 ? 3.0 : 0.15;
+      for (int i = 0; i < 3; ++i) q[i] = std::clamp(q[i] + rng.uniform(-step, step), -3.0, 3.0);
+      const bool hot = c.is_valid(q);
+      const StateReport r = c.explain(q);
+      INFO(r.describe());
+      CHECK(hot == r.valid());
+      invalid += !hot;
+      ++compared;
+    }
+  };
+  sweep(600);
+  c.world().remove("post");  // a witness may point at it
+  sweep(300);
+  c.world().add("post2", Geometry::cylinder(0.06, 0.4), translation(0.5, 0.3, 0.35));
+  c.world().set_pose("table", translation(0.85, 0, 0.05));
+  sweep(300);
+  World many;  // more objects than World::linear_threshold: the FCL tree path
+  for (int i = 0; i < 40; ++i)
+    many.add(std::to_string(100 + i), Geometry::sphere(0.05), translation(rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9), 0.25));
+  c.world() = many;  // assignment: cached world data must be dropped
+  sweep(600);
+  c.world() = World{};
+  sweep(100);
+  CHECK(invalid > 100);
+  CHECK(invalid < compared - 100);
 }
