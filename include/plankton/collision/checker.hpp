@@ -583,13 +583,13 @@ class RobotChecker {
         for (std::uint32_t k = g.begin; k < g.end; ++k)
           if (hit(group_pairs_[k])) return false;
       }
-    } else if (settings_.self_collision) {  // report: pairs in their fixed order (deterministic names)
+    } else if (settings_.self_collision && report) {  // report: pairs in their fixed order (deterministic names)
       for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
         const auto [i, j] = self_pairs_[p];
         if (!aabbs_[i].overlaps(aabbs_[j])) continue;  // contiguous AABBs: the loop stays in cache
         ++counters_.narrowphase;
         if (intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) {
-          if (report) *report = {Violation::self, bodies_[i].name, bodies_[j].name, 0};
+          *report = {Violation::self, bodies_[i].name, bodies_[j].name, 0};
           return false;
         }
       }
