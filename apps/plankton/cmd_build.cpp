@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 /// @file apps/plankton/cmd_build.cpp
 /// `plankton build STRUCTURE`: hierarchical TAMP end to end (task plan, refinement, trajectory), writes
-/// DIR/result.json and verifies it (see include/plankton/tamp/build.hpp and docs/tamp.md).
+/// DIR/result.json and DIR/viewer.html, and verifies the result (see include/plankton/tamp/build.hpp and docs/tamp.md).
 #if defined(PLANKTON_WITH_FCL) && defined(PLANKTON_WITH_KEVA)
 
 #include <plankton/tamp.hpp>
 #include <plankton/tamp/structure_input.hpp>
+#include <plankton/viewer/html.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -107,6 +108,13 @@ int run_build(const std::vector<std::string>& args) {
     }
     print_summary(std::cout, s, robot, r);
     std::cout << "result: " << path << "\n";
+    if (r.stats.success) {
+      try {  // the browser viewer is a convenience: a missing three.js does not fail the build
+        std::cout << "viewer: " << viewer::write_viewer(out_dir).string() << "\n";
+      } catch (const InputError& e) {
+        std::cerr << "plankton build: warning: no viewer.html: " << e.what() << "\n";
+      }
+    }
     if (!r.stats.success) {
       std::cerr << "plankton build: error[" << r.failure_id << "]: " << r.failure << "\n";
       if (r.failure_id == "plankton.tamp.unreachable") return 4;

@@ -229,8 +229,12 @@ template <class M>
     std::optional<TransferPlan<M>> transfer; // put-down steps: the refined transfer
     int group = -1;
     std::size_t plank = 0;
+    std::vector<WorldItem> deferred_before;  // station planks placed while a pick was pending, not yet in the world
   };
   RefineWorld<M> world(setup, scene, opt.refine);
+  // A person puts a plank on a station the robot has just picked from only once the picked plank has gone:
+  // such placements wait until the pending transfer is refined (pick and put-down are refined together).
+  std::vector<WorldItem> deferred;
   std::vector<Config> configs;
   for (const auto& g : setup.groups) configs.push_back(g.home);
   std::vector<Committed> done;
@@ -247,9 +251,15 @@ template <class M>
     while (!world.items().empty()) world.remove(world.items().back().id);
     for (const auto& it : done[k].world_before) world.add(it);
     configs = done[k].configs_before;
+    deferred = done[k].deferred_before;
     done.resize(k);
   };
+  std::function<void()> undo_last_fact;     // takes back the fact added by the last replan
+  std::string last_fact;                    // that fact, as logged
+  std::vector<std::string> rejected_facts;  // facts that left the abstract problem without a plan
+  auto is_rejected = [&](const std::string& f) { return std::find(rejected_facts.begin(), rejected_facts.end(), f) != rejected_facts.end(); };
   for (int replan = 0;; ++replan) {
+    if (replan > opt.max_replans) return fail("plankton.tamp.refinement", "too many replans");
     if (clock.expired_now()) return fail("plankton.tamp.budget", "time budget exhausted");
     Stopwatch tw;
     const keva::AbstractModel model = keva::make_abstract_model(structure, analysis, mo, hooks);
@@ -257,9 +267,19 @@ template <class M>
     so.budget = Budget::of_seconds(std::max(0.01, clock.remaining()));
     const keva::BuildPlan bp = keva::solve_abstract(model, structure, analysis, so);
     out.stats.task_planning_s += tw.seconds();
+    if (!has_solution(bp.status) && undo_last_fact && bp.status != Status::budget_exhausted) {
+      // the newest failure fact leaves no plan: it is taken back and never asserted again; refinement backtracks
+      // over the geometry instead when it meets the same failure
+      undo_last_fact();
+      undo_last_fact = nullptr;
+      rejected_facts.push_back(last_fact);
+      log("retract", last_fact + ": the abstract problem has no plan with it; backtracking over the geometry instead");
+      continue;
+    }
     if (!has_solution(bp.status))
       return fail("plankton.tamp.task_planning", "the abstract problem has no plan (" + std::string(to_string(bp.status)) + ")" +
                                                      (replan > 0 ? " after adding the failure facts" : ""));
+    undo_last_fact = nullptr;
     if (!bp.stability.stable)
       return fail("plankton.tamp.unstable", "the task plan's build order has an unstable stage: " + bp.stability.result.message);
     out.plan = bp.steps;
@@ -278,14 +298,27 @@ template <class M>
       const std::string& step = bp.steps[i];
       const auto tok = detail::action_tokens(step);
       if (opt.progress) opt.progress("action " + std::to_string(i + 1) + " of " + std::to_string(bp.steps.size()) + ": " + step);
-      Committed c{step, world.items(), configs, std::nullopt, -1, 0};
+      Committed c{step, world.items(), configs, std::nullopt, -1, 0, deferred};
       if (tok.empty()) return fail("plankton.tamp.plan", "empty plan step");
       if (tok[0] == "human_place_plank" && tok.size() >= 3) {
         const auto p = model.plank_of(tok[1]);
         const int st = detail::pddl_index(tok[2]);
         if (!p || st < 0 || st >= static_cast<int>(scene.stations.size())) return fail("plankton.tamp.plan", "cannot interpret " + step);
-        world.add({structure.planks[*p].name + "@" + scene.stations[static_cast<std::size_t>(st)].id,
-                   plank_geometry(structure.size), scene.stations[static_cast<std::size_t>(st)].plank_pose, false});
+        WorldItem item{structure.planks[*p].name + "@" + scene.stations[static_cast<std::size_t>(st)].id,
+                       plank_geometry(structure.size), scene.stations[static_cast<std::size_t>(st)].plank_pose, false};
+        bool pick_pending = false;  // a pick_plank from this station whose put-down is not refined yet
+        std::vector<std::string> put_down_planks;
+        for (std::size_t k = done.size(); k-- > 0;) {
+          const auto t2 = detail::action_tokens(done[k].action);
+          if (done[k].transfer && t2.size() >= 3) put_down_planks.push_back(t2[2]);
+          if (t2.size() >= 4 && t2[0] == "pick_plank" && t2[3] == tok[2] &&
+              std::find(put_down_planks.begin(), put_down_planks.end(), t2[2]) == put_down_planks.end()) {
+            pick_pending = true;
+            break;
+          }
+        }
+        if (pick_pending) deferred.push_back(std::move(item));
+        else world.add(std::move(item));
         c.plank = *p;
         done.push_back(std::move(c));
         ++i;
@@ -330,6 +363,8 @@ template <class M>
       if (tp) {
         out.stats.motion_planning_s += tp->motion_seconds;
         configs[static_cast<std::size_t>(g)] = tp->home.empty() ? tp->retreat.back() : tp->home.back();
+        for (auto& d : deferred) world.add(std::move(d));
+        deferred.clear();
         c.transfer = std::move(tp);
         c.group = g;
         c.plank = *p;
@@ -342,25 +377,37 @@ template <class M>
       if (why.kind == TransferFailure::Kind::budget) return fail("plankton.tamp.budget", "time budget exhausted during refinement");
       const std::string gname = setup.groups[static_cast<std::size_t>(g)].name;
       if (why.kind == TransferFailure::Kind::unreachable) {
-        hooks.cannot_place.emplace_back(g, *p);
-        log("fact", "(cannot-place " + tok[1] + " " + tok[2] + ")  arm " + gname + " cannot put " + plank.name + " down");
-        replan_needed = true;
-        break;
+        const std::pair<int, std::size_t> f{g, *p};
+        const std::string fact = "(cannot-place " + tok[1] + " " + tok[2] + ")";
+        if (!is_rejected(fact) && std::find(hooks.cannot_place.begin(), hooks.cannot_place.end(), f) == hooks.cannot_place.end()) {
+          hooks.cannot_place.emplace_back(g, *p);
+          undo_last_fact = [&hooks] { hooks.cannot_place.pop_back(); };
+          last_fact = fact;
+          log("fact", fact + "  arm " + gname + " cannot put " + plank.name + " down");
+          replan_needed = true;
+          break;
+        }
       }
       if (why.kind == TransferFailure::Kind::station_unreachable) {
         const std::pair<int, int> f{g, st};
-        if (std::find(hooks.cannot_pick.begin(), hooks.cannot_pick.end(), f) == hooks.cannot_pick.end()) {
+        const std::string fact = "(cannot-pick " + tok[1] + " s" + std::to_string(st + 1) + ")";
+        if (!is_rejected(fact) && std::find(hooks.cannot_pick.begin(), hooks.cannot_pick.end(), f) == hooks.cannot_pick.end()) {
           hooks.cannot_pick.push_back(f);
-          log("fact", "(cannot-pick " + tok[1] + " s" + std::to_string(st + 1) + ")  " + why.detail);
+          undo_last_fact = [&hooks] { hooks.cannot_pick.pop_back(); };
+          last_fact = fact;
+          log("fact", fact + "  " + why.detail);
           replan_needed = true;
           break;
         }
       }
       if (why.kind == TransferFailure::Kind::obstructed) {
         const auto q = structure.find(why.blocker);
-        if (q && std::find(hooks.obstructs.begin(), hooks.obstructs.end(), std::make_pair(*q, *p)) == hooks.obstructs.end()) {
+        const std::string fact = q ? "(obstructs " + model.plank_object[*q] + " " + tok[2] + ")" : std::string();
+        if (q && !is_rejected(fact) && std::find(hooks.obstructs.begin(), hooks.obstructs.end(), std::make_pair(*q, *p)) == hooks.obstructs.end()) {
           hooks.obstructs.emplace_back(*q, *p);
-          log("fact", "(obstructs " + model.plank_object[*q] + " " + tok[2] + ")  " + why.detail);
+          undo_last_fact = [&hooks] { hooks.obstructs.pop_back(); };
+          last_fact = fact;
+          log("fact", fact + "  " + why.detail);
           replan_needed = true;
           break;
         }
@@ -381,7 +428,6 @@ template <class M>
     }
     refine_s += rw.seconds();
     if (!replan_needed) break;
-    if (replan + 1 > opt.max_replans) return fail("plankton.tamp.refinement", "too many replans");
     ++out.stats.replans;
     log("replan", "from action " + std::to_string(done.size() + 1) + " with the new facts");
   }

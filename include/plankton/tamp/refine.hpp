@@ -261,6 +261,16 @@ struct PlaceCandidate {
   return out;
 }
 
+/// Whether a grasp can pick a plank lying on a station at `station_pose`: the gripper must not come from below
+/// (approach direction's upward component <= 0.3) and the fingers must not close vertically (one finger would
+/// have to go under the plank, into the station). Filters candidates before any IK is solved.
+[[nodiscard]] inline bool pickable(const BoxGrasp& g, const Pose& station_pose, const GripperSpec& spec) noexcept {
+  const Pose T = gripper_pose(station_pose, g);
+  const Vec3 approach = approach_direction(T, spec);
+  const Vec3 closing = T.linear() * spec.closing_axis.normalized();
+  return approach.z() <= 0.3 && std::abs(closing.z()) < 0.7;
+}
+
 /// Everything a transfer needs to know.
 template <class M>
 struct TransferRequest {
@@ -304,8 +314,13 @@ template <class M>
   std::uint64_t mseed = req.seed * 7919 + 17;
   why = {};
   auto out_of_time = [&] { return clock.expired_now(); };
+  std::size_t skipped_at_station = 0;
   while (auto cand = candidates.next()) {
     const BoxGrasp* g = &cand->grasp;
+    if (!pickable(*g, req.station_pose, spec)) {  // cheap geometric pre-filter, before any IK
+      ++skipped_at_station;
+      continue;
+    }
     if (tried++ >= s.max_grasps) break;
     if (out_of_time()) {
       why = {TransferFailure::Kind::budget, "", "time budget exhausted"};
@@ -365,8 +380,10 @@ template <class M>
       for (const auto& [k, n] : pick_why.pairs) pick_all.pairs[k] += n;
       for (const Config& q_grasp : grasp_sols) {
         auto& op = world.checker(req.group, open_gap);
-        auto approach = cartesian_line(op, q_grasp, backed_off(T_grasp, spec, s.approach), s.line);
+        motion::CartesianFailure af{};
+        auto approach = cartesian_line(op, q_grasp, backed_off(T_grasp, spec, s.approach), s.line, &af);
         if (approach.empty()) {
+          ++line_why["approach " + std::string(motion::to_string(af))];
           ++f_approach;
           continue;
         }
@@ -375,7 +392,12 @@ template <class M>
         world.remove(req.station_item);
         auto& hl = world.checker(req.group, hold_gap);
         hl.attach(req.plank, held, tcp_T_object);
-        auto lift = cartesian_line(hl, q_grasp, lifted(T_grasp, s.lift), s.line);
+        motion::CartesianFailure lf{};
+        auto lift = cartesian_line(hl, q_grasp, lifted(T_grasp, s.lift), s.line, &lf);
+        if (lift.empty()) {
+          ++line_why["lift " + std::string(motion::to_string(lf))];
+          if (lf == motion::CartesianFailure::invalid_start) ++line_why["lift start: " + hl.explain(q_grasp).describe()];
+        }
         std::vector<Config> transfer;
         if (!lift.empty()) {
           auto& ht = world.checker(req.group, hold_gap);
@@ -430,7 +452,7 @@ template <class M>
       why = {TransferFailure::Kind::obstructed, best, "placed plank " + best + " obstructs the put-down of " + req.plank};
     else
       why = {TransferFailure::Kind::motion, "", "no candidate of " + req.plank + " could be refined (" + std::to_string(tried) +
-                                                      " candidates; failed at down " + std::to_string(f_down) + ", retreat " + std::to_string(f_retreat) +
+                                                      " candidates, " + std::to_string(skipped_at_station) + " not pickable at the station; failed at down " + std::to_string(f_down) + ", retreat " + std::to_string(f_retreat) +
                                                       ", home " + std::to_string(f_home) + ", pick IK " + std::to_string(f_pick) +
                                                       (pick_all.pairs.empty() ? std::string() : " [" + pick_all.top_pairs(2) + "]") +
                                                       ", approach " + std::to_string(f_approach) + ", lift " + std::to_string(f_lift) +

@@ -135,7 +135,7 @@ inline Station add_station(WorkScene& s, std::string id, double x, double y, dou
     s.surface.z = top;
     s.surface.min = {0.60, -0.12};
     s.surface.max = {0.72, 0.08};
-    s.surface.nominal = {0.66, -0.05};
+    s.surface.nominal = {0.62, 0.0};
   }
   return s;
 }

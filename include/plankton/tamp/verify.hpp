@@ -307,16 +307,33 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
   const collision::Geometry full = collision::Geometry::box(f.plank.length, f.plank.width, f.plank.thickness);
   std::vector<std::pair<double, std::size_t>> station_planks;  // appear time, grasp event
   // plank -> number of put-down actions before its (human_place_plank p s) in the plan; release event times
+  // (a placement on a station that a pending pick has just emptied waits for that plank's put-down: build.hpp)
   std::map<std::string, std::size_t> placed_after;
   {
-    std::size_t put_downs = 0;
+    std::vector<std::vector<std::string>> steps;
+    std::vector<std::string> put_order;  // plank token of each put-down, plan order
     for (const auto& a : f.plan) {
-      std::istringstream is(a);
-      std::string name, plank;
-      is >> name >> plank;
-      if (!name.empty() && name.front() == '(') name.erase(0, 1);
-      if (!plank.empty() && plank.back() == ')') plank.pop_back();
+      std::string t;
+      for (char c : a) t += (c == '(' || c == ')') ? ' ' : c;
+      std::istringstream is(t);
+      std::vector<std::string> w;
+      for (std::string x; is >> x;) w.push_back(x);
+      if (w.size() >= 3 && w[0].rfind("put_down", 0) == 0) put_order.push_back(w[2]);
+      steps.push_back(std::move(w));
+    }
+    std::size_t put_downs = 0;
+    std::map<std::string, std::string> pending;  // picked plank -> station, until its put-down
+    for (const auto& w : steps) {
+      if (w.size() < 3) continue;
+      const std::string& name = w[0];
+      const std::string& plank = w[1];  // human_place_plank: the plank
+      if (name == "pick_plank" && w.size() >= 4) pending[w[2]] = w[3];
       if (name == "human_place_plank") {
+        std::size_t after = put_downs;
+        for (const auto& [picked, station] : pending)
+          if (station == w[2])
+            for (std::size_t k = 0; k < put_order.size(); ++k)
+              if (put_order[k] == picked) after = std::max(after, k + 1);
         // the PDDL object is the plank id made a PDDL name (lower case, other characters replaced)
         auto key = [](const std::string& x) {
           std::string k;
@@ -325,9 +342,10 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
           return k;
         };
         for (const auto& [id, pose] : f.targets)
-          if (key(id) == key(plank) || key("p-" + id) == key(plank)) placed_after.emplace(id, put_downs);
+          if (key(id) == key(plank) || key("p-" + id) == key(plank)) placed_after.emplace(id, after);
       } else if (name.rfind("put_down", 0) == 0) {
         ++put_downs;
+        pending.erase(w[2]);
       }
     }
   }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // End-to-end builds (pi on both robots, tower:12 on YuMi) checked by the independent verifier, determinism per
 // seed, tampered results caught by verify, and impossible inputs.
-// The end-to-end cases are tagged [.e2e] (hidden): refinement does not complete a structure yet (straight-line
-// moves fail for most candidates, see docs/tamp.md "Limits"); run them with `plankton-tests-tamp [e2e]`.
+// tower:12 is tagged [.known-failing] (hidden): refinement does not complete it yet on either robot (docs/tamp.md
+// "Limits"); run it with `plankton-tests-tamp "[known-failing]"`.
 #include <catch2/catch.hpp>
 
 #include <plankton/keva/library.hpp>
@@ -49,19 +49,23 @@ void require_built_and_verified(const keva::Structure& s, const RobotSetup<M>& s
 
 }  // namespace
 
-TEST_CASE("build pi with YuMi and verify it", "[tamp][build][.e2e]") {
+TEST_CASE("build pi with YuMi and verify it", "[tamp][build]") {
   require_built_and_verified(keva::make_structure("pi"), yumi_setup());
 }
 
-TEST_CASE("build pi with Fetch and verify it", "[tamp][build][.e2e]") {
+TEST_CASE("build pi with Fetch and verify it", "[tamp][build]") {
   require_built_and_verified(keva::make_structure("pi"), fetch_setup());
 }
 
-TEST_CASE("build tower:12 with YuMi and verify it", "[tamp][build][.e2e]") {
+TEST_CASE("build tower:12 with YuMi and verify it", "[tamp][build][.known-failing]") {
   require_built_and_verified(keva::make_structure("tower:12"), yumi_setup());
 }
 
-TEST_CASE("same seed, same result", "[tamp][build][.e2e]") {
+TEST_CASE("build tower:12 with Fetch and verify it", "[tamp][build][.known-failing]") {
+  require_built_and_verified(keva::make_structure("tower:12"), fetch_setup());
+}
+
+TEST_CASE("same seed, same result", "[tamp][build]") {
   const auto s = keva::make_structure("pi");
   const auto setup = fetch_setup();
   BuildOptions o;
@@ -73,7 +77,7 @@ TEST_CASE("same seed, same result", "[tamp][build][.e2e]") {
   for (std::size_t i = 0; i < a.trajectory.points.size(); ++i) REQUIRE(a.trajectory.points[i].q == b.trajectory.points[i].q);
 }
 
-TEST_CASE("verify catches tampered results", "[tamp][verify][.e2e]") {
+TEST_CASE("verify catches tampered results", "[tamp][verify]") {
   const auto s = keva::make_structure("pi");
   const auto setup = fetch_setup();
   const BuildResult r = build(s, setup);

@@ -24,9 +24,7 @@ std::string error_id(const std::function<void()>& f) {
 
 }  // namespace
 
-// Hidden ([.wip]): the YuMi tuck search of tamp/robots.hpp does not find a pose the tamp checker accepts yet
-// (issue 6 is open). Run it with: plankton-tests-tamp "[wip]"
-TEST_CASE("default scenes: stations hold a plank on a pad, the body does not touch the table", "[tamp][scene][.wip]") {
+TEST_CASE("default scenes: stations hold a plank on a pad, the body does not touch the table", "[tamp][scene]") {
   for (RobotKind k : {RobotKind::yumi, RobotKind::fetch}) {
     const WorkScene s = default_scene(k);
     REQUIRE(s.stations.size() == (k == RobotKind::yumi ? 2u : 1u));
@@ -139,8 +137,7 @@ TEST_CASE("IK generator yields only collision-free solutions, classified rejecti
   REQUIRE(world.remove("blocker"));
 }
 
-// Hidden ([.e2e]) until straight-line moves are confirmed on the default scenes (docs/tamp.md "Limits").
-TEST_CASE("straight-line moves stay on the line", "[tamp][generators][.e2e]") {
+TEST_CASE("straight-line moves stay on the line", "[tamp][generators]") {
   const auto setup = yumi_setup();
   const WorkScene scene = default_scene(RobotKind::yumi);
   RefineWorld<YumiPlanningArm> world(setup, scene, RefineSettings{});

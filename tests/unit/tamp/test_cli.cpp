@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+// `plankton build`, `plankton verify` and `plankton experiment` end to end: the main job (pi), its result.json
+// contract, the exit codes of impossible inputs, and a small seeded experiment with its files.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <string>
+
+#include "support.hpp"
+
+using plankton::test::program;
+using plankton::test::run_command;
+
+namespace {
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  return nlohmann::json::parse(f);
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("plankton build pi writes a verified result.json", "[tamp][cli]") {
+  PLANKTON_REQUIRE_PROGRAM();
+  const auto dir = plankton::test::scratch_dir("build-pi");
+  for (const std::string robot : {"yumi", "fetch"}) {
+    INFO(robot);
+    const auto out = dir / robot;
+    const auto r = run_command(program().string() + " build pi --robot " + robot + " --quiet --out " + out.string(), dir);
+    INFO(r.out << r.err);
+    REQUIRE(r.code == 0);
+    REQUIRE(r.out.find("verify: ok") != std::string::npos);
+    const auto j = read_json(out / "result.json");
+    REQUIRE(j.at("stats").at("success").get<bool>());
+    REQUIRE(j.at("structure").at("planks").size() == 3);
+    const auto& pts = j.at("trajectory").at("points");
+    REQUIRE(pts.size() > 10);
+    const auto n = j.at("robot").at("joint_names").size();
+    double t_prev = -1;
+    for (const auto& p : pts) {
+      REQUIRE(p.at("q").size() == n);
+      REQUIRE(p.at("qd").size() == n);
+      REQUIRE(p.at("t").get<double>() > t_prev);
+      t_prev = p.at("t").get<double>();
+    }
+    REQUIRE(j.at("events").size() == 6);
+    // an independent replay of the same file
+    const auto v = run_command(program().string() + " verify " + out.string(), dir);
+    INFO(v.out << v.err);
+    REQUIRE(v.code == 0);
+  }
+}
+
+TEST_CASE("plankton build rejects impossible inputs with their exit codes", "[tamp][cli]") {
+  PLANKTON_REQUIRE_PROGRAM();
+  const auto dir = plankton::test::scratch_dir("build-bad");
+  const std::string b = program().string() + " build ";
+  const std::string out = " --quiet --out " + (dir / "o").string();
+  {  // unknown structure name: input error naming it
+    const auto r = run_command(b + "no-such-structure" + out, dir);
+    REQUIRE(r.code == 3);
+    REQUIRE(r.err.find("no-such-structure") != std::string::npos);
+  }
+  {  // out of reach
+    const auto r = run_command(b + "pi --placement 1.5,0,0" + out, dir);
+    REQUIRE(r.code == 4);
+    REQUIRE(r.err.find("plankton.tamp.unreachable") != std::string::npos);
+  }
+  {  // zero budget: a usage error
+    const auto r = run_command(b + "pi --timeout 0" + out, dir);
+    REQUIRE(r.code == 2);
+  }
+  {  // malformed placement
+    const auto r = run_command(b + "pi --placement 0.4,zero,0" + out, dir);
+    REQUIRE(r.code == 2);
+  }
+  {  // a structure file that is not stable: a lone cantilever
+    std::ofstream(dir / "cantilever.json") << R"({"name": "cantilever", "planks": [
+      {"name": "leg", "orientation": "vertical", "position": [0, 0, 0.05884]},
+      {"name": "arm", "orientation": "horizontal", "position": [0.05384, 0, 0.121555]}]})";
+    const auto r = run_command(b + (dir / "cantilever.json").string() + out, dir);
+    INFO(r.out << r.err);
+    REQUIRE(r.code == 5);
+    REQUIRE(r.err.find("plankton.tamp.unstable") != std::string::npos);
+  }
+  {  // verify of a missing file
+    const auto r = run_command(program().string() + " verify " + (dir / "nothing").string(), dir);
+    REQUIRE(r.code == 3);
+  }
+}
+
+TEST_CASE("plankton experiment writes runs.csv, summary.md and times.svg", "[tamp][cli]") {
+  PLANKTON_REQUIRE_PROGRAM();
+  const auto dir = plankton::test::scratch_dir("experiment");
+  const auto out = dir / "exp";
+  const auto r = run_command(program().string() + " experiment --structures pi --runs 2 --jobs 2 --robot fetch --out " + out.string(), dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const std::string csv = read_text(out / "runs.csv");
+  REQUIRE(csv.rfind("structure,robot,seed,planks,exit_code,success,verified,", 0) == 0);
+  REQUIRE(std::count(csv.begin(), csv.end(), '\n') == 3);
+  REQUIRE(read_text(out / "summary.md").find("| pi | 3 | 2/2 |") != std::string::npos);
+  const std::string svg = read_text(out / "times.svg");
+  REQUIRE(svg.find("<svg") != std::string::npos);
+  REQUIRE(svg.find("log scale") != std::string::npos);
+  // a shard takes every other run
+  const auto s = run_command(program().string() + " experiment --structures pi --runs 2 --shard 1/2 --robot fetch --out " + (dir / "s").string(), dir);
+  REQUIRE(s.code == 0);
+  const std::string scsv = read_text(dir / "s" / "runs.csv");
+  REQUIRE(std::count(scsv.begin(), scsv.end(), '\n') == 2);
+  REQUIRE(scsv.find(",2,") != std::string::npos);  // seed 2 only
+  // bad arguments
+  REQUIRE(run_command(program().string() + " experiment --structures pi --runs 0 --out " + out.string(), dir).code == 2);
+  REQUIRE(run_command(program().string() + " experiment --structures nope --out " + out.string(), dir).code == 3);
+  REQUIRE(run_command(program().string() + " experiment --structures pi --shard 2/2 --out " + out.string(), dir).code == 2);
+}
