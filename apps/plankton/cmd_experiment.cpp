@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: MIT
+/// @file apps/plankton/cmd_experiment.cpp
+/// `plankton experiment`: the thesis' Table 5.1 / Figure 5.2 experiment. Seeded `plankton build` runs (each in
+/// its own child process, `--jobs` at a time, so a crash or a runaway run cannot take the others down), every
+/// one verified, then runs.csv, summary.md and an SVG of the planning vs refinement time distribution.
+#if defined(PLANKTON_WITH_FCL) && defined(PLANKTON_WITH_KEVA)
+
+#include <plankton/tamp/structure_input.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+#include <fcntl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "cli.hpp"
+#include "experiment_chart.hpp"
+
+namespace {
+
+using namespace plankton;
+namespace fs = std::filesystem;
+
+/// One seeded build of the experiment and what came out of it.
+struct Run {
+  std::string structure;
+  int seed = 0;
+  fs::path dir;
+  int exit_code = -1;
+  bool success = false, verified = false;
+  double task_s = 0, refine_s = 0, motion_s = 0, total_s = 0, wall_s = 0;
+  int replans = 0, backtracks = 0, planks = 0;
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string part; std::getline(ss, part, ',');)
+    if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+/// Path of this program (children are `plankton build` runs of the same binary).
+std::string self_path() {
+  std::error_code ec;
+  const auto p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("plankton experiment: cannot locate its own executable (/proc/self/exe)");
+  return p.string();
+}
+
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("plankton experiment: fork failed");
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(exe.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+void read_result(Run& r) {
+  std::ifstream f(r.dir / "result.json");
+  if (!f) return;
+  try {
+    const auto j = nlohmann::json::parse(f);
+    const auto& st = j.at("stats");
+    r.success = st.value("success", false);
+    r.task_s = st.value("task_planning_s", 0.0);
+    r.refine_s = st.value("refinement_s", 0.0);
+    r.motion_s = st.value("motion_planning_s", 0.0);
+    r.total_s = st.value("total_s", 0.0);
+    r.replans = st.value("replans", 0);
+    r.backtracks = st.value("backtracks", 0);
+    if (j.contains("structure") && j["structure"].contains("planks")) r.planks = static_cast<int>(j["structure"]["planks"].size());
+  } catch (const std::exception&) {
+    r.success = false;
+  }
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(pos));
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+std::string fmt(double x, int digits = 2) {
+  if (std::isnan(x)) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, x);
+  return b;
+}
+
+int run_experiment(const std::vector<std::string>& args) {
+  std::string structures = "tower,pi,spiral-tower,bridge", runs_s = "20", robot = "yumi", timeout = "300", jobs_s = "1",
+              shard = "0/1", seed_s = "1", out_dir, planner = "rrtconnect";
+  cli::Parser p("plankton experiment",
+                "Thesis Table 5.1 / Figure 5.2: for every structure, RUNS seeded `plankton build` runs (seeds SEED,\n"
+                "SEED+1, ...), each in its own process and verified by `plankton verify`'s replay. Writes\n"
+                "DIR/runs.csv (one line per run), DIR/summary.md (completion rate, median and p90 times per\n"
+                "structure), DIR/times.svg (planning vs refinement time per structure) and DIR/runs/<structure>-s<seed>/\n"
+                "(result.json, log.txt of each run).");
+  p.option("--structures", "LIST", "comma-separated library names or structure files (default tower,pi,spiral-tower,bridge)", &structures)
+      .option("--runs", "N", "runs per structure (default 20)", &runs_s)
+      .option("--robot", "R", "yumi (default) or fetch", &robot)
+      .option("--timeout", "S", "time budget per run in seconds (default 300)", &timeout)
+      .option("--jobs", "N", "runs in parallel (default 1)", &jobs_s)
+      .option("--shard", "I/N", "only runs k with k mod N == I (0-based; for cluster job arrays; default 0/1)", &shard)
+      .option("--seed", "S", "first seed (default 1)", &seed_s)
+      .option("--planner", "P", "rrtconnect (default) or bitstar", &planner)
+      .option("--out", "DIR", "output directory (required)", &out_dir)
+      .epilog("Exit codes: 0 every run built and verified; 1 some run failed; 2 usage; 3 unknown structure.\n"
+              "Example: plankton experiment --structures tower,pi --runs 5 --jobs 2 --out out/exp");
+  if (!p.parse(args)) return cli::exit_ok;
+  if (out_dir.empty()) throw cli::UsageError("plankton experiment: --out DIR is required");
+  const auto runs = cli::parse_int(runs_s), jobs = cli::parse_int(jobs_s), seed0 = cli::parse_int(seed_s);
+  if (!runs || *runs < 1) throw cli::UsageError("plankton experiment: --runs expects a positive integer (got '" + runs_s + "')");
+  if (!jobs || *jobs < 1) throw cli::UsageError("plankton experiment: --jobs expects a positive integer (got '" + jobs_s + "')");
+  if (!seed0 || *seed0 < 0) throw cli::UsageError("plankton experiment: --seed expects a non-negative integer (got '" + seed_s + "')");
+  const auto to = cli::parse_double(timeout);
+  if (!to || !(*to > 0)) throw cli::UsageError("plankton experiment: --timeout must be > 0 seconds (got '" + timeout + "')");
+  if (robot != "yumi" && robot != "fetch") throw cli::UsageError("plankton experiment: --robot must be yumi or fetch (got '" + robot + "')");
+  if (planner != "rrtconnect" && planner != "bitstar") throw cli::UsageError("plankton experiment: --planner must be rrtconnect or bitstar");
+  long long shard_i = 0, shard_n = 1;
+  {
+    const auto slash = shard.find('/');
+    const auto a = slash == std::string::npos ? std::nullopt : cli::parse_int(shard.substr(0, slash));
+    const auto b = slash == std::string::npos ? std::nullopt : cli::parse_int(shard.substr(slash + 1));
+    if (!a || !b || *b < 1 || *a < 0 || *a >= *b) throw cli::UsageError("plankton experiment: --shard expects I/N with 0 <= I < N (got '" + shard + "')");
+    shard_i = *a;
+    shard_n = *b;
+  }
+  const auto names = split_list(structures);
+  if (names.empty()) throw cli::UsageError("plankton experiment: --structures is empty");
+  for (const auto& n : names) (void)tamp::load_structure(n);  // unknown names fail here (exit 3), before any run
+
+  std::vector<Run> todo;
+  long long k = 0;
+  for (const auto& n : names)
+    for (long long r = 0; r < *runs; ++r, ++k) {
+      if (k % shard_n != shard_i) continue;
+      Run run;
+      run.structure = n;
+      run.seed = static_cast<int>(*seed0 + r);
+      std::string tag = fs::path(n).stem().string();
+      std::replace(tag.begin(), tag.end(), ':', '_');
+      run.dir = fs::path(out_dir) / "runs" / (tag + "-s" + std::to_string(run.seed));
+      todo.push_back(run);
+    }
+  fs::create_directories(fs::path(out_dir) / "runs");
+  const std::string exe = self_path();
+  std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
+  std::size_t next = 0, done = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (done < todo.size()) {
+    while (next < todo.size() && static_cast<long long>(running.size()) < *jobs) {
+      Run& r = todo[next];
+      fs::create_directories(r.dir);
+      std::vector<std::string> a{"build", r.structure, "--robot", robot, "--seed", std::to_string(r.seed), "--timeout", timeout,
+                                 "--planner", planner, "--out", r.dir.string()};
+      running[spawn(exe, a, r.dir / "log.txt")] = {next, std::chrono::steady_clock::now()};
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = wait(&status);
+    if (pid < 0) break;
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    Run& r = todo[it->second.first];
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.second).count();
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    read_result(r);
+    r.verified = r.exit_code == 0;
+    running.erase(it);
+    ++done;
+    std::fprintf(stderr, "[experiment] %zu/%zu %s seed %d: %s (%.2f s)\n", done, todo.size(), r.structure.c_str(), r.seed,
+                 r.verified ? "built + verified" : ("exit " + std::to_string(r.exit_code)).c_str(), r.total_s);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // runs.csv
+  {
+    std::ofstream f(fs::path(out_dir) / "runs.csv");
+    f << "structure,robot,seed,planks,exit_code,success,verified,task_planning_s,refinement_s,motion_planning_s,total_s,replans,backtracks\n";
+    for (const auto& r : todo)
+      f << r.structure << "," << robot << "," << r.seed << "," << r.planks << "," << r.exit_code << "," << (r.success ? 1 : 0) << ","
+        << (r.verified ? 1 : 0) << "," << fmt(r.task_s, 4) << "," << fmt(r.refine_s, 4) << "," << fmt(r.motion_s, 4) << ","
+        << fmt(r.total_s, 4) << "," << r.replans << "," << r.backtracks << "\n";
+  }
+  // summary.md
+  bool all_ok = true;
+  std::vector<ExperimentSeries> series;
+  {
+    std::ofstream f(fs::path(out_dir) / "summary.md");
+    f << "# plankton experiment (" << robot << ")\n\n"
+      << "`plankton experiment --structures " << structures << " --runs " << *runs << " --robot " << robot << " --timeout " << timeout
+      << " --seed " << *seed0 << " --planner " << planner << (shard_n > 1 ? " --shard " + shard : std::string()) << "`\n\n"
+      << "Completed = built and verified within " << timeout << " s. Times are of the completed runs (s): total wall time\n"
+      << "of the build, task planning (symbolic), refinement (geometry, including motion planning).\n\n"
+      << "| structure | planks | completed | median total | p90 total | median task planning | median refinement | replans (mean) |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& n : names) {
+      std::vector<double> tot, tp, rf;
+      int ok = 0, count = 0, planks = 0;
+      double replans = 0;
+      for (const auto& r : todo) {
+        if (r.structure != n) continue;
+        ++count;
+        planks = std::max(planks, r.planks);
+        if (!r.verified) continue;
+        ++ok;
+        tot.push_back(r.total_s);
+        tp.push_back(r.task_s);
+        rf.push_back(r.refine_s);
+        replans += r.replans;
+      }
+      if (count == 0) continue;
+      all_ok = all_ok && ok == count;
+      f << "| " << n << " | " << planks << " | " << ok << "/" << count << " | " << fmt(quantile(tot, 0.5)) << " | " << fmt(quantile(tot, 0.9))
+        << " | " << fmt(quantile(tp, 0.5), 3) << " | " << fmt(quantile(rf, 0.5)) << " | " << fmt(ok ? replans / ok : std::nan(""), 1) << " |\n";
+      series.push_back({n, tp, rf});
+    }
+    f << "\n" << todo.size() << " runs, " << *jobs << " in parallel, " << fmt(wall, 1) << " s wall time. Plot: times.svg.\n";
+  }
+  {
+    std::ofstream f(fs::path(out_dir) / "times.svg");
+    f << experiment_chart_svg(series, "Planning vs refinement time per structure (" + robot + ")");
+  }
+  std::cout << "experiment: " << todo.size() << " runs in " << fmt(wall, 1) << " s\n";
+  std::ifstream sm(fs::path(out_dir) / "summary.md");
+  std::cout << sm.rdbuf();
+  std::cout << "wrote " << (fs::path(out_dir) / "runs.csv").string() << ", summary.md, times.svg\n";
+  return all_ok ? cli::exit_ok : cli::exit_failure;
+}
+
+}  // namespace
+
+PLANKTON_REGISTER_COMMAND("experiment", "seeded builds of several structures: runs.csv, summary.md, times.svg", 7, run_experiment);
+
+#endif
