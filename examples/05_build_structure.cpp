@@ -1,5 +1,4 @@
 // needs: collision keva
-// ctest: off (refinement does not complete a structure yet: docs/tamp.md, "Limits")
 // SPDX-License-Identifier: MIT
 /// @file examples/05_build_structure.cpp
 /// Build the `pi` structure with Fetch end to end: abstract model + task plan, refinement into motions,
@@ -20,7 +19,7 @@ int main() {
   options.timeout = 60;
   const tamp::BuildResult r = tamp::build_structure(pi, robot, scene, options);
   if (!r.stats.success) {
-    // Refinement does not complete a structure yet (docs/tamp.md, "Limits"): show where it stopped and the log.
+    // show where it stopped and the refinement log (failures, facts, replans, backtracks)
     std::cout << "build failed [" << r.failure_id << "]: " << r.failure << "\n";
     for (const auto& e : r.log) std::cout << "  " << e.at_s << " s  " << e.kind << ": " << e.message << "\n";
     return 1;
