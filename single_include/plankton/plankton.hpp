@@ -5584,8 +5584,32 @@ struct FitRow {
   bool prefer_capsule;    ///< true: the capsule is the smaller primitive
 };
 
+/// One collision primitive of a multi-primitive link fit (tools/gen_robot_data.py `yumi_mesh_fits`), link frame.
+struct ShapeRow {
+  const char* link;     ///< link name
+  ShapeType type;       ///< box, capsule or cylinder
+  double centre[3];     ///< shape-frame origin in the link frame
+  double quat[4];       ///< shape-frame orientation (x, y, z, w); capsule/cylinder axis = shape z
+  double half[3];       ///< box half extents (0 otherwise)
+  double radius;        ///< capsule/cylinder radius (0 for boxes)
+  double length;        ///< capsule cap-centre distance / cylinder height (0 for boxes)
+};
+
 /// Vec3 from a C array.
 [[nodiscard]] inline Vec3 v3(const double (&a)[3]) noexcept { return Vec3(a[0], a[1], a[2]); }
+
+/// Shape from a generated multi-primitive row.
+[[nodiscard]] inline Shape to_shape(const ShapeRow& r) noexcept {
+  Shape s;
+  s.type = r.type;
+  s.origin = Pose::Identity();
+  s.origin.translation() = v3(r.centre);
+  s.origin.linear() = Eigen::Quaterniond(r.quat[3], r.quat[0], r.quat[1], r.quat[2]).normalized().toRotationMatrix();
+  s.half_extents = v3(r.half);
+  s.radius = r.radius;
+  s.length = r.length;
+  return s;
+}
 
 /// JointSpec from a generated row.
 [[nodiscard]] inline JointSpec to_spec(const JointRow& r) {
@@ -5799,6 +5823,37 @@ inline constexpr FitRow fits[] = {
     {"laser_link", {-0.0338, 0.0000, 0.0519}, {0.0280, 0.0000, 0.0519}, 0.0210, {-0.0473, -0.0189, 0.0349}, {0.0281, 0.0189, 0.0617}, false},
     {"torso_fixed_link", {-0.0757, 0.0000, -0.0186}, {-0.0757, 0.0000, 0.4431}, 0.1614, {-0.1683, -0.1553, -0.0186}, {-0.0321, 0.1553, 0.4433}, false},
 };
+/// Multi-primitive fits of `fetch_description/meshes/{torso_lift,shoulder_lift,upperarm_roll,elbow_flex,forearm_roll,
+/// wrist_flex}_link_collision.STL` (tools/gen_robot_data.py `fetch_mesh_fits`; derived numbers only); they replace
+/// those links' rows of the fit table.
+inline constexpr ShapeRow shapes[] = {
+    {"torso_lift_link", ShapeType::box, {-0.0692627952, 4.39584255e-07, 0.0992499693}, {0, 0, 0, 1}, {0.115951935, 0.170839572, 0.0707510307}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0739586364, -0.115419066, 0.25}, {0, 0, 0, 1}, {0.109849755, 0.0554200663, 0.080001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.00680880249, 0, 0.25}, {0, 0, 0, 1}, {0.178405927, 0.060001, 0.080001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0739575111, 0.115418805, 0.25}, {0, 0, 0, 1}, {0.10985088, 0.0554198045, 0.080001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0739075484, -1.05471005e-06, 0.385}, {0, 0, 0, 1}, {0.111307181, 0.170838078, 0.055001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.070711864, -0.130419066, 0.45}, {0, 0, 0, 1}, {0.105117128, 0.0404200663, 0.010001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.073893556, 0, 0.45}, {0, 0, 0, 1}, {0.111321174, 0.090001, 0.010001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0707513161, 0.130417466, 0.45}, {0, 0, 0, 1}, {0.10507764, 0.0404184664, 0.010001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0707103465, -0.130419066, 0.47}, {0, 0, 0, 1}, {0.105102949, 0.0404200663, 0.010001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0585094432, -1.38777878e-17, 0.47}, {0, 0, 0, 1}, {0.126681111, 0.090001, 0.010001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0707487634, 0.130417367, 0.47}, {0, 0, 0, 1}, {0.10508021, 0.0404183672, 0.010001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0707035298, -0.130419066, 0.51}, {0, 0, 0, 1}, {0.105086757, 0.0404200663, 0.030001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0550879169, 0, 0.51}, {0, 0, 0, 1}, {0.129453604, 0.090001, 0.030001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.070730453, 0.130417268, 0.51}, {0, 0, 0, 1}, {0.105070355, 0.0404182681, 0.030001}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0687333824, -0.126795964, 0.570624968}, {0, 0, 0, 1}, {0.0983344347, 0.036796964, 0.0306259682}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0198252741, 0, 0.571502168}, {0, 0, 0, 1}, {0.152870651, 0.090001, 0.0315031682}, 0.0, 0},
+    {"torso_lift_link", ShapeType::box, {-0.0686423903, 0.126843618, 0.570624068}, {0, 0, 0, 1}, {0.0983686852, 0.0368446177, 0.0306250678}, 0.0, 0},
+    {"shoulder_lift_link", ShapeType::cylinder, {0.0136070446, 0.0173957171, 0}, {0.5, -0.5, -0.5, -0.5}, {0.0, 0.0, 0.0}, 0.0736080433, 0.106210568},
+    {"shoulder_lift_link", ShapeType::cylinder, {0.116000003, 0.0142033828, 0}, {0.707106781, 0, 0.707106781, 0}, {0.0, 0.0, 0.0}, 0.066204384, 0.112002006},
+    {"upperarm_roll_link", ShapeType::cylinder, {0.0102500003, -0.0117853528, 0}, {0.707106781, 0, 0.707106781, 0}, {0.0, 0.0, 0.0}, 0.0637863539, 0.116502001},
+    {"upperarm_roll_link", ShapeType::cylinder, {0.126750002, -0.0266036391, 0}, {0.707106781, 0, 0.707106781, 0}, {0.0, 0.0, 0.0}, 0.0633433115, 0.116502001},
+    {"elbow_flex_link", ShapeType::cylinder, {0.00249999762, 0.0266370038, 0}, {0.707106781, 0, 0.707106781, 0}, {0.0, 0.0, 0.0}, 0.0633206252, 0.109001997},
+    {"elbow_flex_link", ShapeType::cylinder, {0.111499995, 0.0120260468, 0}, {0.707106781, 0, 0.707106781, 0}, {0.0, 0.0, 0.0}, 0.0640270479, 0.109001997},
+    {"forearm_roll_link", ShapeType::capsule, {0.0607453766, -0.0416875778, 0.000164645958}, {0.677974678, -0.203491743, 0.677193555, 0.200873929}, {0.0, 0.0, 0.0}, 0.0597426616, 0.155734342},
+    {"wrist_flex_link", ShapeType::cylinder, {0.00617247714, 0.00650000013, 0}, {0.5, -0.5, -0.5, -0.5}, {0.0, 0.0, 0.0}, 0.0581734783, 0.121002003},
+    {"wrist_flex_link", ShapeType::cylinder, {0.074374998, 0.00405088193, 0.000117253049}, {0.707106781, 0, 0.707106781, 0}, {0.0, 0.0, 0.0}, 0.0715743603, 0.0842519994},
+};
 // clang-format on
 
 }  // namespace plankton::kinematics::detail::fetch_data
@@ -5857,8 +5912,12 @@ class Fetch : public SerialChain<8> {
         s.shapes.emplace_back(f.link, Shape::cylinder_at(Vec3::Zero(), Vec3::UnitY(), 0.0603, 2 * 0.0448));
         continue;
       }
+      bool refit = false;  // links with multi-primitive mesh fits (below)
+      for (const auto& r : detail::fetch_data::shapes) refit = refit || n == r.link;
+      if (refit) continue;
       s.shapes.emplace_back(f.link, detail::preferred_shape(f));
     }
+    for (const auto& r : detail::fetch_data::shapes) s.shapes.emplace_back(r.link, detail::to_shape(r));
     for (const auto& p : detail::fetch_data::disabled_pairs) s.allowed_pairs.emplace_back(p.a, p.b);
     s.tcp_link = "gripper_link";
     s.gripper_links = {"l_gripper_finger_link", "r_gripper_finger_link"};
@@ -6060,10 +6119,35 @@ bool lm_solve(const R& r, const Pose& target, typename R::Config& q, int max_ite
 
 }  // namespace detail
 
+/// The overloads every IK solver shares (CRTP): `Derived` implements `ik_all(target, seed, options)` and
+/// `robot()`; this base adds `ik_all(target, options)` (seeded at the middle of the joint limits) and
+/// `ik_near(target, seed, options)` (first solution only). Derived classes write `using IkSolverBase::ik_all;`.
+template <class Derived, class Robot>
+class IkSolverBase {
+ public:
+  using Config = typename Robot::Config;  ///< configuration type
+  using Result = IkResult<Robot::dof>;    ///< result type
+
+  /// `ik_all` seeded at the middle of the joint limits.
+  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
+    const Robot& r = self().robot();
+    return self().ik_all(target, Config((r.lower() + r.upper()) / 2), o);
+  }
+  /// The first solution (`o.first_only`), searched from `seed` as the solver's `ik_all` does.
+  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
+    o.first_only = true;
+    return self().ik_all(target, seed, o);
+  }
+
+ private:
+  [[nodiscard]] const Derived& self() const noexcept { return static_cast<const Derived&>(*this); }
+};
+
 /// Generic numeric IK for any `IkRobot` (the fallback for every `SerialChain`, and the benchmark baseline).
 template <IkRobot R>
-class NumericIk {
+class NumericIk : public IkSolverBase<NumericIk<R>, R> {
  public:
+  using IkSolverBase<NumericIk<R>, R>::ik_all;
   using Config = typename R::Config;  ///< configuration type
   using Result = IkResult<R::dof>;    ///< result type
 
@@ -6096,15 +6180,8 @@ class NumericIk {
     res.stats.seconds = clock.elapsed();
     return res;
   }
-  /// `ik_all` seeded at the middle of the joint limits.
-  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
-    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
-  }
-  /// The first solution found from `seed` (then random restarts), within the budget.
-  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
-    o.first_only = true;
-    return ik_all(target, seed, o);
-  }
+  /// The model.
+  [[nodiscard]] const R& robot() const noexcept { return r_; }
 
  private:
   const R& r_;
@@ -6115,8 +6192,9 @@ class NumericIk {
 namespace plankton::kinematics {
 
 /// Analytic Fetch IK (model kept by reference; it must outlive the solver).
-class FetchIk {
+class FetchIk : public IkSolverBase<FetchIk, Fetch> {
  public:
+  using IkSolverBase<FetchIk, Fetch>::ik_all;  // (target, options); ik_near comes from the base too
   using Config = Fetch::Config;     ///< torso + 7 arm joints
   using Result = IkResult<8>;       ///< result type
   static constexpr double default_pan_resolution = 0.02;  ///< pan sweep step (rad)
@@ -6225,15 +6303,6 @@ class FetchIk {
     sink.finish(exhausted);
     res.stats.seconds = clock.elapsed();
     return res;
-  }
-  /// `ik_all` seeded at the middle of the joint limits.
-  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
-    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
-  }
-  /// First solution of the sweep that starts at the seed's torso and pan.
-  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
-    o.first_only = true;
-    return ik_all(target, seed, o);
   }
   /// The model.
   [[nodiscard]] const Fetch& robot() const noexcept { return r_; }
@@ -6564,7 +6633,10 @@ class UrdfReader {
 /// Joints: `OrebroUniversity/yumi yumi_description/urdf/yumi.urdf` @ commit `fb7f57df05444e6a28df6eda26034de730b8f8fe`
 /// (origins, axes, limits, mimic tags; only the numbers, not the file). Allowed pairs: SRDF
 /// `yumi_moveit_config/config/yumi.srdf` `disable_collisions` @ the same commit. Collision fits: ../shared/robots/KINEMATICS.md
-/// section 3.1 (capsules/boxes fitted to the collision meshes).
+/// section 3.1 (capsules/boxes fitted to the collision meshes). Multi-primitive collision model (`shapes`):
+/// fitted by `tools/gen_robot_data.py yumi` to the collision meshes `yumi_description/meshes/coarse/{body,link_1..7}.stl`
+/// and `meshes/gripper/coarse/{base,finger}.stl` @ the same commit (only the derived numbers; every mesh vertex lies
+/// inside its primitive).
 
 
 namespace plankton::kinematics::detail::yumi_data {
@@ -6663,6 +6735,84 @@ inline constexpr FitRow fits[] = {
     {"gripper_r_finger_r", {-0.0019, 0.0060, 0.0000}, {-0.0019, 0.0060, 0.0416}, 0.0107, {-0.0109, -0.0045, 0.0000}, {0.0000, 0.0167, 0.0522}, false},
     {"gripper_r_finger_l", {-0.0019, 0.0060, 0.0000}, {-0.0019, 0.0060, 0.0416}, 0.0107, {-0.0109, -0.0045, 0.0000}, {0.0000, 0.0167, 0.0522}, false},
 };
+/// Multi-primitive collision model fitted to the official collision meshes (right-arm names; the left arm uses
+/// the same meshes in identical link frames).
+inline constexpr ShapeRow shapes[] = {
+    {"yumi_body", ShapeType::box, {-0.176872926, -0.000693718839, -0.0650000007}, {0, 0, 0, 1}, {0.177222763, 0.190465445, 0.0350010007}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.110546586, 5.39422035e-06, 0}, {0, 0, 0, 1}, {0.245451985, 0.199718373, 0.030001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.112904561, 0, 0.035}, {0, 0, 0, 1}, {0.243438764, 0.198183763, 0.005001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.118522362, 0, 0.045}, {0, 0, 0, 1}, {0.238165716, 0.197705884, 0.005001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.146269545, 0, 0.055}, {0, 0, 0, 1}, {0.210763287, 0.197228004, 0.005001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.17617119, 0, 0.065}, {0, 0, 0, 1}, {0.181206395, 0.196750124, 0.005001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.206072835, 2.03114797e-09, 0.075}, {0, 0, 0, 1}, {0.151649504, 0.195749469, 0.005001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.22169325, 4.42448905e-09, 0.09}, {0, 0, 0, 1}, {0.136468909, 0.189511436, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.239782734, 0, 0.19}, {0, 0, 0, 1}, {0.120004956, 0.111891299, 0.090001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.225127844, -0.103531561, 0.29}, {0, 0, 0, 1}, {0.131646125, 0.0135325613, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.211593744, -0.065, 0.29}, {0, 0, 0, 1}, {0.147618616, 0.025001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.208973516, 0, 0.29}, {0, 0, 0, 1}, {0.150814173, 0.040001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.211681871, 0.065, 0.29}, {0, 0, 0, 1}, {0.147701557, 0.025001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.225135889, 0.103675376, 0.29}, {0, 0, 0, 1}, {0.131728795, 0.0136763763, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.19072498, -0.105332078, 0.31}, {0, 0, 0, 1}, {0.166387405, 0.0153330779, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.171346193, -0.065, 0.31}, {0, 0, 0, 1}, {0.188731718, 0.025001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.166727106, -3.46944695e-18, 0.31}, {0, 0, 0, 1}, {0.193351527, 0.040001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.171453458, 0.065, 0.31}, {0, 0, 0, 1}, {0.188625321, 0.025001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.190787759, 0.105390096, 0.31}, {0, 0, 0, 1}, {0.166477015, 0.0153910959, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.1603633, -0.106506268, 0.33}, {0, 0, 0, 1}, {0.197033081, 0.0165072677, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.14750297, -0.065, 0.33}, {0, 0, 0, 1}, {0.212713387, 0.025001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.145924403, 3.46944695e-18, 0.33}, {0, 0, 0, 1}, {0.214319818, 0.040001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.147516518, 0.065, 0.33}, {0, 0, 0, 1}, {0.21272772, 0.025001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.160394122, 0.106549618, 0.33}, {0, 0, 0, 1}, {0.197063904, 0.016550618, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.140797622, -0.108854647, 0.36}, {0, 0, 0, 1}, {0.216575946, 0.0188556473, 0.020001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.136106029, -0.065, 0.36}, {0, 0, 0, 1}, {0.224221268, 0.025001, 0.020001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.136229958, 0, 0.36}, {0, 0, 0, 1}, {0.224345197, 0.040001, 0.020001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.136077415, 0.065, 0.36}, {0, 0, 0, 1}, {0.224192655, 0.025001, 0.020001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.141019535, 0.108868662, 0.36}, {0, 0, 0, 1}, {0.216598506, 0.0188696622, 0.020001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.146492884, -0.110097496, 0.395}, {0, 0, 0, 1}, {0.210642166, 0.0200984959, 0.015001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.137540027, -0.065, 0.395}, {0, 0, 0, 1}, {0.222697479, 0.025001, 0.015001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.136569704, 0, 0.395}, {0, 0, 0, 1}, {0.224158875, 0.040001, 0.015001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.137471758, 0.065, 0.395}, {0, 0, 0, 1}, {0.22262921, 0.025001, 0.015001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.14666564, 0.110097496, 0.395}, {0, 0, 0, 1}, {0.210814921, 0.0200984959, 0.015001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.148598802, -0.119773983, 0.42}, {0, 0, 0, 1}, {0.187028079, 0.0097749831, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.150954044, -0.095, 0.42}, {0, 0, 0, 1}, {0.201987789, 0.015001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.144463006, -0.06, 0.42}, {0, 0, 0, 1}, {0.212302529, 0.020001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.139759144, 3.46944695e-18, 0.42}, {0, 0, 0, 1}, {0.217771557, 0.040001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.144454708, 0.06, 0.42}, {0, 0, 0, 1}, {0.212294204, 0.020001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.150944174, 0.095, 0.42}, {0, 0, 0, 1}, {0.20197791, 0.015001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.14858523, 0.119814752, 0.42}, {0, 0, 0, 1}, {0.187014488, 0.00981575184, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.143220209, -0.116583147, 0.43885201}, {0, 0, 0, 1}, {0.170098536, 0.00658414728, 0.00885300952}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.149845226, -0.095, 0.44}, {0, 0, 0, 1}, {0.189331143, 0.015001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.144253032, -0.06, 0.44}, {0, 0, 0, 1}, {0.200545515, 0.020001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.139604906, 0, 0.44}, {0, 0, 0, 1}, {0.206770675, 0.040001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.144272692, 0.06, 0.44}, {0, 0, 0, 1}, {0.200565143, 0.020001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.149852958, 0.095, 0.44}, {0, 0, 0, 1}, {0.189338878, 0.015001, 0.010001}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.143298926, 0.116631336, 0.438829959}, {0, 0, 0, 1}, {0.170177247, 0.00663233562, 0.00883095945}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.142650914, -0.0936823908, 0.45782881}, {0, 0, 0, 1}, {0.17058642, 0.0136833908, 0.00782980991}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.139385028, -0.06, 0.459896301}, {0, 0, 0, 1}, {0.184129271, 0.020001, 0.00989730093}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.136814288, 0, 0.460425726}, {0, 0, 0, 1}, {0.189388791, 0.040001, 0.0104267256}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.139395321, 0.06, 0.459895737}, {0, 0, 0, 1}, {0.184139567, 0.020001, 0.00989673704}, 0.0, 0},
+    {"yumi_body", ShapeType::box, {-0.142589179, 0.0936594495, 0.457828806}, {0, 0, 0, 1}, {0.170524678, 0.0136604495, 0.00782980603}, 0.0, 0},
+    {"yumi_link_1_r", ShapeType::cylinder, {0.00403380191, -0.00613540192, 0.0260584124}, {0, 0, 0.707106781, 0.707106781}, {0.0, 0.0, 0.0}, 0.0687401446, 0.0521188388},
+    {"yumi_link_1_r", ShapeType::box, {0.0172053467, -0.0424086948, 0.10051104}, {0, 0, 0, 1}, {0.0615407577, 0.0355923068, 0.0483952079}, 0.0, 0},
+    {"yumi_link_2_r", ShapeType::box, {-0.00552140957, 0.010907008, -0.0326340366}, {0.424040326, 0.562159351, -0.543812462, -0.456546463}, {0.0603507894, 0.0466867014, 0.0510582535}, 0.0, 0},
+    {"yumi_link_2_r", ShapeType::cylinder, {-0.0300000012, 0.113936573, 0}, {0.5, -0.5, -0.5, -0.5}, {0.0, 0.0, 0.0}, 0.0557353625, 0.117788705},
+    {"yumi_link_3_r", ShapeType::cylinder, {-0.0149535968, -0.0133935832, 0.0211533141}, {0, 0, 0.707106781, 0.707106781}, {0.0, 0.0, 0.0}, 0.0674748261, 0.042307446},
+    {"yumi_link_3_r", ShapeType::cylinder, {-0.0251425931, -0.0293410056, 0.0634587606}, {0, 0, 0.707106781, 0.707106781}, {0.0, 0.0, 0.0}, 0.0665546242, 0.042307447},
+    {"yumi_link_3_r", ShapeType::cylinder, {-0.0349352299, -0.0316128815, 0.105764207}, {0, 0, 0.707106781, 0.707106781}, {0.0, 0.0, 0.0}, 0.0572649567, 0.042307446},
+    {"yumi_link_4_r", ShapeType::capsule, {0.0109691093, 0.0120099646, -0.0233663489}, {-0.139966378, 0.541211061, 0.455072068, 0.693115728}, {0.0, 0.0, 0.0}, 0.0549270502, 0.0365504861},
+    {"yumi_link_4_r", ShapeType::cylinder, {0.0390551869, 0.105697591, -9.22663364e-08}, {0.5, -0.5, -0.5, -0.5}, {0.0, 0.0, 0.0}, 0.0478056671, 0.117836053},
+    {"yumi_link_5_r", ShapeType::cylinder, {-0.0016455861, -0.0107820159, 0.0225}, {0, 0, 0.707106781, 0.707106781}, {0.0, 0.0, 0.0}, 0.0524004007, 0.045002},
+    {"yumi_link_5_r", ShapeType::box, {-0.0113246884, -0.0484310938, 0.065}, {0, 0, 0, 1}, {0.0438317276, 0.0219320941, 0.020001}, 0.0, 0},
+    {"yumi_link_5_r", ShapeType::cylinder, {-0.019957168, -0.0287499998, 0.0975911009}, {0.5, -0.5, -0.5, -0.5}, {0.0, 0.0, 0.0}, 0.0366090609, 0.00450200031},
+    {"yumi_link_5_r", ShapeType::cylinder, {-0.0190322702, -0.0506187817, 0.0976829493}, {0.5, -0.5, -0.5, -0.5}, {0.0, 0.0, 0.0}, 0.0403687233, 0.0392395634},
+    {"yumi_link_6_r", ShapeType::cylinder, {0.0119506295, -0.00670537091, -0.050342242}, {0, 0, 0.707106781, 0.707106781}, {0.0, 0.0, 0.0}, 0.0439772045, 0.0328138602},
+    {"yumi_link_6_r", ShapeType::box, {0.0142038914, -0.0173949629, -0.00346815559}, {0, 0, 0.998414734, 0.0562851658}, {0.0495561155, 0.0490862105, 0.0304691563}, 0.0, 0},
+    {"yumi_link_7_r", ShapeType::box, {-9.27312068e-06, 7.66445784e-06, -0.00688750007}, {0, 0, 0.425980219, 0.904732476}, {0.0259227151, 0.0259106845, 0.00411349987}, 0.0, 0},
+    {"yumi_link_7_r", ShapeType::box, {5.15527004e-07, -4.41332266e-07, 0.0048625}, {0, 0, 0.418135308, 0.908384756}, {0.0264825962, 0.0264832748, 0.00763850019}, 0.0, 0},
+    {"gripper_r_base", ShapeType::cylinder, {3.76817373e-07, 0.00388033501, 0.0302603093}, {0, 0, 0.707106781, 0.707106781}, {0.0, 0.0, 0.0}, 0.0419420802, 0.0605235757},
+    {"gripper_r_base", ShapeType::box, {1.44048571e-06, 0.000319721168, 0.0768153673}, {0, 0, 0, 1}, {0.0392719166, 0.0304230261, 0.0162952702}, 0.0, 0},
+    {"gripper_r_finger_r", ShapeType::box, {-0.00544464181, 0.00608332385, 0.0260921677}, {0, 0, 0, 1}, {0.00544664181, 0.0105957207, 0.0260932538}, 0.0, 0},
+    {"gripper_r_finger_l", ShapeType::box, {-0.00544464181, 0.00608332385, 0.0260921677}, {0, 0, 0, 1}, {0.00544664181, 0.0105957207, 0.0260932538}, 0.0, 0},
+};
 // clang-format on
 
 }  // namespace plankton::kinematics::detail::yumi_data
@@ -6711,16 +6861,12 @@ namespace detail {
     j.acceleration = j.type == JointType::prismatic ? 2.0 : (big ? 6.9813 : 3.1416);
     s.joints.push_back(std::move(j));
   }
-  for (const auto& f : yumi_data::fits) {
-    if (std::string_view(f.link) == "yumi_body") {
-      // Three-box split of KINEMATICS.md §3.1 (bounds every triangle; 73.5 L instead of 113 L).
-      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3582, -0.1997, -0.100}, {0.1349, 0.1997, 0.100}));
-      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3598, -0.1171, 0.100}, {-0.0582, 0.1174, 0.300}));
-      s.shapes.emplace_back("yumi_body", Shape::box_from_aabb({-0.3607, -0.1302, 0.300}, {0.0881, 0.1302, 0.471}));
-      continue;
-    }
-    s.shapes.emplace_back(f.link, preferred_shape(f));
-    s.shapes.emplace_back(yumi_mirror_name(f.link), preferred_shape(f));
+  // Multi-primitive fit of the collision meshes (detail/yumi_data.hpp `shapes`, tools/gen_robot_data.py): 53 boxes
+  // for the body, 1-3 boxes/capsules/cylinders per arm link, each bounding its part of the mesh.
+  for (const auto& r : yumi_data::shapes) {
+    const Shape sh = to_shape(r);
+    s.shapes.emplace_back(r.link, sh);
+    if (std::string_view(r.link) != "yumi_body") s.shapes.emplace_back(yumi_mirror_name(r.link), sh);
   }
   for (const auto& p : yumi_data::disabled_pairs) s.allowed_pairs.emplace_back(p.a, p.b);
   return s;
@@ -6733,6 +6879,19 @@ namespace detail {
   Eigen::Matrix<double, 7, 1> q;
   q << 0.0, -2.2689280275926285, (a == Arm::left ? 1.0 : -1.0) * 2.356194490192345, 0.5235987755982988, 0.0,
       0.6981317007977318, 0.0;
+  return q;
+}
+
+/// plankton's tucked configuration of one arm (chain order), where an idle arm waits: ABB's calibration pose
+/// moved to the collision-free configuration with the largest self-clearance (4.0 mm, closest pair
+/// `yumi_link_5_*`/`gripper_*_base`) among 4000 seeded samples on a 0.01 rad grid around it, with both arms tucked
+/// (mirror images: joints 1, 7, 4, 6 change sign) and the TCP beside the body (left TCP at (0.127, 0.257, 0.264)
+/// in `yumi_body`). Checked against the body and the other tucked arm with the compiled fits, the SRDF pairs and
+/// `collision::yumi_checker_settings()` (tests/unit/collision/test_fits.cpp).
+[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_configuration(Arm a) noexcept {
+  const double s = a == Arm::left ? 1.0 : -1.0;
+  Eigen::Matrix<double, 7, 1> q;
+  q << s * 0.04, -1.85, s * 1.90, 0.58, s * 0.04, 1.25, s * -0.24;
   return q;
 }
 
@@ -6835,8 +6994,9 @@ class YumiArm : public SerialChain<7> {
 namespace plankton::kinematics {
 
 /// Free-joint (j7) sweep + locked 6R Levenberg-Marquardt IK for a `YumiArm` (kept by reference).
-class YumiIk {
+class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
  public:
+  using IkSolverBase<YumiIk, YumiArm>::ik_all;  // (target, options); ik_near comes from the base too
   using Config = YumiArm::Config;  ///< 7 joints, chain order
   using Result = IkResult<7>;      ///< result type
   static constexpr int free_index = 2;                     ///< chain position of yumi_joint_7_*
@@ -6920,15 +7080,6 @@ class YumiIk {
     sink.finish(exhausted);
     res.stats.seconds = clock.elapsed();
     return res;
-  }
-  /// `ik_all` seeded at the middle of the joint limits.
-  [[nodiscard]] Result ik_all(const Pose& target, const IkOptions& o = {}) const noexcept {
-    return ik_all(target, Config((r_.lower() + r_.upper()) / 2), o);
-  }
-  /// First solution: the unlocked iteration from the seed, then unlocked random restarts.
-  [[nodiscard]] Result ik_near(const Pose& target, const Config& seed, IkOptions o = {}) const noexcept {
-    o.first_only = true;
-    return ik_all(target, seed, o);
   }
   /// The model.
   [[nodiscard]] const YumiArm& robot() const noexcept { return r_; }
@@ -7807,6 +7958,8 @@ struct PlannerStats {
   std::uint64_t checks = 0;         ///< state checks counted by the checker (CountingChecker), else state_checks
   std::uint64_t batches = 0;        ///< BIT*: sampling batches; RRT-Connect: 0
   std::uint64_t goal_samples = 0;   ///< goal configurations obtained from a goal sampler
+  std::uint64_t candidate_paths = 0;  ///< lazy RRT-Connect: tree connections whose edges were then validated
+  std::uint64_t invalid_edges = 0;    ///< lazy RRT-Connect: unchecked tree edges found invalid (subtree removed)
   std::int64_t sample_ns = 0;       ///< time spent sampling
   std::int64_t nearest_ns = 0;      ///< time spent in nearest-neighbour queries and insertions
   std::int64_t check_ns = 0;        ///< time spent in the checker
@@ -8989,6 +9142,14 @@ template <class Space>
 /// ICRA 2000): two trees, one from the start and one from all goal configurations, grown alternately by
 /// EXTEND towards a random sample and CONNECT (repeated EXTEND) of the other tree towards the new state.
 ///
+/// With `RrtConnectSettings::lazy` (the default) tree edges are evaluated lazily (Bohlin & Kavraki, "Path
+/// planning using Lazy PRM", ICRA 2000; the same idea as Lazy RRT-Connect and OMPL's LazyRRT): EXTEND checks
+/// the new state only, and when the trees meet, the unchecked edges of the candidate path are motion-checked
+/// (newest first: they were grown greedily towards the other tree, so they fail most often). A valid edge is
+/// remembered as checked; an invalid one removes the subtree below it from its tree (its nodes leave the
+/// nearest-neighbour queries through a tag filter) and the search goes on. Only edges on candidate paths are
+/// ever checked, so the extensions that lead nowhere cost one state check instead of a whole segment.
+///
 /// Templated over space, checker (a MotionValidator), sampler and nearest-neighbour structure. The
 /// planner object keeps its trees between solves (capacity is reused); `solve` is deterministic per seed.
 
@@ -9014,6 +9175,14 @@ struct RrtConnectSettings {
   double range = 0.0;
   /// Try the straight segment start -> each goal before growing trees (one motion check per goal).
   bool try_direct = true;
+  /// Lazy edge evaluation (Bohlin & Kavraki 2000's lazy idea applied to RRT-Connect, as in Lazy RRT-Connect
+  /// / OMPL's LazyRRT): EXTEND checks only the new *state*; tree edges are collision-checked when the two
+  /// trees meet, and only the edges of the candidate path (unchecked ones only, newest first). An invalid
+  /// edge removes the subtree below it from its tree and the search continues. false (default): every
+  /// extension is motion-checked when it is made (Kuffner & LaValle 2000 as published). Lazy pays off when many
+  /// extensions lead nowhere (narrow passages); on open scenes the final path's checks dominate and eager
+  /// checking is as cheap or cheaper (docs/motion.md, benchmark).
+  bool lazy = false;
   /// With a goal sampler: probability per iteration of drawing one more goal configuration
   /// (always drawn while the goal tree is empty).
   double goal_sample_probability = 0.05;
@@ -9071,6 +9240,7 @@ class RrtConnect {
     const bool timed = settings_.time_phases;
     const std::uint64_t checks0 = checks_of(*checker_);
     dim_ = space_->dimension();
+    lazy_ = settings_.lazy;
     range_ = settings_.range > 0.0 ? settings_.range : 0.2 * space_->maximum_extent();
     metric_.assign(static_cast<std::size_t>(dim_), 0.0);
     auto finish = [&](Status s) -> Result& {
@@ -9157,21 +9327,25 @@ class RrtConnect {
         // CONNECT: extend b towards q_new until reached or trapped
         std::pair<std::uint32_t, bool> step{none, false};
         do {
-          step = extend(b, q_new, res.stats);
+          step = extend(b, q_new, res.stats, /*q_valid=*/true);
         } while (step.first != none && !step.second);
         if (step.second) {
           const std::uint32_t start_node = ta == 0 ? na : step.first;
           const std::uint32_t goal_node = ta == 0 ? step.first : na;
-          build_path(start_node, goal_node, res);
-          return finish(Status::solved);
+          if (!lazy_ || validate_candidate(start_node, goal_node, res.stats)) {
+            build_path(start_node, goal_node, res);
+            return finish(Status::solved);
+          }
         }
       }
       ta = 1 - ta;
     }
     if (clock.cancelled()) return finish(Status::cancelled);
     if (settings_.approximate_solutions && std::isfinite(best_approx)) {
+      std::uint32_t node = best_approx_node;
+      if (lazy_) node = approximate_node(res.stats);  // the closest node whose tree path is valid
       res.path.clear();
-      for (std::uint32_t n = best_approx_node; n != none; n = trees_[0].parent[n]) res.path.push_back(trees_[0].states[n]);
+      for (std::uint32_t n = node; n != none; n = trees_[0].parent[n]) res.path.push_back(trees_[0].states[n]);
       std::reverse(res.path.begin(), res.path.end());
       return finish(Status::approximate);
     }
@@ -9185,16 +9359,37 @@ class RrtConnect {
     NN nn;
     std::vector<State> states;
     std::vector<std::uint32_t> parent;
-    std::vector<std::uint32_t> root;  // goal index of the root this node descends from
+    std::vector<std::uint32_t> root;     // goal index of the root this node descends from
+    std::vector<std::uint8_t> alive;     // 0: removed (below an invalid edge); the NN filter skips it
+    std::vector<std::uint8_t> edge_ok;   // 1: the edge parent -> node is known valid (lazy mode)
+    std::size_t dead = 0;                // number of removed nodes
     void clear(int dim, std::size_t reserve) {
       nn.reset(dim);
       nn.reserve(reserve);
       states.clear();
       parent.clear();
       root.clear();
+      alive.clear();
+      edge_ok.clear();
+      dead = 0;
       states.reserve(reserve);
       parent.reserve(reserve);
       root.reserve(reserve);
+      alive.reserve(reserve);
+      edge_ok.reserve(reserve);
+    }
+    [[nodiscard]] NeighborFilter filter() const noexcept {
+      return dead == 0 ? NeighborFilter{} : NeighborFilter{alive.data(), 1};
+    }
+    // Remove node `c` and every node below it (children have larger ids than their parents).
+    void remove_subtree(std::uint32_t c) noexcept {
+      alive[c] = 0;
+      ++dead;
+      for (std::size_t k = c + 1; k < states.size(); ++k)
+        if (alive[k] && parent[k] != none && !alive[parent[k]]) {
+          alive[k] = 0;
+          ++dead;
+        }
     }
   };
 
@@ -9215,16 +9410,74 @@ class RrtConnect {
     t.states.push_back(q);
     t.parent.push_back(parent);
     t.root.push_back(parent == none ? root : t.root[parent]);
+    t.alive.push_back(1);
+    t.edge_ok.push_back(parent == none || !lazy_ ? 1 : 0);
     return id;
   }
   Neighbor nearest(const Tree& t, const State& q, PlannerStats& st) {
     detail::PhaseTimer tm(st.nearest_ns, settings_.time_phases);
     space_->to_metric(q, metric_.data());
-    return t.nn.nearest(metric_.data());
+    return t.nn.nearest(metric_.data(), t.filter());
+  }
+  // Lazy mode: motion-check the unchecked edges of the tree paths start_node -> start root and goal_node -> goal
+  // root, newest (highest id, i.e. most recently grown) first. True when all are valid; otherwise the subtree
+  // below the first invalid edge is removed.
+  bool validate_candidate(std::uint32_t start_node, std::uint32_t goal_node, PlannerStats& st) {
+    ++st.candidate_paths;
+    edges_.clear();
+    for (std::uint32_t n = start_node; trees_[0].parent[n] != none; n = trees_[0].parent[n])
+      if (!trees_[0].edge_ok[n]) edges_.push_back({0, n});
+    for (std::uint32_t n = goal_node; trees_[1].parent[n] != none; n = trees_[1].parent[n])
+      if (!trees_[1].edge_ok[n]) edges_.push_back({1, n});
+    // newest first: merge the two chains (each is already in decreasing id order) by decreasing id
+    std::stable_sort(edges_.begin(), edges_.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.node > y.node; });
+    for (const EdgeRef& e : edges_) {
+      Tree& t = trees_[e.tree];
+      // tree 0 edges run parent -> node (towards the goal), tree 1 edges node -> parent: check in path direction
+      const bool ok = e.tree == 0 ? check_motion(t.states[t.parent[e.node]], t.states[e.node], st)
+                                  : check_motion(t.states[e.node], t.states[t.parent[e.node]], st);
+      if (!ok) {
+        ++st.invalid_edges;
+        t.remove_subtree(e.node);
+        return false;
+      }
+      t.edge_ok[e.node] = 1;
+    }
+    return true;
+  }
+  // Lazy mode, approximate solutions: the alive start-tree node closest to the goal tree whose whole tree path
+  // is valid (validating chains of candidates in order of distance; invalid edges remove subtrees as above).
+  std::uint32_t approximate_node(PlannerStats& st) {
+    Tree& t = trees_[0];
+    for (;;) {
+      std::uint32_t best = 0;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (std::uint32_t n = 0; n < t.states.size(); ++n) {
+        if (!t.alive[n]) continue;
+        const double d = nearest(trees_[1], t.states[n], st).sq_dist;
+        if (d < best_d) {
+          best_d = d;
+          best = n;
+        }
+      }
+      bool ok = true;
+      for (std::uint32_t n = best; ok && t.parent[n] != none; n = t.parent[n]) {
+        if (t.edge_ok[n]) continue;
+        if (check_motion(t.states[t.parent[n]], t.states[n], st)) {
+          t.edge_ok[n] = 1;
+        } else {
+          ++st.invalid_edges;
+          t.remove_subtree(n);
+          ok = false;
+        }
+      }
+      if (ok) return best;  // terminates: every failure removes at least one node, the root never goes
+    }
   }
   // EXTEND (Kuffner & LaValle 2000, Fig. 2): step of at most `range` from the nearest node towards q.
   // Returns (new node or none when trapped, reached q).
-  std::pair<std::uint32_t, bool> extend(Tree& t, const State& q, PlannerStats& st) {
+  // `q_valid`: q is already known valid (CONNECT towards the other tree's new node): lazy mode skips its check.
+  std::pair<std::uint32_t, bool> extend(Tree& t, const State& q, PlannerStats& st, bool q_valid = false) {
     const Neighbor nb = nearest(t, q, st);
     const State& qn = t.states[nb.id];
     const double d = std::sqrt(nb.sq_dist);
@@ -9232,7 +9485,7 @@ class RrtConnect {
     const bool reach = d <= range_;
     if (!reach) space_->interpolate(qn, q, range_ / d, tmp_);
     const State& target = reach ? q : tmp_;
-    if (!check_motion(qn, target, st)) return {none, false};
+    if (lazy_ ? !((reach && q_valid) || check_state(target, st)) : !check_motion(qn, target, st)) return {none, false};
     const std::uint32_t id = add_node(t, target, nb.id, 0, st);
     return {id, reach};
   }
@@ -9254,8 +9507,13 @@ class RrtConnect {
   Samp sampler_;
   RrtConnectSettings settings_;
   Tree trees_[2];
+  struct EdgeRef {
+    std::uint32_t tree, node;
+  };
   std::vector<State> goals_;
+  std::vector<EdgeRef> edges_;
   std::vector<double> metric_;
+  bool lazy_ = true;
   State tmp_{};
   int dim_ = 0;
   double range_ = 1.0;
@@ -9637,6 +9895,2192 @@ template <class Checker, class State>
 }
 
 }  // namespace plankton::motion
+// #include <plankton/learning.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning.hpp
+/// Umbrella header of the learning module ("Learn and Link", Molina, Kumar & Srivastava, ICRA 2020):
+/// environments, the SE(2) robot, traces, input images, mu-criticality, Itti-Koch saliency, labels,
+/// clusters, rendering, the critical-region sampler and the multi-source planner. The libtorch
+/// encoder-decoder (training and inference) is included only when PLANKTON_WITH_TORCH is defined.
+
+// #include <plankton/learning/clusters.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/clusters.hpp
+/// Binary critical-region labels and their clusters: binning of a saliency map into high/low saliency
+/// (free pixels only), 8-connected component clustering (Rosenfeld & Pfaltz 1966) of critical pixels,
+/// cluster scoring by mu-criticality against held-out traces (thesis sec. 5.2) and the random-region
+/// baseline of the same total area.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+// #include <plankton/learning/criticality.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/criticality.hpp
+/// mu-criticality (Molina, Kumar & Srivastava, "Learn and Link: Learning critical regions for efficient
+/// planning", ICRA 2020, Def. 1): mu(r) = f(r) / v(r), where f(r) is the fraction of observed solution
+/// paths that pass through region r and v(r) the measure of r under uniform sampling of the free space.
+/// Paths are projected onto the workspace (the robot's reference point, here its centre).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+// #include <plankton/learning/image.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/image.hpp
+/// A single-channel float image on the workspace grid, the pixel <-> workspace mapping, and binary PGM
+/// (P5) read/write for datasets. Pixel (i, j) is column i (x) and row j (y, row 0 at y = 0: workspace
+/// orientation; PNG rendering flips it so that y points up on screen).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+
+namespace plankton::learning {
+
+/// A width x height image of floats (row-major, row j = y index).
+struct Image {
+  int width = 0;            ///< columns
+  int height = 0;           ///< rows
+  std::vector<float> data;  ///< width * height values
+  /// Image of the given size filled with `value`.
+  Image(int w, int h, float value = 0.0f) : width(w), height(h), data(static_cast<std::size_t>(w) * h, value) {}
+  /// Empty image.
+  Image() = default;
+  /// Pixel (i, j) (column, row).
+  [[nodiscard]] float& at(int i, int j) noexcept { return data[static_cast<std::size_t>(j) * width + i]; }
+  /// Pixel (i, j) (column, row).
+  [[nodiscard]] float at(int i, int j) const noexcept { return data[static_cast<std::size_t>(j) * width + i]; }
+  /// Number of pixels.
+  [[nodiscard]] std::size_t size() const noexcept { return data.size(); }
+  /// Largest value (0 for an empty image).
+  [[nodiscard]] float max() const noexcept { return data.empty() ? 0.0f : *std::max_element(data.begin(), data.end()); }
+  /// Smallest value (0 for an empty image).
+  [[nodiscard]] float min() const noexcept { return data.empty() ? 0.0f : *std::min_element(data.begin(), data.end()); }
+};
+
+/// Maps workspace coordinates to pixels of a W x H grid over [0, width] x [0, height].
+struct PixelGrid {
+  int columns = 128;       ///< pixels along x
+  int rows = 128;          ///< pixels along y
+  double width = 10.0;     ///< workspace x extent
+  double height = 10.0;    ///< workspace y extent
+  /// Pixel side along x.
+  [[nodiscard]] double dx() const noexcept { return width / columns; }
+  /// Pixel side along y.
+  [[nodiscard]] double dy() const noexcept { return height / rows; }
+  /// Column of x (clamped to the grid).
+  [[nodiscard]] int column_of(double x) const noexcept {
+    return std::clamp(static_cast<int>(std::floor(x / dx())), 0, columns - 1);
+  }
+  /// Row of y (clamped to the grid).
+  [[nodiscard]] int row_of(double y) const noexcept { return std::clamp(static_cast<int>(std::floor(y / dy())), 0, rows - 1); }
+  /// Workspace x of the centre of column i.
+  [[nodiscard]] double center_x(int i) const noexcept { return (i + 0.5) * dx(); }
+  /// Workspace y of the centre of row j.
+  [[nodiscard]] double center_y(int j) const noexcept { return (j + 0.5) * dy(); }
+  /// Area of one pixel.
+  [[nodiscard]] double pixel_area() const noexcept { return dx() * dy(); }
+};
+
+/// Write `img` as an 8-bit binary PGM (P5), values mapped linearly from [lo, hi] to [0, 255], row 0 first.
+/// @throws InputError `plankton.learning.io` when the file cannot be written.
+inline void write_pgm(const Image& img, const std::string& path, float lo = 0.0f, float hi = 1.0f) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, "cannot write file");
+  f << "P5\n" << img.width << " " << img.height << "\n255\n";
+  std::vector<unsigned char> row(static_cast<std::size_t>(img.width));
+  const float scale = hi > lo ? 255.0f / (hi - lo) : 0.0f;
+  for (int j = 0; j < img.height; ++j) {
+    for (int i = 0; i < img.width; ++i)
+      row[static_cast<std::size_t>(i)] =
+          static_cast<unsigned char>(std::clamp(std::lround((img.at(i, j) - lo) * scale), 0L, 255L));
+    f.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size()));
+  }
+}
+
+/// Read an 8-bit binary PGM (P5) written by write_pgm(); values scaled to [0, 1].
+/// @throws InputError `plankton.learning.io` (unreadable) or `plankton.learning.pgm` (not an 8-bit P5 file).
+[[nodiscard]] inline Image read_pgm(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, "cannot read file");
+  std::string magic;
+  int w = 0, h = 0, maxv = 0;
+  f >> magic >> w >> h >> maxv;
+  if (magic != "P5" || w <= 0 || h <= 0 || w > 8192 || h > 8192 || maxv != 255)
+    plankton::detail::throw_input_error("plankton.learning.pgm", {path, 1, 0, ""}, "expected an 8-bit binary PGM (P5)");
+  f.get();
+  Image img(w, h);
+  std::vector<unsigned char> buf(static_cast<std::size_t>(w) * h);
+  f.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+  if (f.gcount() != static_cast<std::streamsize>(buf.size()))
+    plankton::detail::throw_input_error("plankton.learning.pgm", {path, 0, 0, ""}, "truncated PGM data");
+  for (std::size_t k = 0; k < buf.size(); ++k) img.data[k] = static_cast<float>(buf[k]) / 255.0f;
+  return img;
+}
+
+}  // namespace plankton::learning
+// #include <plankton/learning/se2.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/se2.hpp
+/// The SE(2) rigid-body robot of the learning module as a motion-layer space and validity checker:
+/// configurations (x, y, theta) in a `motion::JointSpace<3>` (theta in [-pi, pi], not wrapped: the
+/// planner turns the other way round instead of crossing +-pi), and an exact rectangle-vs-rectangles
+/// checker (separating axis theorem, Gottschalk, Lin & Manocha 1996) that counts its checks.
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include <Eigen/Core>
+
+// #include <plankton/learning/environment.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/environment.hpp
+/// 2-D workspaces with axis-aligned rectangular obstacles and a rectangular SE(2) robot, a seeded
+/// generator of narrow-passage families (walls with gaps, rooms and doors, corridors through a block,
+/// random clutter) and JSON save/load. The workspace is [0, width] x [0, height] (metres, y up).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+// #include <plankton/learning/detail/json.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/detail/json.hpp
+/// A minimal JSON reader (RFC 8259 values: objects, arrays, numbers, strings, true/false/null) for the
+/// learning module's small files (environments, dataset indexes), so the module needs only Eigen.
+/// Errors are `plankton::InputError` with id `plankton.learning.json.syntax` and line/column.
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::learning::detail {
+
+/// One parsed JSON value.
+struct JsonValue {
+  /// Kind of value.
+  enum class Type { null, boolean, number, string, array, object };
+  Type type = Type::null;                               ///< kind
+  bool boolean = false;                                 ///< value when boolean
+  double number = 0.0;                                  ///< value when number
+  std::string string;                                   ///< value when string
+  std::vector<JsonValue> array;                         ///< elements when array
+  std::vector<std::pair<std::string, JsonValue>> object;  ///< members (in file order) when object
+  int line = 0;                                         ///< 1-based line where the value starts
+  int column = 0;                                       ///< 1-based column where the value starts
+
+  /// Member `key` or null when absent (objects only).
+  [[nodiscard]] const JsonValue* find(const std::string& key) const noexcept {
+    for (const auto& [k, v] : object)
+      if (k == key) return &v;
+    return nullptr;
+  }
+};
+
+/// Recursive-descent JSON parser over a string.
+class JsonParser {
+ public:
+  /// Parse `text`; `file` names it in errors.
+  JsonParser(std::string text, std::string file) : s_(std::move(text)), file_(std::move(file)) {}
+
+  /// Parse one value followed only by whitespace.
+  /// @throws InputError `plankton.learning.json.syntax`.
+  JsonValue parse() {
+    JsonValue v = value(0);
+    skip_ws();
+    if (i_ != s_.size()) fail("unexpected trailing characters");
+    return v;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& msg) const {
+    plankton::detail::throw_input_error("plankton.learning.json.syntax", {file_, line_, col_, ""}, msg);
+  }
+  void advance() {
+    if (s_[i_] == '\n') {
+      ++line_;
+      col_ = 1;
+    } else {
+      ++col_;
+    }
+    ++i_;
+  }
+  void skip_ws() {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) advance();
+  }
+  void expect(char c) {
+    skip_ws();
+    if (i_ >= s_.size() || s_[i_] != c) fail(std::string("expected '") + c + "'");
+    advance();
+  }
+  bool literal(const char* word) {
+    std::size_t n = std::char_traits<char>::length(word);
+    if (s_.compare(i_, n, word) != 0) return false;
+    for (std::size_t k = 0; k < n; ++k) advance();
+    return true;
+  }
+  std::string str() {
+    expect('"');
+    std::string out;
+    while (true) {
+      if (i_ >= s_.size()) fail("unterminated string");
+      const char c = s_[i_];
+      if (c == '"') {
+        advance();
+        return out;
+      }
+      if (c == '\\') {
+        advance();
+        if (i_ >= s_.size()) fail("unterminated escape");
+        const char e = s_[i_];
+        switch (e) {
+          case '"': out += '"'; break;
+          case '\\': out += '\\'; break;
+          case '/': out += '/'; break;
+          case 'b': out += '\b'; break;
+          case 'f': out += '\f'; break;
+          case 'n': out += '\n'; break;
+          case 'r': out += '\r'; break;
+          case 't': out += '\t'; break;
+          case 'u': {
+            if (i_ + 4 >= s_.size()) fail("bad \\u escape");
+            const unsigned long cp = std::strtoul(s_.substr(i_ + 1, 4).c_str(), nullptr, 16);
+            for (int k = 0; k < 4; ++k) advance();
+            if (cp < 0x80) {
+              out += static_cast<char>(cp);
+            } else if (cp < 0x800) {
+              out += static_cast<char>(0xC0 | (cp >> 6));
+              out += static_cast<char>(0x80 | (cp & 0x3F));
+            } else {
+              out += static_cast<char>(0xE0 | (cp >> 12));
+              out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+              out += static_cast<char>(0x80 | (cp & 0x3F));
+            }
+            break;
+          }
+          default: fail(std::string("bad escape '\\") + e + "'");
+        }
+        advance();
+        continue;
+      }
+      out += c;
+      advance();
+    }
+  }
+  JsonValue value(int depth) {
+    if (depth > 64) fail("nesting too deep");
+    skip_ws();
+    if (i_ >= s_.size()) fail("unexpected end of input");
+    JsonValue v;
+    v.line = line_;
+    v.column = col_;
+    const char c = s_[i_];
+    if (c == '{') {
+      v.type = JsonValue::Type::object;
+      advance();
+      skip_ws();
+      if (i_ < s_.size() && s_[i_] == '}') {
+        advance();
+        return v;
+      }
+      while (true) {
+        skip_ws();
+        std::string key = str();
+        expect(':');
+        v.object.emplace_back(std::move(key), value(depth + 1));
+        skip_ws();
+        if (i_ < s_.size() && s_[i_] == ',') {
+          advance();
+          continue;
+        }
+        expect('}');
+        return v;
+      }
+    }
+    if (c == '[') {
+      v.type = JsonValue::Type::array;
+      advance();
+      skip_ws();
+      if (i_ < s_.size() && s_[i_] == ']') {
+        advance();
+        return v;
+      }
+      while (true) {
+        v.array.push_back(value(depth + 1));
+        skip_ws();
+        if (i_ < s_.size() && s_[i_] == ',') {
+          advance();
+          continue;
+        }
+        expect(']');
+        return v;
+      }
+    }
+    if (c == '"') {
+      v.type = JsonValue::Type::string;
+      v.string = str();
+      return v;
+    }
+    if (literal("true")) {
+      v.type = JsonValue::Type::boolean;
+      v.boolean = true;
+      return v;
+    }
+    if (literal("false")) {
+      v.type = JsonValue::Type::boolean;
+      return v;
+    }
+    if (literal("null")) return v;
+    if (c == '-' || (c >= '0' && c <= '9')) {
+      const char* begin = s_.c_str() + i_;
+      char* end = nullptr;
+      v.type = JsonValue::Type::number;
+      v.number = std::strtod(begin, &end);
+      if (end == begin) fail("bad number");
+      const auto n = static_cast<std::size_t>(end - begin);
+      for (std::size_t k = 0; k < n; ++k) advance();
+      return v;
+    }
+    fail(std::string("unexpected character '") + c + "'");
+  }
+
+  std::string s_;
+  std::string file_;
+  std::size_t i_ = 0;
+  int line_ = 1, col_ = 1;
+};
+
+/// Parse JSON text (`file` names it in error messages).
+[[nodiscard]] inline JsonValue parse_json(std::string text, std::string file) {
+  return JsonParser(std::move(text), std::move(file)).parse();
+}
+
+/// JSON string literal of `s` (quotes and escapes).
+[[nodiscard]] inline std::string json_quote(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+/// Shortest round-tripping decimal form of `x` (17 significant digits, trailing zeros trimmed).
+[[nodiscard]] inline std::string json_number(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  // prefer a shorter form when it round-trips
+  for (int prec = 6; prec < 17; ++prec) {
+    char b2[40];
+    std::snprintf(b2, sizeof b2, "%.*g", prec, x);
+    if (std::strtod(b2, nullptr) == x) return b2;
+  }
+  return buf;
+}
+
+}  // namespace plankton::learning::detail
+
+namespace plankton::learning {
+
+/// An axis-aligned rectangle [x0, x1] x [y0, y1].
+struct Rect {
+  double x0 = 0.0;  ///< left
+  double y0 = 0.0;  ///< bottom
+  double x1 = 0.0;  ///< right
+  double y1 = 0.0;  ///< top
+  /// Area (0 for degenerate rectangles).
+  [[nodiscard]] double area() const noexcept { return std::max(0.0, x1 - x0) * std::max(0.0, y1 - y0); }
+  /// True when the closed rectangles overlap with positive area.
+  [[nodiscard]] bool overlaps(const Rect& o) const noexcept {
+    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+  /// True when (x, y) lies inside (closed).
+  [[nodiscard]] bool contains(double x, double y) const noexcept { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+  /// Equality (exact).
+  friend bool operator==(const Rect&, const Rect&) = default;
+};
+
+/// The family an environment was drawn from.
+enum class EnvironmentKind : std::uint8_t {
+  wall_gap,   ///< one or two walls across the workspace, each with one narrow gap
+  rooms,      ///< four rooms separated by a cross of walls with narrow doors
+  corridor,   ///< a thick block across the workspace with a narrow corridor through it
+  clutter,    ///< random rectangles (mostly wide passages)
+};
+
+/// Stable lowercase name ("wall_gap", "rooms", "corridor", "clutter").
+[[nodiscard]] constexpr std::string_view to_string(EnvironmentKind k) noexcept {
+  switch (k) {
+    case EnvironmentKind::wall_gap: return "wall_gap";
+    case EnvironmentKind::rooms: return "rooms";
+    case EnvironmentKind::corridor: return "corridor";
+    case EnvironmentKind::clutter: return "clutter";
+  }
+  return "unknown";
+}
+
+/// Parse a kind name; false when unknown.
+[[nodiscard]] inline bool parse_kind(std::string_view s, EnvironmentKind& out) noexcept {
+  for (auto k : {EnvironmentKind::wall_gap, EnvironmentKind::rooms, EnvironmentKind::corridor, EnvironmentKind::clutter})
+    if (to_string(k) == s) {
+      out = k;
+      return true;
+    }
+  return false;
+}
+
+/// A rectangular rigid robot moving in the plane (configuration x, y, theta; the centre is the origin).
+struct RectRobot {
+  double length = 0.8;  ///< extent along the robot's x axis (metres)
+  double width = 0.3;   ///< extent along the robot's y axis (metres)
+  /// Equality (exact).
+  friend bool operator==(const RectRobot&, const RectRobot&) = default;
+};
+
+/// A workspace: bounds, obstacles and the robot that moves in it.
+struct Environment {
+  std::string name = "env";                      ///< label (file stem)
+  EnvironmentKind kind = EnvironmentKind::clutter;  ///< generator family
+  std::uint64_t seed = 0;                        ///< generator seed (0 for hand-made environments)
+  double width = 10.0;                           ///< workspace x extent
+  double height = 10.0;                          ///< workspace y extent
+  RectRobot robot{};                             ///< the robot
+  std::vector<Rect> obstacles;                   ///< obstacles (may overlap, may touch the border)
+  /// Equality (exact).
+  friend bool operator==(const Environment&, const Environment&) = default;
+};
+
+/// Settings of generate_environment(); lengths in metres.
+struct GeneratorSettings {
+  double size = 10.0;         ///< square workspace side
+  double gap_min = 0.42;      ///< narrowest passage (must exceed the robot width)
+  double gap_max = 0.6;       ///< widest narrow passage
+  double wall_min = 0.3;      ///< thinnest wall
+  double wall_max = 0.6;      ///< thickest wall
+  RectRobot robot{};          ///< robot placed in the environment
+  int clutter_min = 6;        ///< clutter: fewest rectangles
+  int clutter_max = 12;       ///< clutter: most rectangles
+};
+
+namespace detail {
+// A wall from `a` to `b` along one axis at position `pos` with thickness `t`, with openings
+// [gap_lo_k, gap_hi_k] cut out. vertical = wall parallel to y.
+inline void add_wall(std::vector<Rect>& out, bool vertical, double pos, double t, double a, double b,
+                     std::vector<std::pair<double, double>> gaps) {
+  std::sort(gaps.begin(), gaps.end());
+  double cur = a;
+  auto emit = [&](double lo, double hi) {
+    if (hi - lo <= 1e-9) return;
+    if (vertical)
+      out.push_back({pos - t / 2, lo, pos + t / 2, hi});
+    else
+      out.push_back({lo, pos - t / 2, hi, pos + t / 2});
+  };
+  for (const auto& [glo, ghi] : gaps) {
+    emit(cur, glo);
+    cur = std::max(cur, ghi);
+  }
+  emit(cur, b);
+}
+}  // namespace detail
+
+/// Draw an environment of family `kind` from `seed` (same seed, same environment on every platform).
+[[nodiscard]] inline Environment generate_environment(EnvironmentKind kind, std::uint64_t seed,
+                                                      const GeneratorSettings& gs = {}) {
+  Rng rng(seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(kind) + 1);
+  Environment env;
+  env.kind = kind;
+  env.seed = seed;
+  env.width = env.height = gs.size;
+  env.robot = gs.robot;
+  env.name = std::string(to_string(kind)) + "_" + std::to_string(seed);
+  const double S = gs.size;
+  auto gap = [&] { return rng.uniform(gs.gap_min, gs.gap_max); };
+  auto wall = [&] { return rng.uniform(gs.wall_min, gs.wall_max); };
+  switch (kind) {
+    case EnvironmentKind::wall_gap: {
+      const int walls = 1 + static_cast<int>(rng.below(2));
+      const bool vertical = rng.bernoulli(0.5);
+      for (int w = 0; w < walls; ++w) {
+        const double pos = walls == 1 ? rng.uniform(0.35 * S, 0.65 * S)
+                                      : (w == 0 ? rng.uniform(0.25 * S, 0.4 * S) : rng.uniform(0.6 * S, 0.75 * S));
+        const double g = gap();
+        const double c = rng.uniform(0.15 * S, 0.85 * S);
+        detail::add_wall(env.obstacles, vertical, pos, wall(), 0.0, S, {{c - g / 2, c + g / 2}});
+      }
+      break;
+    }
+    case EnvironmentKind::rooms: {
+      const double px = rng.uniform(0.35 * S, 0.65 * S), py = rng.uniform(0.35 * S, 0.65 * S);
+      const double tx = wall(), ty = wall();
+      // vertical wall x = px: doors below and above py; horizontal wall y = py: doors left and right of px
+      auto door = [&](double lo, double hi) {
+        const double g = gap();
+        const double c = rng.uniform(lo + 0.5 + g / 2, hi - 0.5 - g / 2);
+        return std::pair<double, double>{c - g / 2, c + g / 2};
+      };
+      std::vector<std::pair<double, double>> vg{door(0.0, py - ty / 2), door(py + ty / 2, S)};
+      std::vector<std::pair<double, double>> hg{door(0.0, px - tx / 2), door(px + tx / 2, S)};
+      // close one of the four doors at random (rooms stay connected through the other three)
+      const auto closed = rng.below(4);
+      if (closed < 2) vg.erase(vg.begin() + static_cast<std::ptrdiff_t>(closed));
+      else hg.erase(hg.begin() + static_cast<std::ptrdiff_t>(closed - 2));
+      detail::add_wall(env.obstacles, true, px, tx, 0.0, S, vg);
+      detail::add_wall(env.obstacles, false, py, ty, 0.0, S, hg);
+      break;
+    }
+    case EnvironmentKind::corridor: {
+      const bool vertical = rng.bernoulli(0.5);
+      const double thick = rng.uniform(0.15 * S, 0.3 * S);
+      const double pos = rng.uniform(0.35 * S, 0.65 * S);
+      const double g = gap();
+      const double c = rng.uniform(0.2 * S, 0.8 * S);
+      detail::add_wall(env.obstacles, vertical, pos, thick, 0.0, S, {{c - g / 2, c + g / 2}});
+      break;
+    }
+    case EnvironmentKind::clutter: {
+      const int n = static_cast<int>(rng.integer(gs.clutter_min, gs.clutter_max));
+      for (int k = 0; k < n; ++k) {
+        const double w = rng.uniform(0.05 * S, 0.2 * S), h = rng.uniform(0.05 * S, 0.2 * S);
+        const double x = rng.uniform(0.0, S - w), y = rng.uniform(0.0, S - h);
+        env.obstacles.push_back({x, y, x + w, y + h});
+      }
+      break;
+    }
+  }
+  return env;
+}
+
+/// The environment as JSON: {"name", "kind", "seed", "width", "height", "robot": {"length", "width"},
+/// "obstacles": [[x0, y0, x1, y1], ...]}.
+[[nodiscard]] inline std::string to_json(const Environment& env) {
+  using detail::json_number;
+  std::ostringstream os;
+  os << "{\n  \"name\": " << detail::json_quote(env.name) << ",\n  \"kind\": \"" << to_string(env.kind)
+     << "\",\n  \"seed\": " << env.seed << ",\n  \"width\": " << json_number(env.width)
+     << ",\n  \"height\": " << json_number(env.height) << ",\n  \"robot\": {\"length\": "
+     << json_number(env.robot.length) << ", \"width\": " << json_number(env.robot.width)
+     << "},\n  \"obstacles\": [";
+  for (std::size_t i = 0; i < env.obstacles.size(); ++i) {
+    const Rect& r = env.obstacles[i];
+    os << (i ? ",\n    [" : "\n    [") << json_number(r.x0) << ", " << json_number(r.y0) << ", "
+       << json_number(r.x1) << ", " << json_number(r.y1) << "]";
+  }
+  os << (env.obstacles.empty() ? "]\n}\n" : "\n  ]\n}\n");
+  return os.str();
+}
+
+/// Parse an environment from JSON text (`file` names it in errors).
+/// @throws InputError `plankton.learning.json.syntax` (malformed JSON) or `plankton.learning.env.field`
+/// (missing/wrong field, with the field path and line/column).
+[[nodiscard]] inline Environment environment_from_json(const std::string& text, const std::string& file = "<string>") {
+  const detail::JsonValue root = detail::parse_json(text, file);
+  using T = detail::JsonValue::Type;
+  auto bad = [&](const detail::JsonValue& v, const std::string& field, const std::string& msg) {
+    plankton::detail::throw_input_error("plankton.learning.env.field", {file, v.line, v.column, field}, msg);
+  };
+  if (root.type != T::object) bad(root, "", "expected a JSON object");
+  auto number = [&](const detail::JsonValue& obj, const std::string& key, const std::string& path, bool required,
+                    double dflt) {
+    const detail::JsonValue* v = obj.find(key);
+    if (!v) {
+      if (required) bad(obj, path, "missing field '" + key + "'");
+      return dflt;
+    }
+    if (v->type != T::number || !std::isfinite(v->number)) bad(*v, path, "expected a finite number");
+    return v->number;
+  };
+  Environment env;
+  if (const auto* n = root.find("name")) {
+    if (n->type != T::string) bad(*n, "name", "expected a string");
+    env.name = n->string;
+  }
+  if (const auto* k = root.find("kind")) {
+    if (k->type != T::string || !parse_kind(k->string, env.kind))
+      bad(*k, "kind", "expected one of wall_gap, rooms, corridor, clutter");
+  }
+  env.seed = static_cast<std::uint64_t>(std::max(0.0, number(root, "seed", "seed", false, 0.0)));
+  env.width = number(root, "width", "width", true, 0.0);
+  env.height = number(root, "height", "height", true, 0.0);
+  if (!(env.width > 0) || !(env.height > 0)) bad(root, "width", "width and height must be > 0");
+  if (const auto* r = root.find("robot")) {
+    if (r->type != T::object) bad(*r, "robot", "expected an object {\"length\", \"width\"}");
+    env.robot.length = number(*r, "length", "robot.length", true, 0.0);
+    env.robot.width = number(*r, "width", "robot.width", true, 0.0);
+    if (!(env.robot.length > 0) || !(env.robot.width > 0)) bad(*r, "robot", "robot length and width must be > 0");
+  }
+  const auto* obs = root.find("obstacles");
+  if (!obs) bad(root, "obstacles", "missing field 'obstacles'");
+  if (obs->type != T::array) bad(*obs, "obstacles", "expected an array of [x0, y0, x1, y1]");
+  for (std::size_t i = 0; i < obs->array.size(); ++i) {
+    const auto& o = obs->array[i];
+    const std::string path = "obstacles[" + std::to_string(i) + "]";
+    if (o.type != T::array || o.array.size() != 4) bad(o, path, "expected [x0, y0, x1, y1]");
+    double c[4];
+    for (int k = 0; k < 4; ++k) {
+      const auto& e = o.array[static_cast<std::size_t>(k)];
+      if (e.type != T::number || !std::isfinite(e.number)) bad(e, path, "expected four finite numbers");
+      c[k] = e.number;
+    }
+    if (!(c[0] < c[2]) || !(c[1] < c[3])) bad(o, path, "expected x0 < x1 and y0 < y1");
+    env.obstacles.push_back({c[0], c[1], c[2], c[3]});
+  }
+  return env;
+}
+
+/// Write `env` as JSON to `path`.
+/// @throws InputError `plankton.learning.io` when the file cannot be written.
+inline void save_environment(const Environment& env, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, "cannot write file");
+  f << to_json(env);
+}
+
+/// Read an environment JSON file.
+/// @throws InputError `plankton.learning.io` (unreadable) or the ids of environment_from_json().
+[[nodiscard]] inline Environment load_environment(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, "cannot read file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return environment_from_json(ss.str(), path);
+}
+
+}  // namespace plankton::learning
+
+namespace plankton::learning {
+
+/// Configuration space of the SE(2) robot: (x, y, theta).
+using Se2Space = motion::JointSpace<3>;
+/// An SE(2) configuration (x, y, theta).
+using Se2State = Se2Space::State;
+
+/// The SE(2) space of `env`: x in [0, width], y in [0, height], theta in [-pi, pi]; theta is weighted by
+/// (robot length / 2)^2 so that a unit of distance is about a metre of corner motion.
+[[nodiscard]] inline Se2Space make_se2_space(const Environment& env) {
+  const double r = 0.5 * env.robot.length;
+  return Se2Space(Se2State(0.0, 0.0, -std::numbers::pi), Se2State(env.width, env.height, std::numbers::pi),
+                  Se2State(1.0, 1.0, r * r));
+}
+
+/// Exact validity of the rectangle robot in an environment: the robot (an oriented rectangle) must lie
+/// inside the workspace and overlap no obstacle. Counts checks (a `motion::CountingChecker`).
+class Se2Checker {
+ public:
+  /// Check against `env` (kept by reference).
+  explicit Se2Checker(const Environment& env) noexcept : env_(&env) {}
+
+  /// True when configuration q = (x, y, theta) is collision-free and inside the workspace.
+  [[nodiscard]] bool is_valid(const Se2State& q) noexcept {
+    ++checks_;
+    return valid_at(q[0], q[1], q[2]);
+  }
+  /// Validity without counting (for rendering and tests).
+  [[nodiscard]] bool valid_at(double x, double y, double theta) const noexcept {
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double hl = 0.5 * env_->robot.length, hw = 0.5 * env_->robot.width;
+    // half extents of the robot's axis-aligned bounding box
+    const double ex = std::abs(c) * hl + std::abs(s) * hw, ey = std::abs(s) * hl + std::abs(c) * hw;
+    if (x - ex < 0.0 || x + ex > env_->width || y - ey < 0.0 || y + ey > env_->height) return false;
+    for (const Rect& r : env_->obstacles) {
+      // axes of the world: AABB overlap
+      const double rcx = 0.5 * (r.x0 + r.x1), rcy = 0.5 * (r.y0 + r.y1);
+      const double rhx = 0.5 * (r.x1 - r.x0), rhy = 0.5 * (r.y1 - r.y0);
+      const double dx = rcx - x, dy = rcy - y;
+      if (std::abs(dx) >= ex + rhx || std::abs(dy) >= ey + rhy) continue;
+      // axes of the robot: project the obstacle onto the robot's x and y axes
+      const double px = std::abs(dx * c + dy * s), py = std::abs(-dx * s + dy * c);
+      const double ox = std::abs(c) * rhx + std::abs(s) * rhy, oy = std::abs(s) * rhx + std::abs(c) * rhy;
+      if (px >= hl + ox || py >= hw + oy) continue;
+      return false;
+    }
+    return true;
+  }
+  /// State checks made.
+  [[nodiscard]] std::uint64_t checks() const noexcept { return checks_; }
+  /// Zero the counter.
+  void reset_counters() noexcept { checks_ = 0; }
+  /// The environment.
+  [[nodiscard]] const Environment& environment() const noexcept { return *env_; }
+
+ private:
+  const Environment* env_;
+  std::uint64_t checks_ = 0;
+};
+
+/// The motion validator used throughout the module: segments discretised at `resolution`
+/// (L-infinity over x, y in metres and theta in radians).
+using Se2MotionValidator = motion::DiscreteMotionValidator<Se2Space, Se2Checker>;
+
+/// Default motion-check resolution (metres / radians between checked states).
+inline constexpr double default_se2_resolution = 0.04;
+
+}  // namespace plankton::learning
+// #include <plankton/learning/traces.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/traces.hpp
+/// Motion traces: random valid start/goal queries in an environment solved by plankton's RRT-Connect
+/// (uniform sampling) and shortened by shortcutting (`motion::simplify_path`). The traces are the
+/// "observed solution paths" from which criticality is measured.
+
+#include <cstdint>
+#include <vector>
+
+
+namespace plankton::learning {
+
+/// One solved query.
+struct Trace {
+  Se2State start = Se2State::Zero();  ///< query start
+  Se2State goal = Se2State::Zero();   ///< query goal
+  std::vector<Se2State> path;    ///< shortcut solution path start..goal
+};
+
+/// Settings of generate_traces().
+struct TraceSettings {
+  int queries = 50;                  ///< queries attempted per environment
+  double seconds_per_query = 2.0;    ///< wall-time budget of one RRT-Connect solve
+  std::uint64_t iterations_per_query = 200000;  ///< iteration budget of one solve
+  double resolution = default_se2_resolution;   ///< motion-check resolution
+  motion::SimplifySettings simplify{};          ///< shortcutting
+  int max_draws = 10000;             ///< attempts to draw one valid random configuration
+};
+
+/// The traces of one environment.
+struct TraceSet {
+  std::vector<Trace> traces;  ///< solved queries
+  int attempted = 0;          ///< queries attempted
+  int unsolved = 0;           ///< queries RRT-Connect did not solve within the budget (not in `traces`)
+};
+
+/// A uniformly random valid configuration (false after `max_draws` failed attempts).
+[[nodiscard]] inline bool random_valid_state(const Se2Space& space, Se2Checker& checker, Rng& rng, Se2State& out,
+                                             int max_draws = 10000) noexcept {
+  motion::UniformSampler<Se2Space> sampler(space);
+  for (int k = 0; k < max_draws; ++k) {
+    sampler.sample(rng, out);
+    if (checker.valid_at(out[0], out[1], out[2])) return true;
+  }
+  return false;
+}
+
+/// Solve `settings.queries` random valid queries in `env` with RRT-Connect + shortcutting (seeded).
+[[nodiscard]] inline TraceSet generate_traces(const Environment& env, const TraceSettings& settings, std::uint64_t seed) {
+  const Se2Space space = make_se2_space(env);
+  Se2Checker checker(env);
+  Se2MotionValidator validator(space, checker, settings.resolution);
+  motion::RrtConnect<Se2Space, Se2MotionValidator> planner(space, validator);
+  Rng rng(seed);
+  TraceSet out;
+  Budget budget;
+  budget.seconds = settings.seconds_per_query;
+  budget.iterations = settings.iterations_per_query;
+  for (int q = 0; q < settings.queries; ++q) {
+    Se2State a, b;
+    if (!random_valid_state(space, checker, rng, a, settings.max_draws) ||
+        !random_valid_state(space, checker, rng, b, settings.max_draws))
+      break;  // (almost) no free space
+    ++out.attempted;
+    const std::uint64_t qseed = rng();
+    auto res = planner.solve(motion::make_problem(a, b), budget, qseed);
+    if (res.status != Status::solved) {
+      ++out.unsolved;
+      continue;
+    }
+    motion::simplify_path(space, validator, res.path, settings.simplify, Budget{}, qseed ^ 0x51ULL);
+    out.traces.push_back({a, b, std::move(res.path)});
+  }
+  return out;
+}
+
+}  // namespace plankton::learning
+
+namespace plankton::learning {
+
+/// Pixel indices (j * columns + i, sorted, unique) the workspace projection of `path` passes through:
+/// every segment is walked in steps of at most a quarter pixel.
+[[nodiscard]] inline std::vector<std::uint32_t> path_pixels(const PixelGrid& grid, const std::vector<Se2State>& path) {
+  std::vector<std::uint32_t> px;
+  auto mark = [&](double x, double y) {
+    px.push_back(static_cast<std::uint32_t>(grid.row_of(y) * grid.columns + grid.column_of(x)));
+  };
+  if (path.empty()) return px;
+  mark(path.front()[0], path.front()[1]);
+  const double step = 0.25 * std::min(grid.dx(), grid.dy());
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double x0 = path[k - 1][0], y0 = path[k - 1][1], x1 = path[k][0], y1 = path[k][1];
+    const double len = std::hypot(x1 - x0, y1 - y0);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int s = 1; s <= n; ++s) {
+      const double t = static_cast<double>(s) / n;
+      mark(x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+    }
+  }
+  std::sort(px.begin(), px.end());
+  px.erase(std::unique(px.begin(), px.end()), px.end());
+  return px;
+}
+
+/// Per-pixel count of paths through each pixel (each path counts once per pixel).
+[[nodiscard]] inline Image path_counts(const PixelGrid& grid, const std::vector<Trace>& traces) {
+  Image counts(grid.columns, grid.rows, 0.0f);
+  for (const Trace& t : traces)
+    for (const std::uint32_t p : path_pixels(grid, t.path)) counts.data[p] += 1.0f;
+  return counts;
+}
+
+/// Number of free pixels of an occupancy image (value > 0.5).
+[[nodiscard]] inline std::size_t free_pixels(const Image& occupancy) noexcept {
+  return static_cast<std::size_t>(std::count_if(occupancy.data.begin(), occupancy.data.end(), [](float v) { return v > 0.5f; }));
+}
+
+/// mu-criticality image: mu(p) = f(p) / v(p) per pixel p, with f(p) the fraction of `traces` through p and
+/// v(p) = 1 / (free pixels) the probability that a uniform free-space sample falls in p. Obstacle pixels are 0.
+[[nodiscard]] inline Image mu_criticality(const PixelGrid& grid, const Image& occupancy, const std::vector<Trace>& traces) {
+  Image mu = path_counts(grid, traces);
+  const double nfree = static_cast<double>(free_pixels(occupancy));
+  const double ntr = static_cast<double>(traces.size());
+  for (std::size_t k = 0; k < mu.size(); ++k) {
+    if (occupancy.data[k] <= 0.5f || ntr == 0.0 || nfree == 0.0) {
+      mu.data[k] = 0.0f;
+      continue;
+    }
+    mu.data[k] = static_cast<float>((mu.data[k] / ntr) * nfree);
+  }
+  return mu;
+}
+
+/// mu(r) of a region r given as pixel indices: f(r) = fraction of `traces` that pass through at least one
+/// pixel of r, v(r) = (free pixels of r) / (free pixels); 0 for an empty region or no traces.
+[[nodiscard]] inline double region_criticality(const PixelGrid& grid, const Image& occupancy,
+                                               const std::vector<std::uint32_t>& region,
+                                               const std::vector<Trace>& traces) {
+  std::vector<std::uint8_t> in(static_cast<std::size_t>(grid.columns) * grid.rows, 0);
+  std::size_t area = 0;
+  for (const std::uint32_t p : region)
+    if (occupancy.data[p] > 0.5f && !in[p]) {
+      in[p] = 1;
+      ++area;
+    }
+  const double nfree = static_cast<double>(free_pixels(occupancy));
+  if (area == 0 || traces.empty() || nfree == 0.0) return 0.0;
+  std::size_t through = 0;
+  for (const Trace& t : traces) {
+    const auto px = path_pixels(grid, t.path);
+    if (std::any_of(px.begin(), px.end(), [&](std::uint32_t p) { return in[p] != 0; })) ++through;
+  }
+  const double f = static_cast<double>(through) / static_cast<double>(traces.size());
+  const double v = static_cast<double>(area) / nfree;
+  return f / v;
+}
+
+}  // namespace plankton::learning
+
+namespace plankton::learning {
+
+/// Binary label: 1 where `saliency >= threshold * max(saliency)` and the pixel is free, else 0.
+[[nodiscard]] inline Image bin_saliency(const Image& saliency, const Image& occupancy, double threshold = 0.5) {
+  Image label(saliency.width, saliency.height, 0.0f);
+  const float mx = saliency.max();
+  if (!(mx > 0.0f)) return label;
+  const auto t = static_cast<float>(threshold) * mx;
+  for (std::size_t k = 0; k < label.size(); ++k)
+    label.data[k] = (saliency.data[k] >= t && occupancy.data[k] > 0.5f) ? 1.0f : 0.0f;
+  return label;
+}
+
+/// A connected set of critical pixels.
+struct Cluster {
+  std::vector<std::uint32_t> pixels;  ///< pixel indices j * columns + i (sorted)
+  double cx = 0.0;                    ///< centroid column (pixel units)
+  double cy = 0.0;                    ///< centroid row (pixel units)
+};
+
+/// 8-connected components of the pixels with `mask > 0.5`; components smaller than `min_pixels` are
+/// dropped. Clusters are ordered by their smallest pixel index (deterministic).
+[[nodiscard]] inline std::vector<Cluster> connected_clusters(const Image& mask, std::size_t min_pixels = 1) {
+  const int w = mask.width, h = mask.height;
+  std::vector<std::int32_t> comp(mask.size(), -1);
+  std::vector<Cluster> out;
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t start = 0; start < mask.size(); ++start) {
+    if (mask.data[start] <= 0.5f || comp[start] >= 0) continue;
+    Cluster c;
+    stack.assign(1, start);
+    comp[start] = static_cast<std::int32_t>(out.size());
+    while (!stack.empty()) {
+      const std::uint32_t p = stack.back();
+      stack.pop_back();
+      c.pixels.push_back(p);
+      const int i = static_cast<int>(p % static_cast<std::uint32_t>(w)), j = static_cast<int>(p / static_cast<std::uint32_t>(w));
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= w || b >= h) continue;
+          const auto q = static_cast<std::uint32_t>(b * w + a);
+          if (mask.data[q] > 0.5f && comp[q] < 0) {
+            comp[q] = static_cast<std::int32_t>(out.size());
+            stack.push_back(q);
+          }
+        }
+    }
+    if (c.pixels.size() < min_pixels) continue;
+    std::sort(c.pixels.begin(), c.pixels.end());
+    for (const std::uint32_t p : c.pixels) {
+      c.cx += static_cast<double>(p % static_cast<std::uint32_t>(w));
+      c.cy += static_cast<double>(p / static_cast<std::uint32_t>(w));
+    }
+    c.cx /= static_cast<double>(c.pixels.size());
+    c.cy /= static_cast<double>(c.pixels.size());
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+/// Sum over clusters of mu(cluster) with v(r) = the cluster's free area (thesis sec. 5.2 score of one environment).
+[[nodiscard]] inline double summed_criticality(const PixelGrid& grid, const Image& occupancy,
+                                               const std::vector<Cluster>& clusters, const std::vector<Trace>& traces) {
+  double s = 0.0;
+  for (const Cluster& c : clusters) s += region_criticality(grid, occupancy, c.pixels, traces);
+  return s;
+}
+
+/// Fraction of `traces` passing through at least one of `clusters` (how many solutions the regions "catch").
+[[nodiscard]] inline double trace_coverage(const PixelGrid& grid, const std::vector<Cluster>& clusters,
+                                           const std::vector<Trace>& traces) {
+  if (traces.empty()) return 0.0;
+  std::vector<std::uint8_t> in(static_cast<std::size_t>(grid.columns) * grid.rows, 0);
+  for (const Cluster& c : clusters)
+    for (const std::uint32_t p : c.pixels) in[p] = 1;
+  std::size_t hit = 0;
+  for (const Trace& t : traces) {
+    const auto px = path_pixels(grid, t.path);
+    if (std::any_of(px.begin(), px.end(), [&](std::uint32_t p) { return in[p] != 0; })) ++hit;
+  }
+  return static_cast<double>(hit) / static_cast<double>(traces.size());
+}
+
+/// Random-region baseline: for every cluster, a square-ish blob of the same pixel count grown from a random
+/// free pixel (breadth-first over free 4-neighbours), so the total area matches. Seeded.
+[[nodiscard]] inline std::vector<Cluster> random_regions_like(const Image& occupancy, const std::vector<Cluster>& like,
+                                                              std::uint64_t seed) {
+  Rng rng(seed);
+  const int w = occupancy.width, h = occupancy.height;
+  std::vector<std::uint32_t> free;
+  for (std::uint32_t p = 0; p < occupancy.size(); ++p)
+    if (occupancy.data[p] > 0.5f) free.push_back(p);
+  std::vector<Cluster> out;
+  if (free.empty()) return out;
+  for (const Cluster& c : like) {
+    Cluster r;
+    std::vector<std::uint8_t> seen(occupancy.size(), 0);
+    std::vector<std::uint32_t> queue{free[rng.below(free.size())]};
+    seen[queue[0]] = 1;
+    for (std::size_t head = 0; head < queue.size() && r.pixels.size() < c.pixels.size(); ++head) {
+      const std::uint32_t p = queue[head];
+      r.pixels.push_back(p);
+      const int i = static_cast<int>(p % static_cast<std::uint32_t>(w)), j = static_cast<int>(p / static_cast<std::uint32_t>(w));
+      const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& d : nb) {
+        const int a = i + d[0], b = j + d[1];
+        if (a < 0 || b < 0 || a >= w || b >= h) continue;
+        const auto q = static_cast<std::uint32_t>(b * w + a);
+        if (!seen[q] && occupancy.data[q] > 0.5f) {
+          seen[q] = 1;
+          queue.push_back(q);
+        }
+      }
+    }
+    std::sort(r.pixels.begin(), r.pixels.end());
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+/// Mask image (1 inside any cluster) of the given size.
+[[nodiscard]] inline Image cluster_mask(int width, int height, const std::vector<Cluster>& clusters) {
+  Image m(width, height, 0.0f);
+  for (const Cluster& c : clusters)
+    for (const std::uint32_t p : c.pixels) m.data[p] = 1.0f;
+  return m;
+}
+
+}  // namespace plankton::learning
+// #include <plankton/learning/critical_sampler.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/critical_sampler.hpp
+/// The Learn-and-Link sampler (Molina, Kumar & Srivastava, ICRA 2020, sec. IV-C): with probability p a
+/// configuration whose workspace projection lies in a (predicted or labelled) critical region, otherwise a
+/// uniform configuration. Because every state keeps probability density >= (1 - p) x uniform, a planner
+/// using it stays probabilistically complete.
+///
+/// The sampler works for any robot whose configuration space has a 2-D workspace projection: a
+/// `WorkspaceLift` turns a workspace point into a configuration. For the SE(2) robot (`Se2Lift`) the
+/// position is the sampled point of the region (uniform inside a uniformly chosen critical pixel) and the
+/// orientation is uniform in its bounds. A planar arm would lift a point by sampling an inverse-kinematics
+/// solution for its end effector (or any link chosen as the projection).
+
+#include <concepts>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::learning {
+
+/// Turns a workspace point (x, y) into a configuration: `l.lift(rng, x, y, out)`.
+template <class L, class State>
+concept WorkspaceLift = requires(const L& l, Rng& rng, double x, double y, State& out) {
+  { l.lift(rng, x, y, out) };
+};
+
+/// SE(2) lift: position (x, y), orientation uniform in the space's theta bounds.
+class Se2Lift {
+ public:
+  /// Lift into `space` (kept by reference).
+  explicit Se2Lift(const Se2Space& space) noexcept : space_(&space) {}
+  /// Write (x, y, theta ~ U[theta_lo, theta_hi)) into `out`.
+  void lift(Rng& rng, double x, double y, Se2State& out) const noexcept {
+    out[0] = x;
+    out[1] = y;
+    out[2] = rng.uniform(space_->lower()[2], space_->upper()[2]);
+  }
+
+ private:
+  const Se2Space* space_;
+};
+
+/// Critical regions on a pixel grid: the critical pixels (indices j * columns + i).
+struct CriticalRegions {
+  PixelGrid grid{};                    ///< grid the pixel indices refer to
+  std::vector<std::uint32_t> pixels;   ///< critical pixels (sorted, unique)
+  /// True when there is no critical pixel (the sampler is then uniform).
+  [[nodiscard]] bool empty() const noexcept { return pixels.empty(); }
+};
+
+/// Critical regions from a binary mask (> 0.5) on `grid`.
+/// @throws InputError `plankton.learning.regions.size` when the mask does not match the grid.
+[[nodiscard]] inline CriticalRegions regions_from_mask(const PixelGrid& grid, const Image& mask) {
+  if (mask.width != grid.columns || mask.height != grid.rows)
+    plankton::detail::throw_input_error("plankton.learning.regions.size", {"<mask>", 0, 0, ""},
+                                        "mask is " + std::to_string(mask.width) + "x" + std::to_string(mask.height) +
+                                            ", grid is " + std::to_string(grid.columns) + "x" + std::to_string(grid.rows));
+  CriticalRegions r{grid, {}};
+  for (std::uint32_t p = 0; p < mask.size(); ++p)
+    if (mask.data[p] > 0.5f) r.pixels.push_back(p);
+  return r;
+}
+
+/// Critical regions from clusters on `grid`.
+[[nodiscard]] inline CriticalRegions regions_from_clusters(const PixelGrid& grid, const std::vector<Cluster>& clusters) {
+  return regions_from_mask(grid, cluster_mask(grid.columns, grid.rows, clusters));
+}
+
+/// Learn-and-Link sampler: critical regions with probability `p`, `Uniform` samples otherwise
+/// (a `motion::Sampler`; usable by `motion::RrtConnect` and `MultiSourceRrtConnect`).
+template <class Space, class Lift, class Uniform = motion::UniformSampler<Space>>
+  requires WorkspaceLift<Lift, typename Space::State>
+class CriticalRegionSampler {
+ public:
+  /// Configuration type.
+  using State = typename Space::State;
+
+  /// Sample `regions` with probability `p` in [0, 1], else from `uniform`.
+  /// @throws InputError `plankton.learning.sampler.probability` when p is outside [0, 1].
+  CriticalRegionSampler(CriticalRegions regions, double p, Lift lift, Uniform uniform)
+      : regions_(std::move(regions)), p_(p), lift_(std::move(lift)), uniform_(std::move(uniform)) {
+    if (!(p >= 0.0 && p <= 1.0))
+      plankton::detail::throw_input_error("plankton.learning.sampler.probability", {"<CriticalRegionSampler>", 0, 0, "p"},
+                                          "the critical-region probability must be in [0, 1], got " + std::to_string(p));
+  }
+
+  /// One sample: critical with probability p (and when regions exist), uniform otherwise.
+  void sample(Rng& rng, State& out) noexcept {
+    if (!regions_.empty() && rng.bernoulli(p_)) {
+      sample_critical(rng, out);
+      return;
+    }
+    ++uniform_draws_;
+    uniform_.sample(rng, out);
+  }
+  /// A sample from the critical regions only (uniform pixel, uniform point inside it, lifted);
+  /// uniform when there are no regions.
+  void sample_critical(Rng& rng, State& out) noexcept {
+    if (regions_.empty()) {
+      ++uniform_draws_;
+      uniform_.sample(rng, out);
+      return;
+    }
+    ++critical_draws_;
+    const std::uint32_t p = regions_.pixels[rng.below(regions_.pixels.size())];
+    const auto cols = static_cast<std::uint32_t>(regions_.grid.columns);
+    const double x = (static_cast<double>(p % cols) + rng.uniform()) * regions_.grid.dx();
+    const double y = (static_cast<double>(p / cols) + rng.uniform()) * regions_.grid.dy();
+    lift_.lift(rng, x, y, out);
+  }
+  /// Samples drawn from the critical regions so far.
+  [[nodiscard]] std::uint64_t critical_draws() const noexcept { return critical_draws_; }
+  /// Uniform samples drawn so far.
+  [[nodiscard]] std::uint64_t uniform_draws() const noexcept { return uniform_draws_; }
+  /// The regions.
+  [[nodiscard]] const CriticalRegions& regions() const noexcept { return regions_; }
+  /// The critical-region probability p.
+  [[nodiscard]] double probability() const noexcept { return p_; }
+
+ private:
+  CriticalRegions regions_;
+  double p_;
+  Lift lift_;
+  Uniform uniform_;
+  std::uint64_t critical_draws_ = 0, uniform_draws_ = 0;
+};
+
+/// The SE(2) Learn-and-Link sampler.
+using Se2CriticalSampler = CriticalRegionSampler<Se2Space, Se2Lift>;
+
+/// SE(2) sampler over `space` with `regions` and probability `p`.
+[[nodiscard]] inline Se2CriticalSampler make_se2_critical_sampler(const Se2Space& space, CriticalRegions regions, double p) {
+  return Se2CriticalSampler(std::move(regions), p, Se2Lift(space), motion::UniformSampler<Se2Space>(space));
+}
+
+}  // namespace plankton::learning
+// #include <plankton/learning/dataset.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/dataset.hpp
+/// The label pipeline of one environment (rasterise -> traces -> mu-criticality -> Itti-Koch saliency ->
+/// binning) and the dataset folder written by `plankton learn generate`:
+///   DATA/index.txt              one sample name per line
+///   DATA/<name>.json            the environment
+///   DATA/<name>_input.pgm       network input (occupancy, 1 = free)
+///   DATA/<name>_label.pgm       binary label (1 = critical)
+///   DATA/<name>_heldout.txt     held-out traces (for evaluation), one path per line: x y theta ...
+
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+// #include <plankton/learning/raster.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/raster.hpp
+/// The network's input image (Molina's thesis, sec. 3.1): a pixel-sized square obstacle is scanned across
+/// the environment; the pixel is black (0) where that square collides with an obstacle (or leaves the
+/// workspace) and white (1) where it is free.
+
+
+namespace plankton::learning {
+
+/// The pixel grid of `env` at `resolution` x `resolution` pixels (default 128; 224 as in the lab's later code).
+[[nodiscard]] inline PixelGrid grid_of(const Environment& env, int resolution = 128) noexcept {
+  return PixelGrid{resolution, resolution, env.width, env.height};
+}
+
+/// Occupancy image: 1 where a pixel-sized square at that pixel is free, 0 where it overlaps an obstacle.
+[[nodiscard]] inline Image rasterize(const Environment& env, const PixelGrid& grid) {
+  Image img(grid.columns, grid.rows, 1.0f);
+  for (const Rect& r : env.obstacles) {
+    // pixels whose open square overlaps the rectangle
+    const int i0 = std::max(0, static_cast<int>(std::floor(r.x0 / grid.dx())));
+    const int i1 = std::min(grid.columns - 1, static_cast<int>(std::ceil(r.x1 / grid.dx())) - 1);
+    const int j0 = std::max(0, static_cast<int>(std::floor(r.y0 / grid.dy())));
+    const int j1 = std::min(grid.rows - 1, static_cast<int>(std::ceil(r.y1 / grid.dy())) - 1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const Rect px{i * grid.dx(), j * grid.dy(), (i + 1) * grid.dx(), (j + 1) * grid.dy()};
+        if (px.overlaps(r)) img.at(i, j) = 0.0f;
+      }
+  }
+  return img;
+}
+
+/// Occupancy image of `env` at `resolution` x `resolution`.
+[[nodiscard]] inline Image rasterize(const Environment& env, int resolution = 128) {
+  return rasterize(env, grid_of(env, resolution));
+}
+
+}  // namespace plankton::learning
+// #include <plankton/learning/saliency.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/saliency.hpp
+/// Itti-Koch saliency of a single-channel image (Itti, Koch & Niebur, "A model of saliency-based visual
+/// attention for rapid scene analysis", IEEE PAMI 20(11), 1998): a dyadic Gaussian pyramid (5-tap
+/// binomial filter, Burt & Adelson 1983), centre-surround feature maps |I(c) (-) I(s)| for centre levels c
+/// and surround levels s = c + delta (eq. 1: the surround is interpolated to the centre's scale and
+/// subtracted point by point), the map normalisation operator N(.) (sec. 2.1: scale to [0, M], multiply by
+/// (M - mean of the other local maxima)^2, which promotes maps with few strong peaks), across-scale
+/// addition at the coarsest centre level and a final N(.). Only the intensity channel exists here (the
+/// input is a criticality map, not a colour image), so the conspicuity map is the saliency map.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+
+namespace plankton::learning {
+
+/// Settings of itti_koch_saliency().
+struct SaliencySettings {
+  std::vector<int> centers{1, 2, 3};  ///< centre pyramid levels c (Itti et al.: 2, 3, 4 for 640 x 480 images)
+  std::vector<int> deltas{2, 3};      ///< surround offsets delta, s = c + delta (Itti et al.: 3, 4)
+};
+
+namespace detail {
+/// Blur with the separable binomial kernel [1 4 6 4 1] / 16 (clamped borders) and keep every other pixel.
+inline Image pyr_down(const Image& in) {
+  static constexpr float k[5] = {1.0f / 16, 4.0f / 16, 6.0f / 16, 4.0f / 16, 1.0f / 16};
+  const int w = in.width, h = in.height;
+  Image tmp(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      float s = 0.0f;
+      for (int d = -2; d <= 2; ++d) s += k[d + 2] * in.at(std::clamp(i + d, 0, w - 1), j);
+      tmp.at(i, j) = s;
+    }
+  const int w2 = std::max(1, w / 2), h2 = std::max(1, h / 2);
+  Image out(w2, h2);
+  for (int j = 0; j < h2; ++j)
+    for (int i = 0; i < w2; ++i) {
+      float s = 0.0f;
+      for (int d = -2; d <= 2; ++d) s += k[d + 2] * tmp.at(std::min(2 * i, w - 1), std::clamp(2 * j + d, 0, h - 1));
+      out.at(i, j) = s;
+    }
+  return out;
+}
+
+/// Bilinear resampling of `in` to w x h (pixel centres aligned).
+inline Image resize(const Image& in, int w, int h) {
+  Image out(w, h);
+  const double sx = static_cast<double>(in.width) / w, sy = static_cast<double>(in.height) / h;
+  for (int j = 0; j < h; ++j) {
+    const double y = std::clamp((j + 0.5) * sy - 0.5, 0.0, static_cast<double>(in.height - 1));
+    const int y0 = static_cast<int>(y), y1 = std::min(y0 + 1, in.height - 1);
+    const double fy = y - y0;
+    for (int i = 0; i < w; ++i) {
+      const double x = std::clamp((i + 0.5) * sx - 0.5, 0.0, static_cast<double>(in.width - 1));
+      const int x0 = static_cast<int>(x), x1 = std::min(x0 + 1, in.width - 1);
+      const double fx = x - x0;
+      const double v = (1 - fy) * ((1 - fx) * in.at(x0, y0) + fx * in.at(x1, y0)) +
+                       fy * ((1 - fx) * in.at(x0, y1) + fx * in.at(x1, y1));
+      out.at(i, j) = static_cast<float>(v);
+    }
+  }
+  return out;
+}
+}  // namespace detail
+
+/// Dyadic Gaussian pyramid: level 0 is `img`, each next level is blurred and halved, down to 1 pixel.
+[[nodiscard]] inline std::vector<Image> gaussian_pyramid(const Image& img) {
+  std::vector<Image> pyr{img};
+  while (pyr.back().width > 1 && pyr.back().height > 1) pyr.push_back(detail::pyr_down(pyr.back()));
+  return pyr;
+}
+
+/// Itti-Koch normalisation N(.) (sec. 2.1): scale to [0, 1], then multiply by (1 - mean of the local
+/// maxima other than the global one)^2. A map with one strong peak keeps it; a map with many comparable
+/// peaks is suppressed. Local maxima: pixels >= their 8 neighbours and > 0.
+[[nodiscard]] inline Image normalize_map(const Image& in) {
+  Image out = in;
+  const float mx = in.max();
+  if (!(mx > 0.0f)) {
+    std::fill(out.data.begin(), out.data.end(), 0.0f);
+    return out;
+  }
+  for (float& v : out.data) v = std::max(0.0f, v / mx);
+  double sum = 0.0;
+  int count = 0;
+  bool skipped_global = false;
+  for (int j = 0; j < out.height; ++j)
+    for (int i = 0; i < out.width; ++i) {
+      const float v = out.at(i, j);
+      if (!(v > 0.0f)) continue;
+      bool is_max = true;
+      for (int dj = -1; dj <= 1 && is_max; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          if (!di && !dj) continue;
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= out.width || b >= out.height) continue;
+          if (out.at(a, b) > v) {
+            is_max = false;
+            break;
+          }
+        }
+      if (!is_max) continue;
+      if (v >= 1.0f && !skipped_global) {
+        skipped_global = true;  // the global maximum M itself
+        continue;
+      }
+      sum += v;
+      ++count;
+    }
+  const double mbar = count ? sum / count : 0.0;
+  const auto f = static_cast<float>((1.0 - mbar) * (1.0 - mbar));
+  for (float& v : out.data) v *= f;
+  return out;
+}
+
+/// Saliency map of `img` at its own resolution, in [0, 1] (all zero for a constant image).
+[[nodiscard]] inline Image itti_koch_saliency(const Image& img, const SaliencySettings& settings = {}) {
+  const std::vector<Image> pyr = gaussian_pyramid(img);
+  const int levels = static_cast<int>(pyr.size());
+  int out_level = levels - 1;
+  for (int c : settings.centers)
+    if (c >= 0 && c < levels) out_level = std::min(out_level, c);
+  const Image& ref = pyr[static_cast<std::size_t>(out_level)];
+  Image acc(ref.width, ref.height, 0.0f);
+  int maps = 0;
+  for (int c : settings.centers) {
+    if (c < 0 || c >= levels) continue;
+    const Image& center = pyr[static_cast<std::size_t>(c)];
+    for (int d : settings.deltas) {
+      const int s = c + d;
+      if (d <= 0 || s >= levels) continue;
+      const Image surround = detail::resize(pyr[static_cast<std::size_t>(s)], center.width, center.height);
+      Image fm(center.width, center.height);
+      for (std::size_t k = 0; k < fm.size(); ++k) fm.data[k] = std::abs(center.data[k] - surround.data[k]);
+      const Image n = detail::resize(normalize_map(fm), ref.width, ref.height);
+      for (std::size_t k = 0; k < acc.size(); ++k) acc.data[k] += n.data[k];
+      ++maps;
+    }
+  }
+  Image sal = detail::resize(normalize_map(acc), img.width, img.height);
+  const float mx = sal.max();
+  if (maps == 0 || !(mx > 0.0f)) return Image(img.width, img.height, 0.0f);
+  for (float& v : sal.data) v = std::clamp(v / mx, 0.0f, 1.0f);
+  return sal;
+}
+
+}  // namespace plankton::learning
+
+namespace plankton::learning {
+
+/// Settings of the label pipeline.
+struct PipelineSettings {
+  int resolution = 128;            ///< image side in pixels
+  TraceSettings traces{};          ///< label traces (50 queries)
+  int heldout_queries = 25;        ///< independent traces kept for evaluation (0: none)
+  SaliencySettings saliency{};     ///< Itti-Koch settings
+  double label_threshold = 0.5;    ///< binning threshold relative to the saliency maximum
+};
+
+/// Every stage of the pipeline for one environment.
+struct Sample {
+  Environment env;        ///< the environment
+  PixelGrid grid;         ///< its pixel grid
+  Image occupancy;        ///< input image (1 free, 0 obstacle)
+  TraceSet traces;        ///< label traces
+  TraceSet heldout;       ///< held-out traces (independent seed)
+  Image mu;               ///< mu-criticality per pixel
+  Image saliency;         ///< Itti-Koch saliency of mu, in [0, 1]
+  Image label;            ///< binary label (1 critical)
+};
+
+/// Run the pipeline on `env` (seeded: same seed, same sample).
+[[nodiscard]] inline Sample make_sample(const Environment& env, const PipelineSettings& s, std::uint64_t seed) {
+  Sample out;
+  out.env = env;
+  out.grid = grid_of(env, s.resolution);
+  out.occupancy = rasterize(env, out.grid);
+  out.traces = generate_traces(env, s.traces, seed);
+  if (s.heldout_queries > 0) {
+    TraceSettings h = s.traces;
+    h.queries = s.heldout_queries;
+    out.heldout = generate_traces(env, h, seed ^ 0xA5A5A5A5DEADBEEFULL);
+  }
+  out.mu = mu_criticality(out.grid, out.occupancy, out.traces.traces);
+  out.saliency = itti_koch_saliency(out.mu, s.saliency);
+  out.label = bin_saliency(out.saliency, out.occupancy, s.label_threshold);
+  return out;
+}
+
+/// Write traces as text: one path per line, "x y theta" per waypoint.
+/// @throws InputError `plankton.learning.io`.
+inline void save_traces(const std::vector<Trace>& traces, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, "cannot write file");
+  f.precision(17);
+  for (const Trace& t : traces) {
+    for (std::size_t k = 0; k < t.path.size(); ++k)
+      f << (k ? " " : "") << t.path[k][0] << " " << t.path[k][1] << " " << t.path[k][2];
+    f << "\n";
+  }
+}
+
+/// Read traces written by save_traces() (start/goal are the path's endpoints).
+/// @throws InputError `plankton.learning.io` (unreadable) or `plankton.learning.traces` (malformed line).
+[[nodiscard]] inline std::vector<Trace> load_traces(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, "cannot read file");
+  std::vector<Trace> out;
+  std::string line;
+  int n = 0;
+  while (std::getline(f, line)) {
+    ++n;
+    if (line.empty()) continue;
+    std::istringstream is(line);
+    std::vector<double> v;
+    double x;
+    while (is >> x) v.push_back(x);
+    if (!is.eof() || v.empty() || v.size() % 3 != 0)
+      plankton::detail::throw_input_error("plankton.learning.traces", {path, n, 0, ""},
+                                          "expected groups of three numbers x y theta");
+    Trace t;
+    for (std::size_t k = 0; k < v.size(); k += 3) t.path.emplace_back(v[k], v[k + 1], v[k + 2]);
+    t.start = t.path.front();
+    t.goal = t.path.back();
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+/// Names listed in DATA/index.txt.
+/// @throws InputError `plankton.learning.io` when the index cannot be read.
+[[nodiscard]] inline std::vector<std::string> dataset_index(const std::string& dir) {
+  const std::string path = dir + "/index.txt";
+  std::ifstream f(path);
+  if (!f) plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, "cannot read dataset index");
+  std::vector<std::string> names;
+  std::string line;
+  while (std::getline(f, line))
+    if (!line.empty()) names.push_back(line);
+  return names;
+}
+
+/// One stored sample (what training and evaluation need).
+struct StoredSample {
+  std::string name;              ///< sample name
+  Environment env;               ///< environment
+  Image input;                   ///< occupancy (1 free)
+  Image label;                   ///< binary label
+  std::vector<Trace> heldout;    ///< held-out traces (may be empty)
+};
+
+/// Load sample `name` from dataset folder `dir`.
+[[nodiscard]] inline StoredSample load_stored_sample(const std::string& dir, const std::string& name) {
+  StoredSample s;
+  s.name = name;
+  s.env = load_environment(dir + "/" + name + ".json");
+  s.input = read_pgm(dir + "/" + name + "_input.pgm");
+  s.label = read_pgm(dir + "/" + name + "_label.pgm");
+  if (s.input.width != s.label.width || s.input.height != s.label.height)
+    plankton::detail::throw_input_error("plankton.learning.dataset.size", {dir + "/" + name + "_label.pgm", 0, 0, ""},
+                                        "label and input images differ in size");
+  std::ifstream probe(dir + "/" + name + "_heldout.txt");
+  if (probe) s.heldout = load_traces(dir + "/" + name + "_heldout.txt");
+  return s;
+}
+
+}  // namespace plankton::learning
+// #include <plankton/learning/multi_source.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/multi_source.hpp
+/// Multi-source Learn-and-Link RRT-Connect: besides the start and goal trees, trees are rooted at valid
+/// samples drawn from the critical regions (Molina, Kumar & Srivastava, ICRA 2020, sec. IV-C, "linking"
+/// critical samples; in the spirit of bidirectional multi-tree planners such as Strandberg's local trees,
+/// ICRA 2004). Every iteration one tree (round robin) EXTENDs towards a sample of the (biased) sampler and
+/// the nearest trees of other connected components CONNECT towards the new state (Kuffner & LaValle 2000);
+/// a successful connection merges the two components (union-find). The query is solved when the start and
+/// goal components merge; the path is the fewest-edge path through the forest and its links.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+
+namespace plankton::learning {
+
+/// A sampler that can also draw from its critical regions only: `s.sample_critical(rng, out)`.
+template <class S, class State>
+concept CriticalSampler = motion::Sampler<S, State> && requires(S& s, Rng& rng, State& out) {
+  { s.sample_critical(rng, out) };
+};
+
+/// Settings of MultiSourceRrtConnect.
+struct MultiSourceSettings {
+  double range = 0.0;                 ///< extension step; <= 0 means 0.2 x the space's maximum extent
+  int critical_roots = 4;             ///< trees rooted at critical samples, created at the start of a solve
+  int root_attempts = 50;             ///< critical samples tried per root (invalid ones are discarded)
+  double new_root_probability = 0.01; ///< per iteration: add one more critical root (up to `max_roots`)
+  int max_roots = 8;                  ///< most critical-root trees
+  int connect_trees = 2;              ///< nearest trees of other components that CONNECT to each new state
+  bool try_direct = true;             ///< try the straight start -> goal segment first
+  std::size_t reserve_states = 4096;  ///< capacity reserved per solve
+};
+
+/// Multi-source RRT-Connect over `Space` with motion validator `Checker`, a `CriticalSampler` and `NN`.
+template <class Space, class Checker, class Samp, class NN = motion::KdTreeNeighbors<Space::compile_dimension>>
+class MultiSourceRrtConnect {
+  static_assert(motion::MotionValidator<Checker, typename Space::State>,
+                "MultiSourceRrtConnect requires a motion validator (is_valid, is_motion_valid)");
+  static_assert(CriticalSampler<Samp, typename Space::State>,
+                "MultiSourceRrtConnect requires Sampler::sample(Rng&, State&) and sample_critical(Rng&, State&)");
+  static_assert(motion::NearestNeighbors<NN>, "MultiSourceRrtConnect requires a NearestNeighbors structure");
+
+ public:
+  /// Configuration type.
+  using State = typename Space::State;
+  /// Result type of solve().
+  using Result = motion::PlannerResult<State>;
+
+  /// Plan in `space` with `checker` (kept by reference) and `sampler` (copied).
+  MultiSourceRrtConnect(const Space& space, Checker& checker, Samp sampler, MultiSourceSettings settings = {})
+      : space_(&space), checker_(&checker), sampler_(std::move(sampler)), settings_(settings) {}
+
+  /// The sampler.
+  [[nodiscard]] Samp& sampler() noexcept { return sampler_; }
+  /// Number of trees of the last solve (start, goal and critical roots).
+  [[nodiscard]] std::size_t tree_count() const noexcept { return trees_.size(); }
+
+  /// Plan from `problem.start` to one of the goal configurations within `budget`; same seed, same result.
+  /// (Goal samplers are not used: only `problem.goal.configurations()`.)
+  [[nodiscard]] Result solve(const motion::Problem<State>& problem, const Budget& budget, std::uint64_t seed) {
+    Result res;
+    Stopwatch total;
+    BudgetClock clock = budget.start();
+    Rng rng(seed);
+    motion::reset_sampler(sampler_, rng);
+    const std::uint64_t checks0 = motion::checks_of(*checker_);
+    dim_ = space_->dimension();
+    range_ = settings_.range > 0.0 ? settings_.range : 0.2 * space_->maximum_extent();
+    metric_.assign(static_cast<std::size_t>(dim_), 0.0);
+    states_.clear();
+    parent_.clear();
+    tree_of_.clear();
+    links_.clear();
+    trees_.clear();
+    comp_.clear();
+    states_.reserve(settings_.reserve_states);
+    auto finish = [&](Status s) -> Result& {
+      res.status = s;
+      res.stats.states = states_.size();
+      const std::uint64_t c = motion::checks_of(*checker_) - checks0;
+      res.stats.checks = motion::CountingChecker<Checker> ? c : res.stats.state_checks;
+      res.stats.total_ns = total.nanoseconds();
+      res.cost = plankton::has_solution(s) ? motion::path_length(*space_, res.path) : std::numeric_limits<double>::infinity();
+      if (!plankton::has_solution(s)) res.path.clear();
+      return res;
+    };
+    if (!admissible(problem.start) || !check_state(problem.start, res.stats)) return finish(Status::invalid_start);
+    const auto& goals = problem.goal.configurations();
+    new_tree();  // 0: start
+    new_tree();  // 1: goals
+    add_node(0, problem.start, none);
+    std::vector<std::uint32_t> goal_nodes;
+    for (const State& g : goals)
+      if (admissible(g) && check_state(g, res.stats)) goal_nodes.push_back(add_node(1, g, none));
+    if (goal_nodes.empty()) return finish(Status::invalid_goal);
+    if (settings_.try_direct) {
+      for (std::size_t gi = 0; gi < goals.size(); ++gi) {
+        if (!admissible(goals[gi])) continue;
+        ++res.stats.motion_checks;
+        if (checker_->is_motion_valid(problem.start, goals[gi])) {
+          res.path = {problem.start, goals[gi]};
+          res.goal_index = gi;
+          return finish(Status::solved);
+        }
+      }
+    }
+    State q = space_->lower();
+    for (int r = 0; r < settings_.critical_roots; ++r) add_critical_root(rng, q, res.stats);
+
+    std::size_t ta = 0;
+    while (!clock.exhausted(res.stats.iterations)) {
+      ++res.stats.iterations;
+      if (static_cast<int>(trees_.size()) - 2 < settings_.max_roots && rng.bernoulli(settings_.new_root_probability))
+        add_critical_root(rng, q, res.stats);
+      sampler_.sample(rng, q);
+      ta = (ta + 1) % trees_.size();
+      const std::uint32_t na = extend(ta, q, res.stats).first;
+      if (na == none) continue;
+      const State q_new = states_[na];
+      // nearest trees of other components
+      candidates_.clear();
+      for (std::size_t tb = 0; tb < trees_.size(); ++tb) {
+        if (find(tb) == find(ta) || trees_[tb].nodes.empty()) continue;
+        space_->to_metric(q_new, metric_.data());
+        candidates_.push_back({static_cast<std::uint32_t>(tb), trees_[tb].nn.nearest(metric_.data()).sq_dist});
+      }
+      std::sort(candidates_.begin(), candidates_.end(), [](const motion::Neighbor& a, const motion::Neighbor& b) {
+        return a.sq_dist != b.sq_dist ? a.sq_dist < b.sq_dist : a.id < b.id;
+      });
+      int tried = 0;
+      for (const motion::Neighbor& c : candidates_) {
+        if (tried >= settings_.connect_trees) break;
+        if (find(c.id) == find(ta)) continue;  // merged through an earlier candidate this iteration
+        ++tried;
+        std::pair<std::uint32_t, bool> step{none, false};
+        do {
+          step = extend(c.id, q_new, res.stats);
+        } while (step.first != none && !step.second);
+        if (step.second) {
+          links_.push_back({na, step.first});
+          unite(ta, c.id);
+        }
+      }
+      if (find(0) == find(1)) {
+        build_path(goals, res);
+        return finish(Status::solved);
+      }
+    }
+    if (clock.cancelled()) return finish(Status::cancelled);
+    return finish(Status::budget_exhausted);
+  }
+
+ private:
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  struct Tree {
+    NN nn;
+    std::vector<std::uint32_t> nodes;  // global node ids, by local NN id
+  };
+
+  [[nodiscard]] bool admissible(const State& q) const noexcept {
+    return q.size() == space_->dimension() && q.allFinite() && space_->satisfies_bounds(q);
+  }
+  bool check_state(const State& q, motion::PlannerStats& st) {
+    ++st.state_checks;
+    return checker_->is_valid(q);
+  }
+  void new_tree() {
+    trees_.emplace_back();
+    trees_.back().nn.reset(dim_);
+    comp_.push_back(static_cast<std::uint32_t>(comp_.size()));
+  }
+  std::uint32_t add_node(std::size_t tree, const State& q, std::uint32_t parent) {
+    space_->to_metric(q, metric_.data());
+    trees_[tree].nn.insert(metric_.data());
+    const auto id = static_cast<std::uint32_t>(states_.size());
+    trees_[tree].nodes.push_back(id);
+    states_.push_back(q);
+    parent_.push_back(parent);
+    tree_of_.push_back(static_cast<std::uint32_t>(tree));
+    return id;
+  }
+  void add_critical_root(Rng& rng, State& q, motion::PlannerStats& st) {
+    for (int a = 0; a < settings_.root_attempts; ++a) {
+      sampler_.sample_critical(rng, q);
+      if (!admissible(q) || !check_state(q, st)) continue;
+      new_tree();
+      add_node(trees_.size() - 1, q, none);
+      return;
+    }
+  }
+  std::size_t find(std::size_t t) noexcept {
+    while (comp_[t] != t) {
+      comp_[t] = comp_[comp_[t]];
+      t = comp_[t];
+    }
+    return t;
+  }
+  void unite(std::size_t a, std::size_t b) noexcept {
+    a = find(a);
+    b = find(b);
+    if (a != b) comp_[std::max(a, b)] = static_cast<std::uint32_t>(std::min(a, b));
+  }
+  // EXTEND tree `t` by at most `range` towards q: (new global node or none, reached q)
+  std::pair<std::uint32_t, bool> extend(std::size_t t, const State& q, motion::PlannerStats& st) {
+    space_->to_metric(q, metric_.data());
+    const motion::Neighbor nb = trees_[t].nn.nearest(metric_.data());
+    const std::uint32_t near = trees_[t].nodes[nb.id];
+    const double d = std::sqrt(nb.sq_dist);
+    if (d == 0.0) return {near, true};
+    const bool reach = d <= range_;
+    if (!reach) space_->interpolate(states_[near], q, range_ / d, tmp_);
+    const State target = reach ? q : tmp_;
+    ++st.motion_checks;
+    if (!checker_->is_motion_valid(states_[near], target)) return {none, false};
+    return {add_node(t, target, near), reach};
+  }
+  // BFS over tree edges and links from the start node (0) to any goal root.
+  void build_path(const std::vector<State>& goals, Result& res) {
+    const std::size_t n = states_.size();
+    std::vector<std::vector<std::uint32_t>> adj(n);
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (parent_[v] != none) {
+        adj[v].push_back(parent_[v]);
+        adj[parent_[v]].push_back(v);
+      }
+    for (const auto& [a, b] : links_) {
+      adj[a].push_back(b);
+      adj[b].push_back(a);
+    }
+    std::vector<std::uint32_t> prev(n, none);
+    std::vector<std::uint8_t> seen(n, 0);
+    std::vector<std::uint32_t> queue{0};
+    seen[0] = 1;
+    std::uint32_t goal_node = none;
+    for (std::size_t h = 0; h < queue.size(); ++h) {
+      const std::uint32_t v = queue[h];
+      if (tree_of_[v] == 1 && parent_[v] == none) {
+        goal_node = v;
+        break;
+      }
+      for (const std::uint32_t w : adj[v])
+        if (!seen[w]) {
+          seen[w] = 1;
+          prev[w] = v;
+          queue.push_back(w);
+        }
+    }
+    res.path.clear();
+    for (std::uint32_t v = goal_node; v != none; v = prev[v]) {
+      if (!res.path.empty() && space_->distance(res.path.back(), states_[v]) == 0.0) continue;  // link duplicates
+      res.path.push_back(states_[v]);
+    }
+    std::reverse(res.path.begin(), res.path.end());
+    // goal index: the goal configuration equal to the reached root
+    for (std::size_t gi = 0; gi < goals.size(); ++gi)
+      if (goal_node != none && space_->distance(goals[gi], states_[goal_node]) == 0.0) {
+        res.goal_index = gi;
+        res.path.back() = goals[gi];
+        break;
+      }
+  }
+
+  const Space* space_;
+  Checker* checker_;
+  Samp sampler_;
+  MultiSourceSettings settings_;
+  std::vector<Tree> trees_;
+  std::vector<std::uint32_t> comp_;
+  std::vector<State> states_;
+  std::vector<std::uint32_t> parent_, tree_of_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> links_;
+  std::vector<motion::Neighbor> candidates_;
+  std::vector<double> metric_;
+  State tmp_{};
+  int dim_ = 0;
+  double range_ = 1.0;
+};
+
+}  // namespace plankton::learning
+// #include <plankton/learning/render.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/render.hpp
+/// Pictures of every pipeline stage as PNG files, so a person can look at them: the environment
+/// (occupancy), traces over it, heat maps (mu-criticality, saliency, predictions) and binary labels /
+/// predicted regions over the environment. PNG encoding uses stb_image_write (Debian `libstb-dev`,
+/// public domain / MIT); without it write_png() reports `plankton.learning.png.unavailable`.
+/// Images are flipped on output so that workspace y points up.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+
+#if __has_include(<stb/stb_image_write.h>)
+#define PLANKTON_LEARNING_HAS_PNG 1
+#ifndef STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#endif
+#include <stb/stb_image_write.h>
+#else
+#define PLANKTON_LEARNING_HAS_PNG 0
+#endif
+
+namespace plankton::learning {
+
+/// An 8-bit RGB image (row-major, row j = workspace y index).
+struct RgbImage {
+  int width = 0;                    ///< columns
+  int height = 0;                   ///< rows
+  std::vector<std::uint8_t> data;   ///< 3 bytes per pixel
+  /// Image of the given size filled with one colour.
+  RgbImage(int w, int h, std::uint8_t r = 255, std::uint8_t g = 255, std::uint8_t b = 255)
+      : width(w), height(h), data(static_cast<std::size_t>(w) * h * 3) {
+    for (std::size_t k = 0; k < data.size(); k += 3) {
+      data[k] = r;
+      data[k + 1] = g;
+      data[k + 2] = b;
+    }
+  }
+  /// Set pixel (i, j) (ignored outside the image).
+  void set(int i, int j, std::uint8_t r, std::uint8_t g, std::uint8_t b) noexcept {
+    if (i < 0 || j < 0 || i >= width || j >= height) return;
+    const std::size_t k = (static_cast<std::size_t>(j) * width + i) * 3;
+    data[k] = r;
+    data[k + 1] = g;
+    data[k + 2] = b;
+  }
+};
+
+/// Occupancy as grey levels: free white, obstacles black.
+[[nodiscard]] inline RgbImage render_occupancy(const Image& occupancy) {
+  RgbImage out(occupancy.width, occupancy.height);
+  for (int j = 0; j < occupancy.height; ++j)
+    for (int i = 0; i < occupancy.width; ++i) {
+      const auto v = static_cast<std::uint8_t>(occupancy.at(i, j) > 0.5f ? 255 : 0);
+      out.set(i, j, v, v, v);
+    }
+  return out;
+}
+
+/// Traces (workspace projections) drawn over the occupancy in blue; starts green, goals red.
+[[nodiscard]] inline RgbImage render_traces(const PixelGrid& grid, const Image& occupancy, const std::vector<Trace>& traces) {
+  RgbImage out = render_occupancy(occupancy);
+  const Image counts = path_counts(grid, traces);
+  const float mx = std::max(1.0f, counts.max());
+  for (int j = 0; j < grid.rows; ++j)
+    for (int i = 0; i < grid.columns; ++i) {
+      const float c = counts.at(i, j);
+      if (c <= 0.0f) continue;
+      const float t = 0.35f + 0.65f * std::sqrt(c / mx);
+      out.set(i, j, static_cast<std::uint8_t>(255 * (1 - t)), static_cast<std::uint8_t>(255 * (1 - t)), 255);
+    }
+  for (const Trace& t : traces) {
+    out.set(grid.column_of(t.start[0]), grid.row_of(t.start[1]), 0, 200, 0);
+    out.set(grid.column_of(t.goal[0]), grid.row_of(t.goal[1]), 230, 0, 0);
+  }
+  return out;
+}
+
+/// Heat map of `values` scaled by its maximum (black -> red -> yellow -> white); obstacles dark blue.
+[[nodiscard]] inline RgbImage render_heat(const Image& values, const Image& occupancy) {
+  RgbImage out(values.width, values.height);
+  const float mx = values.max() > 0.0f ? values.max() : 1.0f;
+  for (int j = 0; j < values.height; ++j)
+    for (int i = 0; i < values.width; ++i) {
+      if (occupancy.at(i, j) <= 0.5f) {
+        out.set(i, j, 20, 30, 90);
+        continue;
+      }
+      const float t = std::clamp(values.at(i, j) / mx, 0.0f, 1.0f);
+      const float r = std::min(1.0f, 3.0f * t), g = std::clamp(3.0f * t - 1.0f, 0.0f, 1.0f),
+                  b = std::clamp(3.0f * t - 2.0f, 0.0f, 1.0f);
+      out.set(i, j, static_cast<std::uint8_t>(255 * r), static_cast<std::uint8_t>(255 * g),
+              static_cast<std::uint8_t>(255 * b));
+    }
+  return out;
+}
+
+/// Binary mask (> 0.5) in red over the occupancy.
+[[nodiscard]] inline RgbImage render_mask(const Image& mask, const Image& occupancy) {
+  RgbImage out = render_occupancy(occupancy);
+  for (int j = 0; j < mask.height; ++j)
+    for (int i = 0; i < mask.width; ++i)
+      if (mask.at(i, j) > 0.5f) out.set(i, j, 220, 30, 30);
+  return out;
+}
+
+/// True when this build can write PNG files (stb_image_write was found).
+[[nodiscard]] constexpr bool png_available() noexcept { return PLANKTON_LEARNING_HAS_PNG != 0; }
+
+/// Write `img` as PNG to `path`, enlarged by an integer `scale` (nearest neighbour), y up.
+/// @throws InputError `plankton.learning.io` (cannot write) or `plankton.learning.png.unavailable`.
+inline void write_png(const RgbImage& img, const std::string& path, int scale = 1) {
+  scale = std::max(1, scale);
+  const int w = img.width * scale, h = img.height * scale;
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y) {
+    const int j = img.height - 1 - y / scale;
+    for (int x = 0; x < w; ++x) {
+      const std::size_t src = (static_cast<std::size_t>(j) * img.width + x / scale) * 3;
+      const std::size_t dst = (static_cast<std::size_t>(y) * w + x) * 3;
+      buf[dst] = img.data[src];
+      buf[dst + 1] = img.data[src + 1];
+      buf[dst + 2] = img.data[src + 2];
+    }
+  }
+#if PLANKTON_LEARNING_HAS_PNG
+  if (!stbi_write_png(path.c_str(), w, h, 3, buf.data(), w * 3))
+    plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, "cannot write PNG file");
+#else
+  plankton::detail::throw_input_error("plankton.learning.png.unavailable", {path, 0, 0, ""},
+                                      "PNG output needs stb_image_write.h (apt-get install libstb-dev)");
+#endif
+}
+
+}  // namespace plankton::learning
+
+#if defined(PLANKTON_WITH_TORCH)
+// #include <plankton/learning/torch/network.hpp>
+// SPDX-License-Identifier: MIT
+/// @file learning/torch/network.hpp
+/// The critical-region network (Molina's thesis, ch. 4; libtorch C++ API): a SegNet-style encoder-decoder
+/// (Badrinarayanan, Kendall & Cipolla, "SegNet", IEEE PAMI 2017) with 14 3x3 convolutions, 7 in the
+/// encoder (groups of 2, 2, 3: c0-c0 / c1-c1 / c2-c2-c2) and 7 in the mirrored decoder (c2-c2-c1 / c1-c0 /
+/// c0-classes), batch normalisation + ReLU after every convolution but the last (the classifier),
+/// 2x2 max-pooling with stride 2 after each encoder group and max-unpooling with the stored pooling
+/// indices before each decoder group, pixel-wise softmax cross entropy with class weights (the critical
+/// class is rare), Adam (Kingma & Ba 2015). Presets: `thesis` (64 / 128 / 256 filters) and `small`
+/// (8 / 16 / 32, trains on 2 CPU cores).
+///
+/// Only compiled when PLANKTON_WITH_TORCH is defined (the libtorch headers are very heavy: include this
+/// from one translation unit per program).
+
+#if defined(PLANKTON_WITH_TORCH)
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+
+namespace plankton::learning::torchnet {
+
+/// Filter counts of the three encoder groups (the decoder mirrors them).
+struct NetworkConfig {
+  std::array<std::int64_t, 3> channels{8, 16, 32};  ///< c0, c1, c2
+  /// The thesis network: 64 / 128 / 256.
+  [[nodiscard]] static NetworkConfig thesis() { return {{64, 128, 256}}; }
+  /// A small network for CPU training: 8 / 16 / 32.
+  [[nodiscard]] static NetworkConfig small() { return {{8, 16, 32}}; }
+};
+
+/// Preset by name ("thesis" or "small").
+/// @throws InputError `plankton.learning.preset` for another name.
+[[nodiscard]] inline NetworkConfig preset(const std::string& name) {
+  if (name == "thesis") return NetworkConfig::thesis();
+  if (name == "small") return NetworkConfig::small();
+  plankton::detail::throw_input_error("plankton.learning.preset", {"<preset>", 0, 0, "preset"},
+                                      "unknown preset '" + name + "' (expected small or thesis)");
+}
+
+/// 3x3 convolution (padding 1) + batch normalisation + ReLU.
+struct ConvBnReluImpl : torch::nn::Module {
+  /// in -> out channels.
+  ConvBnReluImpl(std::int64_t in, std::int64_t out)
+      : conv(register_module("conv", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).padding(1)))),
+        bn(register_module("bn", torch::nn::BatchNorm2d(out))) {}
+  /// relu(bn(conv(x))).
+  torch::Tensor forward(const torch::Tensor& x) { return torch::relu(bn->forward(conv->forward(x))); }
+  torch::nn::Conv2d conv;       ///< convolution
+  torch::nn::BatchNorm2d bn;    ///< batch normalisation
+};
+TORCH_MODULE(ConvBnRelu);
+
+/// The encoder-decoder: input N x 1 x H x W (H, W divisible by 8), output N x 2 x H x W class scores.
+struct EncoderDecoderImpl : torch::nn::Module {
+  /// Build with `cfg` filter counts.
+  explicit EncoderDecoderImpl(const NetworkConfig& cfg) : config(cfg) {
+    const auto [c0, c1, c2] = cfg.channels;
+    const std::int64_t enc[7][2] = {{1, c0}, {c0, c0}, {c0, c1}, {c1, c1}, {c1, c2}, {c2, c2}, {c2, c2}};
+    const std::int64_t dec[6][2] = {{c2, c2}, {c2, c2}, {c2, c1}, {c1, c1}, {c1, c0}, {c0, c0}};
+    for (int k = 0; k < 7; ++k) encoder.push_back(register_module("enc" + std::to_string(k), ConvBnRelu(enc[k][0], enc[k][1])));
+    for (int k = 0; k < 6; ++k) decoder.push_back(register_module("dec" + std::to_string(k), ConvBnRelu(dec[k][0], dec[k][1])));
+    classifier = register_module("classifier", torch::nn::Conv2d(torch::nn::Conv2dOptions(c0, 2, 3).padding(1)));
+  }
+  /// Class scores (logits) per pixel.
+  torch::Tensor forward(torch::Tensor x) {
+    static constexpr int groups[3] = {2, 2, 3};
+    std::vector<torch::Tensor> indices;
+    std::vector<std::vector<std::int64_t>> sizes;
+    int k = 0;
+    for (int g = 0; g < 3; ++g) {
+      for (int l = 0; l < groups[g]; ++l) x = encoder[static_cast<std::size_t>(k++)]->forward(x);
+      sizes.push_back({x.size(2), x.size(3)});
+      auto [pooled, idx] = torch::max_pool2d_with_indices(x, {2, 2}, {2, 2});
+      x = pooled;
+      indices.push_back(idx);
+    }
+    static constexpr int dgroups[3] = {3, 2, 2};
+    k = 0;
+    for (int g = 0; g < 3; ++g) {
+      const std::size_t lvl = static_cast<std::size_t>(2 - g);
+      x = torch::max_unpool2d(x, indices[lvl], sizes[lvl]);
+      for (int l = 0; l < dgroups[g]; ++l) {
+        if (g == 2 && l == 1) return classifier->forward(x);
+        x = decoder[static_cast<std::size_t>(k++)]->forward(x);
+      }
+    }
+    return x;  // not reached
+  }
+  NetworkConfig config;                  ///< filter counts
+  std::vector<ConvBnRelu> encoder;       ///< 7 encoder convolutions
+  std::vector<ConvBnRelu> decoder;       ///< 6 decoder convolutions with BN + ReLU
+  torch::nn::Conv2d classifier{nullptr}; ///< the 14th convolution: 2 class scores
+};
+TORCH_MODULE(EncoderDecoder);
+
+/// Number of 3x3 convolutions of a network (14 by construction).
+[[nodiscard]] inline int convolution_count(EncoderDecoder& net) {
+  int n = 0;
+  for (const auto& m : net->modules(false))
+    if (m->as<torch::nn::Conv2d>()) ++n;
+  return n;
+}
+
+/// Stack images (all the same size) into an N x 1 x H x W float tensor, centred: v - 0.5.
+[[nodiscard]] inline torch::Tensor to_tensor(const std::vector<const Image*>& imgs) {
+  const std::int64_t h = imgs.front()->height, w = imgs.front()->width;
+  torch::Tensor t = torch::empty({static_cast<std::int64_t>(imgs.size()), 1, h, w});
+  for (std::size_t k = 0; k < imgs.size(); ++k)
+    t[static_cast<std::int64_t>(k)][0] =
+        torch::from_blob(const_cast<float*>(imgs[k]->data.data()), {h, w}, torch::kFloat).clone() - 0.5;
+  return t;
+}
+
+/// Settings of train().
+struct TrainSettings {
+  int epochs = 10;                ///< passes over the data
+  int batch_size = 8;             ///< images per step
+  double learning_rate = 1e-3;    ///< Adam step size
+  double critical_weight = 0.0;   ///< cross-entropy weight of the critical class; <= 0: (low pixels / high pixels), capped at 50
+  std::uint64_t seed = 1;         ///< shuffling, flips and initialisation
+  int threads = 2;                ///< intra-op CPU threads
+  bool flips = true;              ///< random horizontal / vertical flips (the labels flip with the input)
+  int max_steps = 0;              ///< stop after this many optimiser steps (0: no limit; for tests)
+  /// Called after every step: (epoch, step in epoch, steps per epoch, loss).
+  std::function<void(int, int, int, double)> progress;
+};
+
+/// Outcome of train().
+struct TrainResult {
+  std::vector<double> step_loss;   ///< loss of every optimiser step
+  std::vector<double> epoch_loss;  ///< mean loss per epoch
+  double critical_weight = 1.0;    ///< class weight used for the critical class
+};
+
+/// Train `net` on (input, label) pairs (labels binary, 1 = critical) with weighted pixel-wise softmax cross
+/// entropy and Adam. Deterministic for a seed on one thread count.
+/// @throws InputError `plankton.learning.train.data` for empty or mismatched data.
+inline TrainResult train(EncoderDecoder& net, const std::vector<Image>& inputs, const std::vector<Image>& labels,
+                         const TrainSettings& s) {
+  if (inputs.empty() || inputs.size() != labels.size())
+    plankton::detail::throw_input_error("plankton.learning.train.data", {"<dataset>", 0, 0, ""},
+                                        "need the same non-zero number of inputs and labels");
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    if (inputs[k].width != inputs[0].width || inputs[k].height != inputs[0].height || labels[k].width != inputs[0].width ||
+        labels[k].height != inputs[0].height || inputs[0].width % 8 != 0 || inputs[0].height % 8 != 0)
+      plankton::detail::throw_input_error("plankton.learning.train.data", {"<dataset>", 0, 0, "sample " + std::to_string(k)},
+                                          "all images must have one size, divisible by 8");
+  torch::set_num_threads(std::max(1, s.threads));
+  torch::manual_seed(s.seed);
+  TrainResult out;
+  double pos = 0.0, all = 0.0;
+  for (const Image& l : labels)
+    for (float v : l.data) pos += v > 0.5f, all += 1.0;
+  out.critical_weight = s.critical_weight > 0.0 ? s.critical_weight : std::min(50.0, (all - pos) / std::max(1.0, pos));
+  const torch::Tensor weight = torch::tensor({1.0f, static_cast<float>(out.critical_weight)});
+  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(s.learning_rate));
+  net->train();
+  const auto n = static_cast<std::int64_t>(inputs.size());
+  const std::int64_t bs = std::max(1, s.batch_size);
+  const int steps = static_cast<int>((n + bs - 1) / bs);
+  int total_steps = 0;
+  for (int e = 0; e < s.epochs; ++e) {
+    const torch::Tensor perm = torch::randperm(n, torch::kLong);
+    double sum = 0.0;
+    for (int st = 0; st < steps; ++st) {
+      std::vector<const Image*> xb, yb;
+      for (std::int64_t k = st * bs; k < std::min(n, (st + 1) * bs); ++k) {
+        const auto id = static_cast<std::size_t>(perm[k].item<std::int64_t>());
+        xb.push_back(&inputs[id]);
+        yb.push_back(&labels[id]);
+      }
+      torch::Tensor x = to_tensor(xb);
+      torch::Tensor y = (to_tensor(yb) > 0.0).squeeze(1).to(torch::kLong);
+      if (s.flips) {
+        if (torch::rand({1}).item<float>() < 0.5f) x = x.flip({3}), y = y.flip({2});
+        if (torch::rand({1}).item<float>() < 0.5f) x = x.flip({2}), y = y.flip({1});
+      }
+      opt.zero_grad();
+      const torch::Tensor loss = torch::nn::functional::cross_entropy(
+          net->forward(x), y, torch::nn::functional::CrossEntropyFuncOptions().weight(weight));
+      loss.backward();
+      opt.step();
+      const double l = loss.item<double>();
+      out.step_loss.push_back(l);
+      sum += l;
+      if (s.progress) s.progress(e, st, steps, l);
+      if (s.max_steps > 0 && ++total_steps >= s.max_steps) {
+        out.epoch_loss.push_back(sum / (st + 1));
+        return out;
+      }
+    }
+    out.epoch_loss.push_back(sum / steps);
+  }
+  return out;
+}
+
+/// Probability of the critical class per pixel for one input image (eval mode, no gradients).
+[[nodiscard]] inline Image predict(EncoderDecoder& net, const Image& input) {
+  torch::NoGradGuard ng;
+  net->eval();
+  const torch::Tensor p = torch::softmax(net->forward(to_tensor({&input})), 1)[0][1].contiguous();
+  Image out(input.width, input.height);
+  std::copy(p.data_ptr<float>(), p.data_ptr<float>() + out.size(), out.data.begin());
+  return out;
+}
+
+/// Save `net` (its preset channels and all parameters / buffers) to `path`.
+/// @throws InputError `plankton.learning.io` when writing fails.
+inline void save_model(EncoderDecoder& net, const std::string& path) {
+  try {
+    torch::serialize::OutputArchive ar;
+    ar.write("plankton_channels", torch::tensor({net->config.channels[0], net->config.channels[1], net->config.channels[2]}));
+    net->save(ar);
+    ar.save_to(path);
+  } catch (const c10::Error& e) {
+    plankton::detail::throw_input_error("plankton.learning.io", {path, 0, 0, ""}, std::string("cannot save model: ") + e.what_without_backtrace());
+  }
+}
+
+/// Load a model written by save_model().
+/// @throws InputError `plankton.learning.model` when the file is missing or not a plankton model.
+[[nodiscard]] inline EncoderDecoder load_model(const std::string& path) {
+  try {
+    torch::serialize::InputArchive ar;
+    ar.load_from(path);
+    torch::Tensor ch;
+    ar.read("plankton_channels", ch);
+    NetworkConfig cfg;
+    for (int k = 0; k < 3; ++k) cfg.channels[static_cast<std::size_t>(k)] = ch[k].item<std::int64_t>();
+    EncoderDecoder net(cfg);
+    net->load(ar);
+    net->eval();
+    return net;
+  } catch (const c10::Error& e) {
+    plankton::detail::throw_input_error("plankton.learning.model", {path, 0, 0, ""},
+                                        std::string("not a plankton learning model: ") + e.what_without_backtrace());
+  }
+}
+
+}  // namespace plankton::learning::torchnet
+
+#endif  // PLANKTON_WITH_TORCH
+#endif
 
 #if defined(PLANKTON_WITH_FCL)
 // #include <plankton/collision.hpp>
@@ -10191,6 +12635,7 @@ class World {
       manager_.clear();
       objects_.clear();
       copy_from(o);
+      ++version_;  // the contents changed: caches keyed on version() must not survive an assignment
     }
     return *this;
   }
@@ -10203,6 +12648,8 @@ class World {
       objects_ = std::move(o.objects_);
       o.manager_.clear();
       rebuild();
+      version_ = std::max(version_, o.version_) + 1;
+      ++o.version_;
     }
     return *this;
   }
@@ -10738,6 +13185,11 @@ class RobotChecker {
     // place the static bodies once
     robot_.fk(tmp_, ws_);
     for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+    aabbs_.clear();
+    for (const auto& b : bodies_) aabbs_.push_back(b.body.aabb());
+    witness_self_ = std::numeric_limits<std::size_t>::max();
+    witness_world_ = nullptr;
+    world_cache_version_ = std::numeric_limits<std::uint64_t>::max();
     std::vector<char> extra(static_cast<std::size_t>(nl) * static_cast<std::size_t>(nl), 0);
     auto link_named = [&](const std::string& n) {
       for (int l = 0; l < nl; ++l)
@@ -10780,6 +13232,35 @@ class RobotChecker {
       }
       self_pairs_ = std::move(kept);
     }
+    // hot-path grouping: pairs of two moving bodies are tested one by one; the pairs of a moving body with static
+    // bodies (YuMi's body and tucked arm) sit behind the union AABB of those static partners (fixed)
+    moving_pairs_.clear();
+    groups_.clear();
+    group_pairs_.clear();
+    {
+      std::vector<std::vector<std::uint32_t>> partners(moving_count_);
+      for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+        const auto [i, j] = self_pairs_[p];
+        const std::size_t lo_i = std::min(i, j), hi_j = std::max(i, j);
+        if (hi_j < moving_count_ || lo_i >= moving_count_)
+          moving_pairs_.push_back(static_cast<std::uint32_t>(p));
+        else
+          partners[lo_i].push_back(static_cast<std::uint32_t>(p));
+      }
+      for (std::size_t i = 0; i < moving_count_; ++i) {
+        if (partners[i].empty()) continue;
+        PairGroup g{i, aabbs_[std::max(self_pairs_[partners[i][0]].first, self_pairs_[partners[i][0]].second)],
+                    static_cast<std::uint32_t>(group_pairs_.size()), 0};
+        for (std::uint32_t p : partners[i]) {
+          const Aabb& b = aabbs_[std::max(self_pairs_[p].first, self_pairs_[p].second)];
+          g.box.lo = g.box.lo.cwiseMin(b.lo);
+          g.box.hi = g.box.hi.cwiseMax(b.hi);
+          group_pairs_.push_back(p);
+        }
+        g.end = static_cast<std::uint32_t>(group_pairs_.size());
+        groups_.push_back(g);
+      }
+    }
     // held objects ignore the gripper links and the link the TCP is fixed to
     ignore_for_attached_.assign(static_cast<std::size_t>(nl), 0);
     for (int g : robot_.gripper_links())
@@ -10793,11 +13274,50 @@ class RobotChecker {
     for (std::size_t k = 0; k < moving_count_; ++k) {
       auto& b = bodies_[k];
       b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+      aabbs_[k] = b.body.aabb();
     }
     if (!attached_.empty()) {
       const Pose tcp = ws_.link_pose(robot_.tcp_link()) * robot_.tcp_offset();
       for (auto& a : attached_) a.body.set_pose(tcp * a.tcp_T_object);
     }
+  }
+
+  // Flat copies of the world's tight AABBs and their union, rebuilt when the world changes (hot-loop broadphase
+  // for small worlds; the union is an early-out for every size).
+  void refresh_world_cache() noexcept {
+    if (world_cache_version_ == world_.version()) return;
+    world_cache_version_ = world_.version();
+    world_boxes_.clear();
+    world_objects_.clear();
+    world_union_ = Aabb{Vec3::Constant(std::numeric_limits<double>::infinity()),
+                        Vec3::Constant(-std::numeric_limits<double>::infinity())};
+    for (std::size_t i = 0; i < world_.size(); ++i) {
+      const WorldObject& o = world_.object(i);
+      world_boxes_.push_back(o.body.aabb());
+      world_objects_.push_back(&o);
+      world_union_.lo = world_union_.lo.cwiseMin(o.body.aabb().lo);
+      world_union_.hi = world_union_.hi.cwiseMax(o.body.aabb().hi);
+    }
+    witness_world_ = nullptr;
+  }
+  // Moving body k vs the world (hot path, no names): union early-out, last witness, then flat scan or FCL tree.
+  bool moving_world_hit(std::size_t k) noexcept {
+    const Aabb& box = aabbs_[k];
+    if (!box.overlaps(world_union_)) return false;
+    if (world_objects_.size() > World::linear_threshold) {
+      const WorldObject* o = world_.first_hit(bodies_[k].body, settings_.narrowphase, &counters_.narrowphase);
+      return o != nullptr;
+    }
+    for (std::size_t i = 0; i < world_objects_.size(); ++i) {
+      if (!box.overlaps(world_boxes_[i])) continue;
+      ++counters_.narrowphase;
+      if (intersect(bodies_[k].body, world_objects_[i]->body, settings_.narrowphase)) {
+        witness_world_ = world_objects_[i];
+        witness_body_ = k;
+        return true;
+      }
+    }
+    return false;
   }
 
   bool world_hit(const Body& b, std::string* name, const std::vector<std::string>* skip = nullptr) noexcept {
@@ -10824,12 +13344,31 @@ class RobotChecker {
       }
     }
     place(q);
+    if (!report) {
+      // cheap first: the pair that made the last invalid state invalid (consecutive queries are close)
+      refresh_world_cache();
+      if (witness_world_ && witness_body_ < moving_count_) {
+        ++counters_.narrowphase;
+        if (intersect(bodies_[witness_body_].body, witness_world_->body, settings_.narrowphase)) return false;
+      }
+      if (settings_.self_collision && witness_self_ < self_pairs_.size()) {
+        const auto [i, j] = self_pairs_[witness_self_];
+        if (aabbs_[i].overlaps(aabbs_[j])) {
+          ++counters_.narrowphase;
+          if (intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
+        }
+      }
+    }
     std::string name;
     // robot vs world: moving links every time, static links once per world version
     const bool check_static = report || static_world_version_ != world_.version();
     const std::size_t nworld = check_static ? bodies_.size() : moving_count_;
     bool static_ok = true;
     for (std::size_t k = 0; k < nworld; ++k) {
+      if (!report && k < moving_count_) {
+        if (moving_world_hit(k)) return false;
+        continue;
+      }
       if (world_hit(bodies_[k].body, report ? &name : nullptr)) {
         if (k >= moving_count_) static_ok = false;
         if (report) {
@@ -10846,12 +13385,29 @@ class RobotChecker {
     }
     if (!static_world_ok_ && !report) return false;
     // self-collision
-    if (settings_.self_collision) {
-      for (const auto& [i, j] : self_pairs_) {
-        if (!bodies_[i].body.aabb().overlaps(bodies_[j].body.aabb())) continue;
+    if (settings_.self_collision && !report) {
+      auto hit = [&](std::uint32_t p) noexcept {
+        const auto [i, j] = self_pairs_[p];
+        if (!aabbs_[i].overlaps(aabbs_[j])) return false;
+        ++counters_.narrowphase;
+        if (!intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
+        witness_self_ = p;
+        return true;
+      };
+      for (std::uint32_t p : moving_pairs_)
+        if (hit(p)) return false;
+      for (const PairGroup& g : groups_) {
+        if (!aabbs_[g.body].overlaps(g.box)) continue;  // far from every static partner
+        for (std::uint32_t k = g.begin; k < g.end; ++k)
+          if (hit(group_pairs_[k])) return false;
+      }
+    } else if (settings_.self_collision && report) {  // report: pairs in their fixed order (deterministic names)
+      for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+        const auto [i, j] = self_pairs_[p];
+        if (!aabbs_[i].overlaps(aabbs_[j])) continue;  // contiguous AABBs: the loop stays in cache
         ++counters_.narrowphase;
         if (intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) {
-          if (report) *report = {Violation::self, bodies_[i].name, bodies_[j].name, 0};
+          *report = {Violation::self, bodies_[i].name, bodies_[j].name, 0};
           return false;
         }
       }
@@ -10895,6 +13451,22 @@ class RobotChecker {
   std::vector<AttachedObject> attached_;
   std::uint64_t static_world_version_ = std::numeric_limits<std::uint64_t>::max();
   bool static_world_ok_ = true;
+  struct PairGroup {
+    std::size_t body;            // moving body
+    Aabb box;                    // union of its static partners' AABBs
+    std::uint32_t begin, end;    // range in group_pairs_
+  };
+  std::vector<std::uint32_t> moving_pairs_;  // self_pairs_ indices of moving-moving pairs
+  std::vector<PairGroup> groups_;
+  std::vector<std::uint32_t> group_pairs_;   // self_pairs_ indices of moving-static pairs, grouped by moving body
+  std::vector<Aabb> aabbs_;  // tight AABB of bodies_[k], contiguous (moving ones refreshed by place())
+  std::vector<Aabb> world_boxes_;
+  std::vector<const WorldObject*> world_objects_;
+  Aabb world_union_{};
+  std::uint64_t world_cache_version_ = std::numeric_limits<std::uint64_t>::max();
+  const WorldObject* witness_world_ = nullptr;  // last world object a moving body hit (cleared with the cache)
+  std::size_t witness_body_ = 0;
+  std::size_t witness_self_ = std::numeric_limits<std::size_t>::max();  // last self pair that collided
   CheckCounters counters_{};
   Config tmp_;
 };
@@ -10904,20 +13476,21 @@ class RobotChecker {
 // SPDX-License-Identifier: MIT
 /// @file collision/presets.hpp
 /// Checker presets for the robots plankton ships (YuMi single-arm views, Fetch): the tuck pose of the idle
-/// YuMi arm and the allowed-collision additions the compiled collision fits need.
+/// YuMi arm and the one allowed-collision addition the compiled collision fits still need.
 ///
-/// **YuMi tuck pose.** ABB's calibration pose (kinematics::yumi_calibration_pose) puts the arm's link 3 and 4
-/// into the body's fitted boxes, so the idle arm is held at the nearest collision-free configuration on a
-/// 0.05 rad grid around it (found by a seeded search; 1.2 mm self-clearance with the fits of `48679a4`):
-/// left (0.05, -2.2, 2.3, 0.5, 0, 0.7, 0), right (0, -2.25, -2.35, 0.5, 0, 0.7, 0), chain order.
+/// **YuMi tuck pose** = kinematics::yumi_tuck_configuration (collision-free with both arms tucked).
 ///
-/// **Allowed pairs (a workaround for conservative fits, not a property of the robot).** With the compiled
-/// capsule/box fits, three pairs per arm that the MoveIt SRDF checks with the real meshes collide far more
-/// often than the robot does (first violation over 5000 random left-arm configurations): `yumi_body` vs
-/// `yumi_link_2_*` 65% (the body's top box covers the shoulder; includes the calibration pose), `yumi_link_5_*`
-/// vs `gripper_*_base` 42% (across the two short wrist links), `yumi_link_2_*` vs `yumi_link_4_*` 16% (across
-/// link 3). With them checked, RRT-Connect failed 8 of 10 random queries in 2 s: the free space falls apart
-/// into thin slices. They are not checked until the fits are tightened (docs/collision.md).
+/// **Allowed pair (a limit of the fits, not a property of the robot).** The multi-primitive fits of
+/// detail/yumi_data.hpp (tools/gen_robot_data.py) bound the official collision meshes; with them, every SRDF-checked
+/// pair collides at rates near the mesh rates (2000 random left-arm configurations, right arm at the calibration
+/// pose, FCL on the fits vs FCL on the meshes, no configuration where a mesh pair collides and its fit pair does
+/// not: `yumi_body`-`yumi_link_2_l` 3.4% vs 0.9% (65% with the previous fits), `yumi_link_2_l`-`yumi_link_4_l`
+/// 2.4% vs 0.2% (16%), `yumi_link_5_l`-`gripper_l_base` 52% vs 9.1% (still conservative), any pair 62% vs 23%)
+/// except one: `yumi_link_5_*` vs `yumi_link_7_*` (the wrist fork
+/// and the flange, 3.4-4.3 mm apart on the meshes for every q5 >= -0.5 rad) collides in 91% of configurations
+/// with the fits, including ABB's calibration pose, against 9.8% with the meshes. That pair (two per robot) is
+/// not checked. In the same 2000 configurations, each of the 196 where the meshes of link 5 and link 7 touch is
+/// still reported invalid by another fit pair (mostly `yumi_link_5_*`-`gripper_*_base`, 7 mm behind the flange).
 
 #include <string>
 #include <utility>
@@ -10926,23 +13499,16 @@ class RobotChecker {
 
 namespace plankton::collision {
 
-/// The configuration (chain order) at which plankton holds an idle YuMi arm.
+/// The configuration (chain order) at which plankton holds an idle YuMi arm (kinematics::yumi_tuck_configuration).
 [[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_pose(kinematics::Arm arm) noexcept {
-  Eigen::Matrix<double, 7, 1> q;
-  if (arm == kinematics::Arm::left)
-    q << 0.05, -2.2, 2.3, 0.5, 0.0, 0.7, 0.0;
-  else
-    q << 0.0, -2.25, -2.35, 0.5, 0.0, 0.7, 0.0;
-  return q;
+  return kinematics::yumi_tuck_configuration(arm);
 }
 
-/// Checker settings for YuMi models (adds the shoulder/body pairs to the allowed-collision matrix).
+/// Checker settings for YuMi models: adds `yumi_link_5_*`-`yumi_link_7_*` (both arms) to the allowed pairs.
 [[nodiscard]] inline CheckerSettings yumi_checker_settings(CheckerSettings s = {}) {
   for (const char* side : {"l", "r"}) {
     const std::string x(side);
-    s.allowed_pairs.emplace_back("yumi_body", "yumi_link_2_" + x);
-    s.allowed_pairs.emplace_back("yumi_link_2_" + x, "yumi_link_4_" + x);
-    s.allowed_pairs.emplace_back("yumi_link_5_" + x, "gripper_" + x + "_base");
+    s.allowed_pairs.emplace_back("yumi_link_5_" + x, "yumi_link_7_" + x);
   }
   return s;
 }
@@ -13836,6 +16402,2114 @@ namespace plankton::keva {
 }  // namespace plankton::keva
 #endif
 
+#if defined(PLANKTON_WITH_KEVA)
+// #include <plankton/viewer.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer.hpp
+/// Umbrella header of the viewer module: the self-contained browser viewer of a build (`viewer.html`), the SVG
+/// chart writer and the isometric structure drawing (SVG / PNG). Needs nlohmann-json (target plankton::keva).
+
+// #include <plankton/viewer/animation.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer/animation.hpp
+/// What the viewer page plays back, computed on the C++ side so the page needs no kinematics: the robot's links
+/// with their collision shapes (coloured per arm), the pose of every link at each frame of the resampled
+/// trajectory, each plank's timeline (waiting, at the station, held, placed) with its poses while held, and
+/// the task plan as time spans.
+///
+/// Resampling: frames every `1 / fps` seconds plus every event time and the last trajectory time; joint values
+/// are interpolated linearly between trajectory points (the trajectory is dense: steps <= 0.05 rad).
+/// While held, a plank keeps its pose relative to the TCP at the grasp (rigid grasp, as `plankton verify`
+/// checks). Plan actions get their times from the events: the k-th `pick_plank` ends at the k-th grasp, the
+/// k-th `put_down_on_*` at the k-th release; other actions (the human's `human_place_plank`) take no robot time.
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+// #include <plankton/viewer/build_record.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer/build_record.hpp
+/// The parts of a `result.json` (format `plankton.build.v1`, written by `plankton build`) that the viewer draws:
+/// robot name, joint names and TCPs, scene boxes / cylinders / spheres, stations, structure targets, task plan,
+/// trajectory and grasp / release events.
+///
+/// This reader is the viewer's own (it needs no collision library); malformed files give `InputError`
+/// `plankton.viewer.result.*` naming the field (`io`, `parse`, `format`, `missing_field`, `type`, `value`).
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace plankton::viewer {
+
+/// Format tag the viewer reads.
+inline constexpr const char* build_record_format = "plankton.build.v1";
+
+/// A scene obstacle as drawn: box (`size`), cylinder / capsule (`radius`, `length`) or sphere (`radius`).
+struct SceneObject {
+  std::string id;                  ///< object id ("work_table", ...)
+  std::string shape;               ///< "box", "cylinder", "capsule" or "sphere"
+  Vec3 size{0, 0, 0};              ///< box full sizes (m)
+  double radius = 0;               ///< cylinder / capsule / sphere radius (m)
+  double length = 0;               ///< cylinder height / capsule segment length (m)
+  Pose pose = Pose::Identity();    ///< centre pose in the base frame
+};
+
+/// One grasp or release event of the build.
+struct RecordEvent {
+  double t = 0;                    ///< trajectory time (s)
+  std::string type;                ///< "grasp" or "release"
+  std::string arm;                 ///< arm (group) name, a key of `tcp`
+  std::string plank;               ///< plank id
+  Pose plank_pose = Pose::Identity();  ///< plank pose at the event (base frame)
+};
+
+/// The TCP of one arm: link name and offset in that link.
+struct RecordTcp {
+  std::string arm;                 ///< "left", "right", "arm"
+  std::string link;                ///< URDF link carrying the TCP
+  Pose offset = Pose::Identity();  ///< TCP in the link frame
+};
+
+/// Everything the viewer uses from result.json.
+struct BuildRecord {
+  std::string robot;                          ///< "yumi" / "fetch"
+  std::string base_frame;                     ///< base frame name
+  std::vector<std::string> joint_names;       ///< trajectory joint order
+  std::vector<RecordTcp> tcp;                 ///< TCP per arm
+  std::vector<SceneObject> objects;           ///< obstacles
+  std::vector<std::pair<std::string, Pose>> stations;  ///< station id, plank pose on the station
+  std::string structure_name;                 ///< structure name
+  Vec3 plank_size{0, 0, 0};                   ///< plank length, width, thickness (m)
+  std::vector<std::pair<std::string, Pose>> targets;   ///< plank id, target pose (base frame)
+  std::vector<std::string> plan;              ///< task plan (PDDL action strings)
+  std::vector<double> times;                  ///< trajectory times (strictly increasing)
+  std::vector<Eigen::VectorXd> q;             ///< trajectory positions, `joint_names` order
+  std::vector<RecordEvent> events;            ///< grasp / release events, in time order
+  bool success = false;                       ///< stats.success
+  nlohmann::json stats = nlohmann::json::object();  ///< the stats object as written
+};
+
+namespace detail {
+
+/// Field-path aware accessors that throw `plankton.viewer.result.*`.
+struct RecordReader {
+  std::string file;
+  [[noreturn]] void fail(const std::string& id, const std::string& field, const std::string& msg) const {
+    plankton::detail::throw_input_error("plankton.viewer.result." + id, {file, 0, 0, field}, msg);
+  }
+  const nlohmann::json& at(const nlohmann::json& o, const char* k, const std::string& path) const {
+    if (!o.is_object()) fail("type", path, "expected an object");
+    const auto it = o.find(k);
+    const std::string p = path.empty() ? std::string(k) : path + "." + k;
+    if (it == o.end()) fail("missing_field", p, std::string("missing field '") + k + "'");
+    return *it;
+  }
+  const nlohmann::json& arr(const nlohmann::json& v, const std::string& path) const {
+    if (!v.is_array()) fail("type", path, "expected an array");
+    return v;
+  }
+  double num(const nlohmann::json& v, const std::string& path) const {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) fail("type", path, "expected a finite number");
+    return v.get<double>();
+  }
+  std::string str(const nlohmann::json& v, const std::string& path) const {
+    if (!v.is_string()) fail("type", path, "expected a string");
+    return v.get<std::string>();
+  }
+  Eigen::VectorXd vec(const nlohmann::json& v, std::size_t n, const std::string& path) const {
+    if (!v.is_array() || v.size() != n) fail("type", path, "expected an array of " + std::to_string(n) + " numbers");
+    Eigen::VectorXd x(static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) x[static_cast<Eigen::Index>(i)] = num(v[i], path + "[" + std::to_string(i) + "]");
+    return x;
+  }
+  Pose pose(const nlohmann::json& v, const std::string& path) const {
+    const Eigen::VectorXd a = vec(v, 7, path);
+    if (a.tail<4>().norm() < 1e-9) fail("value", path, "zero quaternion");
+    return pose_from_array({a[0], a[1], a[2], a[3], a[4], a[5], a[6]});
+  }
+  double positive(const nlohmann::json& v, const std::string& path) const {
+    const double x = num(v, path);
+    if (!(x > 0)) fail("value", path, "expected a positive number");
+    return x;
+  }
+};
+
+}  // namespace detail
+
+/// Parse result.json text (`file` names the source in errors).
+/// @throws InputError `plankton.viewer.result.*` with the field path.
+[[nodiscard]] inline BuildRecord parse_build_record(const std::string& text, const std::string& file = "<string>") {
+  const detail::RecordReader r{file};
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    r.fail("parse", "", std::string("invalid JSON: ") + e.what());
+  }
+  if (!j.is_object()) r.fail("type", "", "result.json must be an object");
+  if (r.str(r.at(j, "format", ""), "format") != build_record_format)
+    r.fail("format", "format", std::string("expected format \"") + build_record_format + "\"");
+  BuildRecord out;
+  const auto& robot = r.at(j, "robot", "");
+  out.robot = r.str(r.at(robot, "name", "robot"), "robot.name");
+  out.base_frame = r.str(r.at(robot, "base_frame", "robot"), "robot.base_frame");
+  const auto& jn = r.arr(r.at(robot, "joint_names", "robot"), "robot.joint_names");
+  for (std::size_t i = 0; i < jn.size(); ++i) out.joint_names.push_back(r.str(jn[i], "robot.joint_names[" + std::to_string(i) + "]"));
+  const auto& tcp = r.at(robot, "tcp", "robot");
+  if (!tcp.is_object()) r.fail("type", "robot.tcp", "expected an object");
+  for (auto it = tcp.begin(); it != tcp.end(); ++it) {
+    const std::string p = "robot.tcp." + it.key();
+    out.tcp.push_back({it.key(), r.str(r.at(*it, "link", p), p + ".link"), r.pose(r.at(*it, "offset", p), p + ".offset")});
+  }
+  const auto& scene = r.at(j, "scene", "");
+  const auto& objs = r.arr(r.at(scene, "objects", "scene"), "scene.objects");
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    const std::string p = "scene.objects[" + std::to_string(i) + "]";
+    SceneObject o;
+    o.id = r.str(r.at(objs[i], "id", p), p + ".id");
+    o.shape = r.str(r.at(objs[i], "shape", p), p + ".shape");
+    o.pose = r.pose(r.at(objs[i], "pose", p), p + ".pose");
+    if (o.shape == "box") {
+      const Eigen::VectorXd s = r.vec(r.at(objs[i], "size", p), 3, p + ".size");
+      if (!(s.minCoeff() > 0)) r.fail("value", p + ".size", "box sizes must be positive");
+      o.size = s;
+    } else if (o.shape == "cylinder" || o.shape == "capsule") {
+      o.radius = r.positive(r.at(objs[i], "radius", p), p + ".radius");
+      o.length = r.num(r.at(objs[i], "length", p), p + ".length");
+      if (o.length < 0) r.fail("value", p + ".length", "length must not be negative");
+    } else if (o.shape == "sphere") {
+      o.radius = r.positive(r.at(objs[i], "radius", p), p + ".radius");
+    } else {
+      r.fail("value", p + ".shape", "unknown shape '" + o.shape + "' (box, cylinder, capsule, sphere)");
+    }
+    out.objects.push_back(std::move(o));
+  }
+  const auto& st = r.arr(r.at(scene, "stations", "scene"), "scene.stations");
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const std::string p = "scene.stations[" + std::to_string(i) + "]";
+    out.stations.emplace_back(r.str(r.at(st[i], "id", p), p + ".id"), r.pose(r.at(st[i], "pose", p), p + ".pose"));
+  }
+  const auto& s = r.at(j, "structure", "");
+  out.structure_name = r.str(r.at(s, "name", "structure"), "structure.name");
+  out.plank_size = r.vec(r.at(s, "plank_size", "structure"), 3, "structure.plank_size");
+  if (!(out.plank_size.minCoeff() > 0)) r.fail("value", "structure.plank_size", "plank sizes must be positive");
+  const auto& planks = r.arr(r.at(s, "planks", "structure"), "structure.planks");
+  for (std::size_t i = 0; i < planks.size(); ++i) {
+    const std::string p = "structure.planks[" + std::to_string(i) + "]";
+    out.targets.emplace_back(r.str(r.at(planks[i], "id", p), p + ".id"), r.pose(r.at(planks[i], "target", p), p + ".target"));
+  }
+  const auto& plan = r.arr(r.at(j, "plan", ""), "plan");
+  for (std::size_t i = 0; i < plan.size(); ++i) out.plan.push_back(r.str(plan[i], "plan[" + std::to_string(i) + "]"));
+  const auto& pts = r.arr(r.at(r.at(j, "trajectory", ""), "points", "trajectory"), "trajectory.points");
+  const std::size_t n = out.joint_names.size();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::string p = "trajectory.points[" + std::to_string(i) + "]";
+    const double t = r.num(r.at(pts[i], "t", p), p + ".t");
+    if (!out.times.empty() && !(t > out.times.back())) r.fail("value", p + ".t", "trajectory times must strictly increase");
+    out.times.push_back(t);
+    out.q.push_back(r.vec(r.at(pts[i], "q", p), n, p + ".q"));
+  }
+  const auto& ev = r.arr(r.at(j, "events", ""), "events");
+  for (std::size_t i = 0; i < ev.size(); ++i) {
+    const std::string p = "events[" + std::to_string(i) + "]";
+    RecordEvent e;
+    e.t = r.num(r.at(ev[i], "t", p), p + ".t");
+    e.type = r.str(r.at(ev[i], "type", p), p + ".type");
+    if (e.type != "grasp" && e.type != "release") r.fail("value", p + ".type", "event type must be grasp or release");
+    e.arm = r.str(r.at(ev[i], "arm", p), p + ".arm");
+    e.plank = r.str(r.at(ev[i], "plank", p), p + ".plank");
+    e.plank_pose = r.pose(r.at(ev[i], "plank_pose", p), p + ".plank_pose");
+    if (!out.events.empty() && e.t < out.events.back().t) r.fail("value", p + ".t", "events must be in time order");
+    out.events.push_back(std::move(e));
+  }
+  const auto& stats = r.at(j, "stats", "");
+  if (!stats.is_object()) r.fail("type", "stats", "expected an object");
+  const auto& su = r.at(stats, "success", "stats");
+  if (!su.is_boolean()) r.fail("type", "stats.success", "expected a boolean");
+  out.success = su.get<bool>();
+  out.stats = stats;
+  return out;
+}
+
+/// Read `path` (a result.json). @throws InputError `plankton.viewer.result.io` when it cannot be read.
+[[nodiscard]] inline BuildRecord load_build_record(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) plankton::detail::throw_input_error("plankton.viewer.result.io", {path.string(), 0, 0, ""}, "cannot open result file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_build_record(ss.str(), path.string());
+}
+
+}  // namespace plankton::viewer
+
+namespace plankton::viewer {
+
+/// One drawn robot link: its name, the arm whose joints move it ("" = body) and its collision shapes.
+struct LinkDrawing {
+  std::string name;                          ///< URDF link name
+  std::string group;                         ///< arm name ("left", "right", "arm") or "" for the body
+  bool finger = false;                       ///< a finger link (drawn darker)
+  std::vector<kinematics::Shape> shapes;     ///< shapes in the link frame
+};
+
+/// The life of one plank in the build.
+struct PlankTrack {
+  std::string id;                            ///< plank id (structure order)
+  Pose target = Pose::Identity();            ///< target pose (base frame)
+  std::optional<double> at_station;          ///< time the human puts it on the station
+  std::optional<double> grasp, release;      ///< grasp / release times
+  std::string arm;                           ///< arm that carries it
+  Pose station_pose = Pose::Identity();      ///< pose on the station (the grasp event's plank pose)
+  Pose placed_pose = Pose::Identity();       ///< pose after release (the release event's plank pose)
+  std::size_t held_first = 0;                ///< first frame index of `held` (frames within [grasp, release])
+  std::vector<Pose> held;                    ///< plank pose at frames held_first, held_first + 1, ...
+};
+
+/// One task-plan action with the time span it covers.
+struct ActionSpan {
+  std::string text;                          ///< PDDL action string
+  std::string kind;                          ///< "station", "pick", "place" or "other"
+  std::string plank;                         ///< plank id it concerns ("" if unknown)
+  double start = 0, end = 0;                 ///< span [start, end] in trajectory time (start == end: instantaneous)
+};
+
+/// Options of `make_animation`.
+struct AnimationOptions {
+  double fps = 20;                           ///< frames per second of trajectory time (> 0)
+};
+
+/// Everything the page plays back.
+struct Animation {
+  BuildRecord record;                        ///< the source (scene, stations, structure, stats)
+  std::vector<LinkDrawing> links;            ///< drawn links (only links with shapes)
+  std::vector<double> times;                 ///< frame times, strictly increasing
+  std::vector<std::vector<Pose>> link_poses; ///< [frame][link] pose of `links[link]`
+  std::vector<PlankTrack> planks;            ///< structure order
+  std::vector<ActionSpan> actions;           ///< one per plan action, plan order
+  /// Duration of the trajectory (s); 0 when it is empty.
+  [[nodiscard]] double duration() const noexcept { return times.empty() ? 0.0 : times.back(); }
+};
+
+namespace detail {
+
+/// Tokens of "(name a b c)".
+inline std::vector<std::string> viewer_tokens(const std::string& s) {
+  std::string t;
+  for (char c : s) t += (c == '(' || c == ')') ? ' ' : c;
+  std::istringstream is(t);
+  std::vector<std::string> out;
+  for (std::string w; is >> w;) out.push_back(w);
+  return out;
+}
+
+/// Linear interpolation of the record's joint values at time `t` (clamped to the trajectory).
+inline Eigen::VectorXd sample_q(const BuildRecord& r, double t) {
+  const auto& T = r.times;
+  if (t <= T.front()) return r.q.front();
+  if (t >= T.back()) return r.q.back();
+  const auto it = std::upper_bound(T.begin(), T.end(), t);
+  const auto k = static_cast<std::size_t>(it - T.begin());
+  const double a = (t - T[k - 1]) / (T[k] - T[k - 1]);
+  return (1 - a) * r.q[k - 1] + a * r.q[k];
+}
+
+/// Frame times: every 1/fps, every event time, the last time; merged within 1e-6 s.
+inline std::vector<double> frame_times(const BuildRecord& r, double fps) {
+  std::vector<double> t;
+  if (r.times.empty()) return t;
+  const double t0 = r.times.front(), t1 = r.times.back();
+  const double dt = 1.0 / fps;
+  for (double x = t0; x < t1; x = t0 + dt * static_cast<double>(t.size())) t.push_back(x);
+  t.push_back(t1);
+  for (const auto& e : r.events) t.push_back(std::clamp(e.t, t0, t1));
+  std::sort(t.begin(), t.end());
+  std::vector<double> out;
+  for (double x : t)
+    if (out.empty() || x > out.back() + 1e-6) out.push_back(x);
+  return out;
+}
+
+}  // namespace detail
+
+/// How the record's joints drive model `R`: per record joint, its configuration index in `R` or (when
+/// `R` has `set_frozen`) a frozen joint set by name. @throws InputError `plankton.viewer.robot.joint`.
+template <class R>
+class JointBinding {
+ public:
+  /// Bind `names` to `model`'s configuration / frozen joints.
+  JointBinding(const R& model, const std::vector<std::string>& names, const std::string& file) {
+    for (const auto& n : names) {
+      int qi = -1;
+      const auto jn = model.joint_names();
+      for (std::size_t i = 0; i < jn.size(); ++i)
+        if (jn[i] == n) qi = static_cast<int>(i);
+      if (qi < 0) {
+        bool frozen = false;
+        if constexpr (requires(R m) { m.set_frozen(n, 0.0); m.frozen(n); }) frozen = !std::isnan(model.frozen(n));
+        if (!frozen)
+          plankton::detail::throw_input_error("plankton.viewer.robot.joint", {file, 0, 0, "robot.joint_names"},
+                                              "joint '" + n + "' is not a joint of the " + "robot model");
+      }
+      index_.push_back(qi);
+      names_.push_back(n);
+    }
+  }
+  /// Configuration of `model` for record values `v` (unbound configuration entries keep `base`); frozen
+  /// joints are written into `model`.
+  typename R::Config apply(R& model, const Eigen::VectorXd& v, typename R::Config base) const {
+    for (std::size_t i = 0; i < index_.size(); ++i) {
+      const double x = v[static_cast<Eigen::Index>(i)];
+      if (index_[i] >= 0) {
+        base[index_[i]] = x;
+      } else if constexpr (requires(R m) { m.set_frozen(names_[i], 0.0); }) {
+        model.set_frozen(names_[i], x);
+      }
+    }
+    return base;
+  }
+  /// Record joint count.
+  [[nodiscard]] std::size_t size() const noexcept { return index_.size(); }
+
+ private:
+  std::vector<int> index_;
+  std::vector<std::string> names_;
+};
+
+/// Compute the animation of `rec` with robot model `model` (any `kinematics::Robot` whose joint names cover the
+/// record's; frozen joints such as Fetch's fingers are set through `set_frozen` when the model has it).
+/// @throws InputError `plankton.viewer.robot.*` when joints or TCP links are unknown, `plankton.viewer.options`.
+template <class R>
+  requires kinematics::Robot<R>
+[[nodiscard]] Animation make_animation(BuildRecord rec, R model, const AnimationOptions& opt = {},
+                                       const std::string& file = "<record>") {
+  if (!(opt.fps > 0) || opt.fps > 1000)
+    plankton::detail::throw_input_error("plankton.viewer.options", {file, 0, 0, "fps"}, "fps must be in (0, 1000]");
+  Animation a;
+  const JointBinding<R> bind(model, rec.joint_names, file);
+  typename R::Config base = (model.lower() + model.upper()) / 2;
+  for (Eigen::Index i = 0; i < base.size(); ++i)
+    if (!std::isfinite(base[i])) base[i] = 0;
+  auto ws = model.make_workspace();
+  const int nl = model.link_count();
+  auto link_of = [&](const std::string& name) {
+    for (int i = 0; i < nl; ++i)
+      if (model.link(i).name == name) return i;
+    return -1;
+  };
+  std::vector<int> tcp_links;
+  for (const auto& t : rec.tcp) {
+    const int li = link_of(t.link);
+    if (li < 0)
+      plankton::detail::throw_input_error("plankton.viewer.robot.link", {file, 0, 0, "robot.tcp." + t.arm + ".link"},
+                                          "link '" + t.link + "' is not a link of the robot model");
+    tcp_links.push_back(li);
+  }
+  // --- which arm moves which link: perturb each record joint at the first configuration -------------------
+  const Eigen::VectorXd q0 = rec.q.empty() ? Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rec.joint_names.size())) : rec.q.front();
+  auto fk_at = [&](const Eigen::VectorXd& v) {
+    const auto c = bind.apply(model, v, base);
+    model.fk(c, ws);
+    std::vector<Pose> p;
+    for (int i = 0; i < nl; ++i) p.push_back(ws.link_pose(i));
+    return p;
+  };
+  const std::vector<Pose> p0 = fk_at(q0);
+  std::vector<std::string> link_group(static_cast<std::size_t>(nl));
+  std::vector<bool> finger(static_cast<std::size_t>(nl), false);
+  for (std::size_t j = 0; j < rec.joint_names.size(); ++j) {
+    Eigen::VectorXd v = q0;
+    v[static_cast<Eigen::Index>(j)] += 0.01;
+    const std::vector<Pose> p = fk_at(v);
+    std::vector<bool> moved(static_cast<std::size_t>(nl));
+    for (int i = 0; i < nl; ++i)
+      moved[static_cast<std::size_t>(i)] = !p[static_cast<std::size_t>(i)].isApprox(p0[static_cast<std::size_t>(i)], 1e-12);
+    std::string g;
+    for (std::size_t k = 0; k < tcp_links.size() && g.empty(); ++k)
+      if (moved[static_cast<std::size_t>(tcp_links[k])]) g = rec.tcp[k].arm;
+    const bool finger_joint = g.empty();  // moves links but not the TCP link: a finger
+    for (int i = 0; i < nl; ++i) {
+      if (!moved[static_cast<std::size_t>(i)]) continue;
+      if (!g.empty() && link_group[static_cast<std::size_t>(i)].empty()) link_group[static_cast<std::size_t>(i)] = g;
+      if (finger_joint) finger[static_cast<std::size_t>(i)] = true;
+    }
+  }
+  fk_at(q0);
+  std::vector<int> drawn;
+  for (int i = 0; i < nl; ++i) {
+    const auto& L = model.link(i);
+    if (L.shapes.empty()) continue;
+    drawn.push_back(i);
+    a.links.push_back({std::string(L.name), link_group[static_cast<std::size_t>(i)], finger[static_cast<std::size_t>(i)], L.shapes});
+  }
+  // --- frames -------------------------------------------------------------------------------------------
+  a.times = detail::frame_times(rec, opt.fps);
+  std::vector<std::vector<Pose>> tcp_at(a.times.size());
+  for (std::size_t f = 0; f < a.times.size(); ++f) {
+    const auto c = bind.apply(model, detail::sample_q(rec, a.times[f]), base);
+    model.fk(c, ws);
+    std::vector<Pose> row;
+    row.reserve(drawn.size());
+    for (int i : drawn) row.push_back(ws.link_pose(i));
+    a.link_poses.push_back(std::move(row));
+    for (std::size_t k = 0; k < tcp_links.size(); ++k) tcp_at[f].push_back(ws.link_pose(tcp_links[k]) * rec.tcp[k].offset);
+  }
+  auto frame_index = [&](double t) {  // frame whose time is closest to t
+    const auto it = std::lower_bound(a.times.begin(), a.times.end(), t - 1e-6);
+    return std::min<std::size_t>(static_cast<std::size_t>(it - a.times.begin()), a.times.size() - 1);
+  };
+  auto arm_index = [&](const std::string& arm, const std::string& path) {
+    for (std::size_t k = 0; k < rec.tcp.size(); ++k)
+      if (rec.tcp[k].arm == arm) return k;
+    plankton::detail::throw_input_error("plankton.viewer.result.value", {file, 0, 0, path}, "unknown arm '" + arm + "'");
+  };
+  // --- planks ---------------------------------------------------------------------------------------------
+  std::map<std::string, std::size_t> by_id;
+  for (const auto& [id, target] : rec.targets) {
+    by_id[id] = a.planks.size();
+    PlankTrack p;
+    p.id = id;
+    p.target = target;
+    p.station_pose = target;
+    p.placed_pose = target;
+    a.planks.push_back(std::move(p));
+  }
+  std::vector<std::string> grasp_order, release_order;
+  for (std::size_t i = 0; i < rec.events.size(); ++i) {
+    const auto& e = rec.events[i];
+    const std::string path = "events[" + std::to_string(i) + "]";
+    const auto it = by_id.find(e.plank);
+    if (it == by_id.end())
+      plankton::detail::throw_input_error("plankton.viewer.result.value", {file, 0, 0, path + ".plank"},
+                                          "event names plank '" + e.plank + "', which is not in structure.planks");
+    PlankTrack& p = a.planks[it->second];
+    const std::size_t arm = arm_index(e.arm, path + ".arm");
+    if (e.type == "grasp") {
+      p.grasp = e.t;
+      p.arm = e.arm;
+      p.station_pose = e.plank_pose;
+      grasp_order.push_back(e.plank);
+      if (a.times.empty()) continue;
+      // rigid grasp: plank pose relative to the TCP at the grasp, kept until the release
+      const std::size_t f0 = frame_index(e.t);
+      const Pose rel = tcp_at[f0][arm].inverse() * e.plank_pose;
+      double t_end = a.duration();
+      for (std::size_t k = i + 1; k < rec.events.size(); ++k)
+        if (rec.events[k].plank == e.plank && rec.events[k].type == "release") {
+          t_end = rec.events[k].t;
+          break;
+        }
+      const std::size_t f1 = frame_index(t_end);
+      p.held_first = f0;
+      p.held.clear();
+      for (std::size_t f = f0; f <= f1; ++f) p.held.push_back(tcp_at[f][arm] * rel);
+    } else {
+      p.release = e.t;
+      p.placed_pose = e.plank_pose;
+      release_order.push_back(e.plank);
+    }
+  }
+  // --- plan spans -----------------------------------------------------------------------------------------
+  std::map<std::string, std::string> object_to_plank;  // PDDL object -> plank id, from the pick / grasp order
+  for (const auto& [id, t] : rec.targets) object_to_plank[id] = id;
+  {
+    std::size_t k_pick = 0, k_put = 0;
+    for (const auto& s : rec.plan) {
+      const auto tok = detail::viewer_tokens(s);
+      if (tok.size() < 3) continue;
+      if (tok[0] == "pick_plank" && k_pick < grasp_order.size()) object_to_plank[tok[2]] = grasp_order[k_pick++];
+      if (tok[0].rfind("put_down", 0) == 0 && k_put < release_order.size()) object_to_plank[tok[2]] = release_order[k_put++];
+    }
+  }
+  double cursor = a.times.empty() ? 0.0 : a.times.front();
+  std::size_t g_next = 0, r_next = 0;
+  std::vector<const RecordEvent*> grasps, releases;
+  for (const auto& e : rec.events) (e.type == "grasp" ? grasps : releases).push_back(&e);
+  for (const auto& s : rec.plan) {
+    ActionSpan sp;
+    sp.text = s;
+    const auto tok = detail::viewer_tokens(s);
+    const std::string name = tok.empty() ? "" : tok[0];
+    auto plank_of = [&](std::size_t k) {
+      if (tok.size() <= k) return std::string();
+      const auto it = object_to_plank.find(tok[k]);
+      return it == object_to_plank.end() ? std::string() : it->second;
+    };
+    sp.start = cursor;
+    if (name == "pick_plank") {
+      sp.kind = "pick";
+      sp.plank = plank_of(2);
+      if (g_next < grasps.size()) cursor = std::max(cursor, grasps[g_next++]->t);
+    } else if (name.rfind("put_down", 0) == 0) {
+      sp.kind = "place";
+      sp.plank = plank_of(2);
+      if (r_next < releases.size()) cursor = std::max(cursor, releases[r_next++]->t);
+    } else if (name == "human_place_plank") {
+      sp.kind = "station";
+      sp.plank = plank_of(1);
+      if (!sp.plank.empty()) {
+        auto& p = a.planks[by_id[sp.plank]];
+        if (!p.at_station) p.at_station = cursor;
+      }
+    } else {
+      sp.kind = "other";
+    }
+    sp.end = cursor;
+    a.actions.push_back(std::move(sp));
+  }
+  // a plank grasped without a station action in the plan was at its station from the start
+  for (auto& p : a.planks)
+    if (p.grasp && !p.at_station) p.at_station = a.times.empty() ? 0.0 : a.times.front();
+  a.record = std::move(rec);
+  return a;
+}
+
+/// Compute the animation with the robot named in the record ("yumi": `kinematics::Yumi`, "fetch":
+/// `kinematics::Fetch`). @throws InputError `plankton.viewer.robot.unknown` for other robots.
+[[nodiscard]] inline Animation make_animation(BuildRecord rec, const AnimationOptions& opt = {},
+                                              const std::string& file = "<record>") {
+  if (rec.robot == "yumi") return make_animation(std::move(rec), kinematics::Yumi(), opt, file);
+  if (rec.robot == "fetch") return make_animation(std::move(rec), kinematics::Fetch(), opt, file);
+  plankton::detail::throw_input_error("plankton.viewer.robot.unknown", {file, 0, 0, "robot.name"},
+                                      "unknown robot '" + rec.robot + "' (yumi, fetch; pass your own model to make_animation)");
+}
+
+}  // namespace plankton::viewer
+// #include <plankton/viewer/html.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer/html.hpp
+/// `viewer.html`: one self-contained page (three.js, page script and the animation data inlined) that plays a
+/// build back from disk (file://), offline, with no server and no CDN.
+///
+/// ```
+/// plankton::viewer::write_viewer("out/pi");   // reads out/pi/result.json, writes out/pi/viewer.html
+/// ```
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+// #include <plankton/viewer/page.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer/page.hpp
+/// The static parts of viewer.html: style, layout and the page script (three.js scene, playback, camera,
+/// plan list, `#t=` URL position and the `window.plankton` test hook). `viewer/html.hpp` fills in the data.
+///
+/// Hook for tests and scripting (all times in seconds of trajectory time):
+/// `plankton.ready`, `plankton.duration`, `plankton.seek(t)`, `plankton.time()`, `plankton.play()`,
+/// `plankton.pause()`, `plankton.playing()`, `plankton.planks()` (id, state, position, quaternion, target,
+/// error_m, error_deg), `plankton.actions()` (text, kind, plank, start, end), `plankton.currentAction()`,
+/// `plankton.step(+1|-1)`, `plankton.linkCount()`.
+
+namespace plankton::viewer::detail {
+
+/// `<head>` style and the page layout (before the data and the scripts).
+inline constexpr const char* page_head = R"plk(<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>plankton viewer</title>
+<style>
+  html, body { margin: 0; height: 100%; font: 14px/1.35 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
+               color: #1d2430; background: #eef1f5; overflow: hidden; }
+  #app { display: grid; grid-template-columns: 1fr 330px; grid-template-rows: 1fr auto; height: 100%; }
+  #view { grid-row: 1; grid-column: 1; position: relative; min-width: 0; min-height: 0; }
+  #view canvas { display: block; width: 100%; height: 100%; }
+  #side { grid-row: 1 / 3; grid-column: 2; background: #fff; border-left: 1px solid #d5dae1; display: flex;
+          flex-direction: column; min-height: 0; }
+  #side header { padding: 12px 14px 8px; border-bottom: 1px solid #e3e7ec; }
+  #side h1 { font-size: 16px; margin: 0 0 4px; }
+  #summary { font-size: 12px; color: #556; }
+  #summary .fail { color: #b3261e; font-weight: 600; }
+  #summary .ok { color: #1e7d32; font-weight: 600; }
+  #plan { list-style: none; margin: 0; padding: 4px 0; overflow-y: auto; flex: 1; counter-reset: step; }
+  #plan li { padding: 4px 12px 4px 40px; cursor: pointer; position: relative; font: 12px/1.3 ui-monospace, monospace;
+             border-left: 3px solid transparent; }
+  #plan li::before { counter-increment: step; content: counter(step); position: absolute; left: 8px; width: 24px;
+                     text-align: right; color: #99a; }
+  #plan li.done { color: #667; }
+  #plan li.current { background: #fff4d6; border-left-color: #e0a800; color: #000; }
+  #plan li .k { display: inline-block; width: 8px; height: 8px; border-radius: 2px; margin-right: 6px; }
+  #legend { padding: 8px 14px; border-top: 1px solid #e3e7ec; font-size: 12px; display: flex; flex-wrap: wrap; gap: 4px 12px; }
+  #legend span i { display: inline-block; width: 10px; height: 10px; border-radius: 2px; margin-right: 4px; vertical-align: -1px; }
+  #bar { grid-row: 2; grid-column: 1; display: flex; align-items: center; gap: 8px; padding: 8px 12px; background: #fff;
+         border-top: 1px solid #d5dae1; }
+  #bar button { font-size: 14px; min-width: 34px; height: 30px; border: 1px solid #c5ccd6; background: #f7f8fa;
+                border-radius: 6px; cursor: pointer; }
+  #bar button:hover { background: #eceff3; }
+  #scrub { flex: 1; }
+  #clock { font: 13px ui-monospace, monospace; min-width: 120px; text-align: right; }
+  #note { position: absolute; left: 12px; top: 10px; font-size: 12px; color: #445; background: rgba(255,255,255,.8);
+          padding: 4px 8px; border-radius: 4px; pointer-events: none; }
+  #banner { position: absolute; left: 50%; top: 12px; transform: translateX(-50%); background: #b3261e; color: #fff;
+            padding: 6px 12px; border-radius: 6px; display: none; }
+</style>
+</head>
+<body>
+<div id="app">
+  <div id="view"><div id="note">drag: orbit &middot; right-drag / shift-drag: pan &middot; wheel: zoom &middot; space: play/pause &middot; &larr;/&rarr;: action</div><div id="banner"></div></div>
+  <div id="side">
+    <header><h1 id="title">plankton</h1><div id="summary"></div></header>
+    <ol id="plan"></ol>
+    <div id="legend"></div>
+  </div>
+  <div id="bar">
+    <button id="prev" title="previous action (&larr;)">|&#9664;</button>
+    <button id="play" title="play / pause (space)">&#9654;</button>
+    <button id="next" title="next action (&rarr;)">&#9654;|</button>
+    <select id="speed" title="playback speed">
+      <option value="0.25">0.25&times;</option><option value="0.5">0.5&times;</option><option value="1" selected>1&times;</option>
+      <option value="2">2&times;</option><option value="4">4&times;</option><option value="8">8&times;</option>
+    </select>
+    <input id="scrub" type="range" min="0" max="1000" step="1" value="0" title="timeline">
+    <span id="clock">0.0 / 0.0 s</span>
+  </div>
+</div>
+)plk";
+
+/// The page script (classic script; expects `window.THREE` and the JSON in `#plankton-data`).
+inline constexpr const char* page_script = R"plk(
+(function () {
+  'use strict';
+  const D = JSON.parse(document.getElementById('plankton-data').textContent);
+  const T = window.THREE;
+  const COLORS = { left: 0x3b78d8, right: 0xe0782f, arm: 0xe0782f, '': 0x9aa3ad };
+  const STATE_COLORS = { waiting: 0xcdb88a, station: 0xf2c230, held: 0xe3472f, placed: 0x3f9d4e };
+  const STATE_LABELS = { waiting: 'waiting', station: 'at the station', held: 'held', placed: 'placed' };
+  const view = document.getElementById('view');
+
+  // ---------------------------------------------------------------- renderer, camera, lights
+  const renderer = new T.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  view.appendChild(renderer.domElement);
+  const scene = new T.Scene();
+  scene.background = new T.Color(0xeef1f5);
+  const camera = new T.PerspectiveCamera(40, 1, 0.01, 50);
+  camera.up.set(0, 0, 1);
+  scene.add(new T.HemisphereLight(0xffffff, 0x8a8f99, 2.2));
+  const sun = new T.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(1.5, -1.0, 3.0);
+  scene.add(sun);
+
+  function pose(obj, p) { obj.position.set(p[0], p[1], p[2]); obj.quaternion.set(p[3], p[4], p[5], p[6]); }
+  function mat(color, extra) { return new T.MeshStandardMaterial(Object.assign({ color: color, roughness: 0.75, metalness: 0.05 }, extra || {})); }
+  function shapeMesh(s, material) {
+    let g;
+    if (s.type === 'box') g = new T.BoxGeometry(2 * s.half[0], 2 * s.half[1], 2 * s.half[2]);
+    else if (s.type === 'capsule') { g = new T.CapsuleGeometry(s.radius, s.length, 4, 14); g.rotateX(Math.PI / 2); }
+    else if (s.type === 'cylinder') { g = new T.CylinderGeometry(s.radius, s.radius, s.length, 20); g.rotateX(Math.PI / 2); }
+    else g = new T.SphereGeometry(s.radius, 16, 12);
+    const m = new T.Mesh(g, material);
+    pose(m, s.pose);
+    return m;
+  }
+
+  // ---------------------------------------------------------------- static scene
+  const bounds = new T.Box3();
+  for (const o of D.objects) {
+    const s = { type: o.shape, half: o.size.map(x => x / 2), radius: o.radius, length: o.length, pose: o.pose };
+    const m = shapeMesh(s, mat(/table/i.test(o.id) ? 0xb9a58a : 0xa9b0ba));
+    m.name = o.id;
+    scene.add(m);
+    bounds.expandByObject(m);
+  }
+  const L = D.plank_size[0], W = D.plank_size[1], TH = D.plank_size[2];
+  const plankGeom = new T.BoxGeometry(L, W, TH);
+  for (const s of D.stations) {
+    const pad = new T.Mesh(new T.BoxGeometry(L + 0.02, W + 0.02, 0.003), mat(0x2f8f6f, { transparent: true, opacity: 0.55 }));
+    const p = s.pose;
+    pose(pad, p);
+    pad.translateZ(-TH / 2 - 0.0015);
+    pad.name = s.id;
+    scene.add(pad);
+  }
+  const ghostMat = new T.MeshBasicMaterial({ color: 0x3f9d4e, transparent: true, opacity: 0.16, depthWrite: false });
+  const ghostEdge = new T.LineBasicMaterial({ color: 0x2d6e38, transparent: true, opacity: 0.45 });
+  const edgeGeom = new T.EdgesGeometry(plankGeom);
+  for (const p of D.planks) {
+    const g = new T.Mesh(plankGeom, ghostMat);
+    pose(g, p.target);
+    g.add(new T.LineSegments(edgeGeom, ghostEdge));
+    g.renderOrder = 2;
+    scene.add(g);
+    bounds.expandByPoint(new T.Vector3(p.target[0], p.target[1], p.target[2]));
+  }
+
+  // ---------------------------------------------------------------- robot
+  const links = D.links.map(l => {
+    const grp = new T.Group();
+    let c = new T.Color(COLORS[l.group] !== undefined ? COLORS[l.group] : COLORS['']);
+    if (l.finger) c = c.clone().multiplyScalar(0.6);
+    const material = mat(c);
+    for (const s of l.shapes) grp.add(shapeMesh(s, material));
+    grp.name = l.name;
+    scene.add(grp);
+    return grp;
+  });
+
+  // ---------------------------------------------------------------- planks
+  const planks = D.planks.map(p => {
+    const m = new T.Mesh(plankGeom, mat(STATE_COLORS.waiting));
+    m.add(new T.LineSegments(edgeGeom, new T.LineBasicMaterial({ color: 0x3a3020, transparent: true, opacity: 0.5 })));
+    m.name = p.id;
+    scene.add(m);
+    return { d: p, mesh: m, state: 'waiting' };
+  });
+
+  // ---------------------------------------------------------------- camera fit + orbit controls (z up)
+  if (bounds.isEmpty()) bounds.set(new T.Vector3(-0.5, -0.5, 0), new T.Vector3(0.5, 0.5, 0.5));
+  // seen from the front (+x, where the robot works), a little from the side and above
+  const orbit = { target: new T.Vector3(), dist: 1.5, az: -0.55, el: 0.5 };
+  {
+    if (D.poses.length) for (let i = 0; i < D.links.length; ++i) {
+      const A = D.poses[0];
+      bounds.expandByPoint(new T.Vector3(A[7 * i], A[7 * i + 1], A[7 * i + 2]));
+    }
+    const c = new T.Vector3(), size = new T.Vector3();
+    bounds.getCenter(c);
+    bounds.getSize(size);
+    orbit.target.copy(c);
+    orbit.dist = Math.max(0.6, 1.7 * Math.max(size.x, size.y, size.z));
+    if (D.structure_center) orbit.target.set(0.5 * (D.structure_center[0] + c.x), 0.5 * (D.structure_center[1] + c.y),
+                                             0.5 * (D.structure_center[2] + c.z));
+  }
+  function placeCamera() {
+    const ce = Math.cos(orbit.el);
+    camera.position.set(orbit.target.x + orbit.dist * ce * Math.cos(orbit.az),
+                        orbit.target.y + orbit.dist * ce * Math.sin(orbit.az),
+                        orbit.target.z + orbit.dist * Math.sin(orbit.el));
+    camera.lookAt(orbit.target);
+  }
+  let drag = null;
+  renderer.domElement.addEventListener('contextmenu', e => e.preventDefault());
+  renderer.domElement.addEventListener('pointerdown', e => {
+    drag = { x: e.clientX, y: e.clientY, pan: e.button === 2 || e.shiftKey };
+    renderer.domElement.setPointerCapture(e.pointerId);
+  });
+  renderer.domElement.addEventListener('pointerup', () => { drag = null; });
+  renderer.domElement.addEventListener('pointermove', e => {
+    if (!drag) return;
+    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    drag.x = e.clientX; drag.y = e.clientY;
+    if (drag.pan) {
+      const k = orbit.dist * 0.0015;
+      const right = new T.Vector3().setFromMatrixColumn(camera.matrix, 0);
+      const up = new T.Vector3().setFromMatrixColumn(camera.matrix, 1);
+      orbit.target.addScaledVector(right, -dx * k).addScaledVector(up, dy * k);
+    } else {
+      orbit.az -= dx * 0.008;
+      orbit.el = Math.min(1.5, Math.max(-0.2, orbit.el + dy * 0.008));
+    }
+    placeCamera();
+  });
+  renderer.domElement.addEventListener('wheel', e => {
+    e.preventDefault();
+    orbit.dist = Math.min(20, Math.max(0.05, orbit.dist * Math.exp(e.deltaY * 0.001)));
+    placeCamera();
+  }, { passive: false });
+  function resize() {
+    const w = view.clientWidth, h = view.clientHeight;
+    renderer.setSize(w, h, false);
+    camera.aspect = w / Math.max(1, h);
+    camera.updateProjectionMatrix();
+  }
+  window.addEventListener('resize', resize);
+
+  // ---------------------------------------------------------------- side panel
+  document.getElementById('title').textContent = D.structure_name + ' \u2014 ' + D.robot;
+  const st = D.stats || {};
+  const f2 = x => (typeof x === 'number' ? x.toFixed(2) : '?');
+  document.getElementById('summary').innerHTML =
+    (D.success ? '<span class="ok">success</span>' : '<span class="fail">build failed</span>') +
+    ' &middot; ' + D.planks.length + ' planks &middot; ' + D.actions.length + ' actions<br>' +
+    'task planning ' + f2(st.task_planning_s) + ' s &middot; refinement ' + f2(st.refinement_s) + ' s &middot; total ' +
+    f2(st.total_s) + ' s<br>replans ' + (st.replans || 0) + ' &middot; backtracks ' + (st.backtracks || 0) +
+    ' &middot; trajectory ' + f2(D.duration) + ' s';
+  if (!D.success) {
+    const b = document.getElementById('banner');
+    b.textContent = 'build failed: the trajectory is ' + (D.duration > 0 ? 'partial' : 'empty');
+    b.style.display = 'block';
+  }
+  const KIND_COLORS = { station: '#2f8f6f', pick: '#e0a800', place: '#3f9d4e', other: '#99a' };
+  const planEl = document.getElementById('plan');
+  const items = D.actions.map((a, i) => {
+    const li = document.createElement('li');
+    const k = document.createElement('span');
+    k.className = 'k';
+    k.style.background = KIND_COLORS[a.kind] || KIND_COLORS.other;
+    li.appendChild(k);
+    li.appendChild(document.createTextNode(a.text));
+    li.title = a.kind + (a.plank ? ' ' + a.plank : '') + ' \u00b7 t = ' + a.start.toFixed(2) + ' \u2013 ' + a.end.toFixed(2) + ' s';
+    li.dataset.index = String(i);
+    li.addEventListener('click', () => { pause(); pinned = i; setTime(a.start); });
+    planEl.appendChild(li);
+    return li;
+  });
+  document.getElementById('legend').innerHTML = Object.keys(STATE_COLORS).map(s =>
+    '<span><i style="background:#' + STATE_COLORS[s].toString(16).padStart(6, '0') + '"></i>' + STATE_LABELS[s] + '</span>').join('') +
+    '<span><i style="background:#3f9d4e;opacity:.3"></i>target</span>' +
+    (D.links.some(l => l.group === 'left') ? '<span><i style="background:#3b78d8"></i>left arm</span><span><i style="background:#e0782f"></i>right arm</span>'
+                                           : '<span><i style="background:#e0782f"></i>arm</span>');
+
+  // ---------------------------------------------------------------- playback
+  const times = D.times, duration = D.duration;
+  let t = 0, playing = false, speed = 1, pinned = -1, lastHash = 0;
+  function frameAt(x) {  // index k with times[k] <= x < times[k+1], and the blend factor
+    if (times.length === 0) return null;
+    if (x <= times[0]) return { k: 0, a: 0 };
+    const n = times.length;
+    if (x >= times[n - 1]) return { k: n - 1, a: 0 };
+    let lo = 0, hi = n - 1;
+    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (times[m] <= x) lo = m; else hi = m; }
+    return { k: lo, a: (x - times[lo]) / (times[hi] - times[lo]) };
+  }
+  const qa = new T.Quaternion(), qb = new T.Quaternion();
+  function blend(obj, A, ia, B, ib, a) {
+    if (!B || a <= 0) { obj.position.set(A[ia], A[ia + 1], A[ia + 2]); obj.quaternion.set(A[ia + 3], A[ia + 4], A[ia + 5], A[ia + 6]); return; }
+    obj.position.set(A[ia] + a * (B[ib] - A[ia]), A[ia + 1] + a * (B[ib + 1] - A[ia + 1]), A[ia + 2] + a * (B[ib + 2] - A[ia + 2]));
+    qa.set(A[ia + 3], A[ia + 4], A[ia + 5], A[ia + 6]);
+    qb.set(B[ib + 3], B[ib + 4], B[ib + 5], B[ib + 6]);
+    obj.quaternion.slerpQuaternions(qa, qb, a);
+  }
+  function plankState(p, x) {
+    if (p.release !== null && x >= p.release - 1e-9) return 'placed';
+    if (p.grasp !== null && x >= p.grasp - 1e-9) return 'held';
+    if (p.at_station !== null && x >= p.at_station - 1e-9) return 'station';
+    return 'waiting';
+  }
+  function currentAction(x) {
+    if (pinned >= 0) return pinned;
+    let c = -1;
+    for (let i = 0; i < D.actions.length; ++i) if (D.actions[i].start <= x + 1e-9) c = i;
+    return c;
+  }
+  let shownAction = -2;
+  function apply() {
+    const f = frameAt(t);
+    if (f) {
+      const A = D.poses[f.k], B = f.a > 0 ? D.poses[f.k + 1] : null;
+      for (let i = 0; i < links.length; ++i) blend(links[i], A, 7 * i, B, 7 * i, f.a);
+    }
+    for (const p of planks) {
+      const s = plankState(p.d, t);
+      if (s !== p.state) { p.state = s; p.mesh.material.color.setHex(STATE_COLORS[s]); }
+      if (s === 'placed') pose(p.mesh, p.d.placed_pose);
+      else if (s === 'station') pose(p.mesh, p.d.station_pose);
+      else if (s === 'waiting') pose(p.mesh, p.d.waiting_pose);
+      else if (f) {
+        const h = p.d.held, k = Math.min(Math.max(f.k - p.d.held_first, 0), h.length - 1);
+        const nb = f.a > 0 && k + 1 < h.length ? h[k + 1] : null;
+        blend(p.mesh, h[k], 0, nb, 0, f.a);
+      }
+    }
+    const ca = currentAction(t);
+    if (ca !== shownAction) {
+      items.forEach((li, i) => { li.classList.toggle('current', i === ca); li.classList.toggle('done', i < ca); });
+      if (ca >= 0 && items[ca].scrollIntoView) items[ca].scrollIntoView({ block: 'nearest' });
+      shownAction = ca;
+    }
+    document.getElementById('clock').textContent = t.toFixed(1) + ' / ' + duration.toFixed(1) + ' s';
+    document.getElementById('scrub').value = String(duration > 0 ? Math.round(1000 * t / duration) : 0);
+  }
+  function writeHash(force) {
+    const now = performance.now();
+    if (!force && now - lastHash < 400) return;
+    lastHash = now;
+    history.replaceState(null, '', '#t=' + t.toFixed(1));
+  }
+  function setTime(x, keepPin) {
+    t = Math.min(Math.max(Number(x) || 0, 0), duration);
+    if (!keepPin) { if (pinned >= 0 && Math.abs(D.actions[pinned].start - t) > 1e-9) pinned = -1; }
+    apply();
+    writeHash(!playing);
+  }
+  const playBtn = document.getElementById('play');
+  function play() { if (t >= duration) setTime(0); playing = duration > 0; pinned = -1; playBtn.innerHTML = playing ? '&#10074;&#10074;' : '&#9654;'; }
+  function pause() { playing = false; playBtn.innerHTML = '&#9654;'; writeHash(true); }
+  function step(dir) {
+    pause();
+    if (D.actions.length === 0) return;
+    const c = currentAction(t);
+    const i = Math.min(Math.max(c + dir, 0), D.actions.length - 1);
+    pinned = i;
+    setTime(D.actions[i].start, true);
+  }
+  playBtn.addEventListener('click', () => (playing ? pause() : play()));
+  document.getElementById('prev').addEventListener('click', () => step(-1));
+  document.getElementById('next').addEventListener('click', () => step(1));
+  document.getElementById('speed').addEventListener('change', e => { speed = Number(e.target.value); });
+  document.getElementById('scrub').addEventListener('input', e => { pause(); pinned = -1; setTime(duration * Number(e.target.value) / 1000); });
+  window.addEventListener('keydown', e => {
+    if (e.target && e.target.tagName === 'SELECT') return;
+    if (e.key === ' ') { e.preventDefault(); playing ? pause() : play(); }
+    else if (e.key === 'ArrowRight') step(1);
+    else if (e.key === 'ArrowLeft') step(-1);
+  });
+  function readHash() {
+    const m = /(?:^#|&)t=([0-9.]+)/.exec(window.location.hash);
+    if (m) { pinned = -1; setTime(parseFloat(m[1])); }
+  }
+  window.addEventListener('hashchange', readHash);
+
+  let last = performance.now();
+  function loop(now) {
+    const dt = Math.min(0.1, (now - last) / 1000);
+    last = now;
+    if (playing) {
+      t = Math.min(duration, t + dt * speed);
+      apply();
+      writeHash(false);
+      if (t >= duration) pause();
+    }
+    renderer.render(scene, camera);
+    requestAnimationFrame(loop);
+  }
+
+  // ---------------------------------------------------------------- test hook
+  const deg = 180 / Math.PI;
+  window.plankton = {
+    ready: true,
+    duration: duration,
+    seek: x => { pause(); pinned = -1; setTime(x); renderer.render(scene, camera); return t; },
+    time: () => t,
+    play: play,
+    pause: pause,
+    playing: () => playing,
+    step: d => { step(d); renderer.render(scene, camera); return currentAction(t); },
+    currentAction: () => currentAction(t),
+    linkCount: () => links.length,
+    actions: () => D.actions.map(a => ({ text: a.text, kind: a.kind, plank: a.plank, start: a.start, end: a.end })),
+    planListLength: () => planEl.children.length,
+    planks: () => planks.map(p => {
+      const q = p.mesh.quaternion, g = p.d.target;
+      const dp = Math.hypot(p.mesh.position.x - g[0], p.mesh.position.y - g[1], p.mesh.position.z - g[2]);
+      // rotation error up to the box's symmetry (180 deg about any of its axes leaves a plank where it was)
+      const r = new T.Quaternion(g[3], g[4], g[5], g[6]).normalize().invert().multiply(q.clone().normalize());
+      const c = Math.min(1, Math.max(Math.abs(r.x), Math.abs(r.y), Math.abs(r.z), Math.abs(r.w)));
+      return { id: p.d.id, state: p.state, position: p.mesh.position.toArray(), quaternion: q.toArray(), target: g.slice(),
+               error_m: dp, error_deg: 2 * Math.acos(c) * deg, error_deg_raw: 2 * Math.acos(Math.min(1, Math.abs(r.w))) * deg };
+    }),
+  };
+
+  resize();
+  placeCamera();
+  apply();
+  readHash();
+  renderer.render(scene, camera);
+  requestAnimationFrame(loop);
+})();
+)plk";
+
+}  // namespace plankton::viewer::detail
+// #include <plankton/viewer/three_js.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer/three_js.hpp
+/// Where the viewer gets three.js (https://threejs.org, MIT) from, and how it is inlined into a page that works
+/// from file:// (Chromium refuses module scripts and imports from file:// pages, origin "null").
+///
+/// plankton uses three's self-contained CommonJS build `build/three.cjs` of three **0.180.0** (the npm
+/// package recorded in tests/browser/package-lock.json; from 0.181 on, three.cjs only re-exports the ES
+/// module). `inline_three_js` wraps it into a classic script that defines `window.THREE`.
+///
+/// `find_three_js()` looks, in order, at: the source registered with `register_three_js` (the `plankton`
+/// program embeds the file at build time and registers it), the file named by the environment variable
+/// `PLANKTON_THREE_JS`, the file named by the macro `PLANKTON_THREE_JS_PATH` at compile time, and
+/// `<PLANKTON_SOURCE_DIR>/tests/browser/node_modules/three/build/three.cjs` (after `scripts/setup.sh`).
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+
+namespace plankton::viewer {
+
+/// The three.js version plankton's viewer is written against.
+inline constexpr const char* three_js_version = "0.180.0";
+
+/// A three.js source: the text of `three.cjs` and where it came from.
+struct ThreeJsSource {
+  std::string text;    ///< the CommonJS build's text
+  std::string origin;  ///< "embedded", or the file path it was read from
+};
+
+namespace detail {
+inline std::optional<ThreeJsSource>& three_js_registry() {
+  static std::optional<ThreeJsSource> s;
+  return s;
+}
+inline std::optional<std::string> read_text_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace detail
+
+/// Register the three.js source a program carries (e.g. embedded at build time); returns true.
+inline bool register_three_js(std::string text, std::string origin = "embedded") {
+  detail::three_js_registry() = ThreeJsSource{std::move(text), std::move(origin)};
+  return true;
+}
+
+/// Find three.js (see the file comment for the search order).
+/// @throws InputError `plankton.viewer.three_js.missing` naming the places searched.
+[[nodiscard]] inline ThreeJsSource find_three_js() {
+  if (const auto& r = detail::three_js_registry()) return *r;
+  std::string tried;
+  auto try_file = [&](const std::filesystem::path& p) -> std::optional<ThreeJsSource> {
+    tried += "\n  " + p.string();
+    if (auto t = detail::read_text_file(p)) return ThreeJsSource{std::move(*t), p.string()};
+    return std::nullopt;
+  };
+  if (const char* env = std::getenv("PLANKTON_THREE_JS"); env && *env)
+    if (auto s = try_file(env)) return *s;
+#if defined(PLANKTON_THREE_JS_PATH)
+  if (auto s = try_file(PLANKTON_THREE_JS_PATH)) return *s;
+#endif
+#if defined(PLANKTON_SOURCE_DIR)
+  if (auto s = try_file(std::filesystem::path(PLANKTON_SOURCE_DIR) / "tests/browser/node_modules/three/build/three.cjs"))
+    return *s;
+#endif
+  plankton::detail::throw_input_error(
+      "plankton.viewer.three_js.missing", {"three.cjs", 0, 0, ""},
+      "three.js " + std::string(three_js_version) + " not found (run scripts/setup_browser.sh, or set PLANKTON_THREE_JS "
+      "to a three.cjs file); looked at:" + (tried.empty() ? std::string(" nothing") : tried));
+}
+
+/// Wrap a CommonJS three.js build into a classic script body that defines `window.THREE`.
+/// @throws InputError `plankton.viewer.three_js.invalid` when the text cannot be inlined (it contains
+/// `</script`, or does not look like three's CommonJS build).
+[[nodiscard]] inline std::string inline_three_js(std::string_view cjs) {
+  if (cjs.find("</script") != std::string_view::npos || cjs.find("</SCRIPT") != std::string_view::npos)
+    plankton::detail::throw_input_error("plankton.viewer.three_js.invalid", {"three.cjs", 0, 0, ""},
+                                        "the script contains '</script' and cannot be inlined");
+  if (cjs.find("exports.WebGLRenderer") == std::string_view::npos)
+    plankton::detail::throw_input_error("plankton.viewer.three_js.invalid", {"three.cjs", 0, 0, ""},
+                                        "not three's self-contained CommonJS build (no exports.WebGLRenderer; use three " +
+                                            std::string(three_js_version) + " build/three.cjs)");
+  std::string out;
+  out.reserve(cjs.size() + 200);
+  out += "window.THREE = (function () {\nvar exports = {}; var module = { exports: exports };\n";
+  out += cjs;
+  out += "\n;return module.exports;\n})();\n";
+  return out;
+}
+
+}  // namespace plankton::viewer
+
+namespace plankton::viewer {
+
+/// Options of `write_viewer` / `viewer_html`.
+struct ViewerOptions {
+  AnimationOptions animation{};           ///< resampling of the trajectory
+  std::optional<ThreeJsSource> three_js;  ///< three.js to inline; nullopt: `find_three_js()`
+  std::string result_file = "result.json";  ///< file read in the output directory
+  std::string page_file = "viewer.html";    ///< file written in the output directory
+};
+
+namespace detail {
+
+inline double round_to(double x, double scale) { return std::round(x * scale) / scale; }
+
+/// Pose as [x, y, z, qx, qy, qz, qw] rounded to 10 um / 1e-5.
+inline nlohmann::json pose_json(const Pose& T) {
+  const auto a = pose_to_array(T);
+  nlohmann::json j = nlohmann::json::array();
+  for (int i = 0; i < 7; ++i) j.push_back(round_to(a[static_cast<std::size_t>(i)], 1e5));
+  return j;
+}
+
+/// Where planks wait before the human brings them: stacks of up to 10 lying flat on the work table's +y edge
+/// (the table is the box whose top carries the structure; without one, beside the stations).
+inline std::vector<Pose> waiting_poses(const Animation& a) {
+  const auto& r = a.record;
+  const Vec3 h = 0.5 * r.plank_size;
+  auto z_extent = [](const Pose& T, const Vec3& half) { return T.linear().row(2).cwiseAbs().dot(half); };
+  auto y_extent = [](const Pose& T, const Vec3& half) { return T.linear().row(1).cwiseAbs().dot(half); };
+  double table_top = 0;
+  if (!r.targets.empty()) {
+    table_top = 1e9;
+    for (const auto& t : r.targets) table_top = std::min(table_top, t.second.translation().z() - z_extent(t.second, h));
+  } else if (!r.stations.empty()) {
+    table_top = r.stations.front().second.translation().z() - h.z();
+  }
+  double x = 0, edge = -1e9;
+  for (const auto& o : r.objects) {
+    if (o.shape != "box") continue;
+    const Vec3 half = 0.5 * o.size;
+    if (std::abs(o.pose.translation().z() + z_extent(o.pose, half) - table_top) > 0.01) continue;
+    edge = std::max(edge, o.pose.translation().y() + y_extent(o.pose, half));
+  }
+  if (!r.stations.empty()) {
+    for (const auto& s : r.stations) x += s.second.translation().x();
+    x /= static_cast<double>(r.stations.size());
+    if (edge < -1e8) {
+      for (const auto& s : r.stations) edge = std::max(edge, s.second.translation().y());
+      edge += 0.15;
+    }
+  } else if (!r.targets.empty()) {
+    x = r.targets.front().second.translation().x();
+  }
+  if (edge < -1e8) edge = 0.3;
+  std::vector<Pose> out;
+  for (std::size_t i = 0; i < a.planks.size(); ++i) {
+    const auto col = static_cast<double>(i / 10), lev = static_cast<double>(i % 10);
+    out.push_back(translation(x, edge - 0.02 - h.y() - col * (2 * h.y() + 0.01), table_top + h.z() + lev * 2 * h.z()));
+  }
+  return out;
+}
+
+inline nlohmann::json shape_json(const kinematics::Shape& s) {
+  return {{"type", std::string(kinematics::to_string(s.type))},
+          {"pose", pose_json(s.origin)},
+          {"half", {round_to(s.half_extents.x(), 1e5), round_to(s.half_extents.y(), 1e5), round_to(s.half_extents.z(), 1e5)}},
+          {"radius", round_to(s.radius, 1e5)},
+          {"length", round_to(s.length, 1e5)}};
+}
+
+}  // namespace detail
+
+/// The data the page reads (the `#plankton-data` JSON).
+[[nodiscard]] inline nlohmann::json viewer_data(const Animation& a) {
+  using nlohmann::json;
+  const auto& r = a.record;
+  json j;
+  j["format"] = "plankton.viewer.v1";
+  j["robot"] = r.robot;
+  j["structure_name"] = r.structure_name;
+  j["plank_size"] = {r.plank_size.x(), r.plank_size.y(), r.plank_size.z()};
+  j["success"] = r.success;
+  j["stats"] = r.stats;
+  j["duration"] = a.duration();
+  json objs = json::array();
+  for (const auto& o : r.objects)
+    objs.push_back({{"id", o.id}, {"shape", o.shape}, {"size", {o.size.x(), o.size.y(), o.size.z()}}, {"radius", o.radius},
+                    {"length", o.length}, {"pose", detail::pose_json(o.pose)}});
+  j["objects"] = objs;
+  json st = json::array();
+  for (const auto& [id, p] : r.stations) st.push_back({{"id", id}, {"pose", detail::pose_json(p)}});
+  j["stations"] = st;
+  if (!r.targets.empty()) {
+    Vec3 c = Vec3::Zero();
+    for (const auto& tg : r.targets) c += tg.second.translation();
+    c /= static_cast<double>(r.targets.size());
+    j["structure_center"] = {c.x(), c.y(), c.z()};
+  }
+  json links = json::array();
+  for (const auto& l : a.links) {
+    json sh = json::array();
+    for (const auto& s : l.shapes) sh.push_back(detail::shape_json(s));
+    links.push_back({{"name", l.name}, {"group", l.group}, {"finger", l.finger}, {"shapes", sh}});
+  }
+  j["links"] = links;
+  json times = json::array();
+  for (double t : a.times) times.push_back(detail::round_to(t, 1e6));
+  j["times"] = times;
+  json poses = json::array();
+  for (const auto& row : a.link_poses) {
+    json f = json::array();
+    for (const auto& p : row)
+      for (const auto& v : detail::pose_json(p)) f.push_back(v);
+    poses.push_back(std::move(f));
+  }
+  j["poses"] = poses;
+  const auto wait = detail::waiting_poses(a);
+  json planks = json::array();
+  for (std::size_t i = 0; i < a.planks.size(); ++i) {
+    const auto& p = a.planks[i];
+    auto opt = [](const std::optional<double>& x) { return x ? json(detail::round_to(*x, 1e6)) : json(nullptr); };
+    json held = json::array();
+    for (const auto& h : p.held) held.push_back(detail::pose_json(h));
+    planks.push_back({{"id", p.id},
+                      {"target", detail::pose_json(p.target)},
+                      {"at_station", opt(p.at_station)},
+                      {"grasp", opt(p.grasp)},
+                      {"release", opt(p.release)},
+                      {"arm", p.arm},
+                      {"waiting_pose", detail::pose_json(wait[i])},
+                      {"station_pose", detail::pose_json(p.station_pose)},
+                      {"placed_pose", detail::pose_json(p.placed_pose)},
+                      {"held_first", p.held_first},
+                      {"held", held}});
+  }
+  j["planks"] = planks;
+  json acts = json::array();
+  for (const auto& s : a.actions)
+    acts.push_back({{"text", s.text}, {"kind", s.kind}, {"plank", s.plank}, {"start", detail::round_to(s.start, 1e6)},
+                    {"end", detail::round_to(s.end, 1e6)}});
+  j["actions"] = acts;
+  j["three_js_version"] = three_js_version;
+  return j;
+}
+
+/// The complete page for `a` with three.js `three` inlined.
+/// @throws InputError `plankton.viewer.three_js.invalid` (see `inline_three_js`).
+[[nodiscard]] inline std::string viewer_html(const Animation& a, const ThreeJsSource& three) {
+  std::string data = viewer_data(a).dump();
+  // inside <script>, "</script" (or "<!--") in a string could end the element: '<' only occurs inside JSON
+  // strings, where "\u003c" means the same
+  for (std::size_t p = data.find('<'); p != std::string::npos; p = data.find('<', p + 6)) data.replace(p, 1, "\\u003c");
+  std::string html = detail::page_head;
+  html += "<script type=\"application/json\" id=\"plankton-data\">";
+  html += data;
+  html += "</script>\n<script>\n/* three.js ";
+  html += three_js_version;
+  html += " (MIT, https://threejs.org), build/three.cjs */\n";
+  html += inline_three_js(three.text);
+  html += "</script>\n<script>";
+  html += detail::page_script;
+  html += "</script>\n</body>\n</html>\n";
+  return html;
+}
+
+/// Read `out_dir/result.json`, write `out_dir/viewer.html`; returns the page's path. This is what
+/// `plankton build` and `plankton view DIR` call.
+/// @throws InputError `plankton.viewer.result.*`, `plankton.viewer.robot.*`, `plankton.viewer.three_js.*`,
+/// `plankton.viewer.io.write`.
+inline std::filesystem::path write_viewer(const std::filesystem::path& out_dir, const ViewerOptions& opt = {}) {
+  const std::filesystem::path in = out_dir / opt.result_file;
+  BuildRecord rec = load_build_record(in);
+  const Animation a = make_animation(std::move(rec), opt.animation, in.string());
+  const ThreeJsSource three = opt.three_js ? *opt.three_js : find_three_js();
+  const std::string html = viewer_html(a, three);
+  const std::filesystem::path out = out_dir / opt.page_file;
+  std::ofstream f(out, std::ios::binary);
+  if (!f) plankton::detail::throw_input_error("plankton.viewer.io.write", {out.string(), 0, 0, ""}, "cannot write the file");
+  f << html;
+  if (!f.flush()) plankton::detail::throw_input_error("plankton.viewer.io.write", {out.string(), 0, 0, ""}, "write failed");
+  return out;
+}
+
+}  // namespace plankton::viewer
+// #include <plankton/viewer/isometric.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer/isometric.hpp
+/// Isometric drawing of a Keva structure (for docs, and for checking a structure file at a glance), as SVG or,
+/// through `viewer/raster.hpp`, as PNG: both render the same list of flat-shaded polygons.
+///
+/// Projection (z up, viewed from the +x +y side, 30 degrees above): u = (x - y) cos 30, v = (x + y) sin 30 - z.
+/// Each plank contributes its three visible faces, cut into near-square pieces along their long side and
+/// drawn back to front by the depth x + y + z of each piece's centre (the painter's algorithm; the pieces make
+/// depth-order errors between neighbouring planks rare and small).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace plankton::viewer {
+
+/// An 8-bit RGB colour.
+struct Rgb {
+  std::uint8_t r = 0, g = 0, b = 0;  ///< channels
+  /// "#rrggbb".
+  [[nodiscard]] std::string hex() const {
+    char s[8];
+    std::snprintf(s, sizeof s, "#%02x%02x%02x", r, g, b);
+    return s;
+  }
+  /// Channels multiplied by `k` (clamped).
+  [[nodiscard]] Rgb scaled(double k) const noexcept {
+    auto c = [k](std::uint8_t x) { return static_cast<std::uint8_t>(std::clamp(std::lround(x * k), 0L, 255L)); };
+    return {c(r), c(g), c(b)};
+  }
+};
+
+/// One filled polygon of a drawing, in pixel coordinates (y down), with the edges to outline.
+struct DrawPolygon {
+  std::vector<Eigen::Vector2d> points;  ///< convex polygon, pixel coordinates
+  Rgb fill;                             ///< fill colour
+  std::vector<std::pair<int, int>> outline;  ///< point index pairs drawn as edges
+  int plank = -1;                       ///< plank index (-1: the table)
+};
+
+/// A drawing: size in pixels and polygons in drawing order.
+struct Drawing {
+  int width = 0, height = 0;            ///< pixels
+  Rgb background{255, 255, 255};        ///< background colour
+  Rgb edge{40, 34, 26};                 ///< outline colour
+  double edge_width = 1.0;              ///< outline width (px)
+  std::vector<DrawPolygon> polygons;    ///< back to front
+  std::string title;                    ///< caption (drawn at the top left)
+};
+
+/// Options of `isometric_drawing`.
+struct IsometricOptions {
+  int width = 640;                      ///< image width (px); the height follows the structure's shape
+  double margin = 24;                   ///< margin (px)
+  bool table = true;                    ///< draw the table surface under the footprint
+  bool title = true;                    ///< caption "name (N planks)"
+};
+
+/// Isometric projection (u, v) of a point, in metres (v down).
+[[nodiscard]] inline Eigen::Vector2d isometric_project(const Vec3& p) noexcept {
+  const double c = std::sqrt(3.0) / 2.0;
+  return {(p.x() - p.y()) * c, (p.x() + p.y()) * 0.5 - p.z()};
+}
+
+/// The isometric drawing of `s`.
+[[nodiscard]] inline Drawing isometric_drawing(const keva::Structure& s, const IsometricOptions& opt = {}) {
+  Drawing d;
+  d.title = opt.title ? s.name + " (" + std::to_string(s.count()) + " planks)" : "";
+  struct Piece {
+    std::array<Vec3, 4> c;
+    double depth;
+    Rgb fill;
+    std::array<bool, 4> edge;  // edge k joins c[k], c[k+1]
+    int plank;
+  };
+  std::vector<Piece> pieces;
+  const Vec3 eye = Vec3(1, 1, 1).normalized();
+  const Vec3 light = Vec3(0.35, 0.8, 1.0).normalized();
+  static const Rgb wood[] = {{214, 176, 120}, {201, 160, 104}, {224, 190, 138}, {190, 150, 98}};
+  const Vec3 h = s.size.half_extents();
+  for (std::size_t i = 0; i < s.count(); ++i) {
+    const Pose& T = s.planks[i].pose;
+    for (int ax = 0; ax < 3; ++ax)
+      for (int sg : {-1, 1}) {
+        const Vec3 n = T.linear().col(ax) * sg;
+        if (n.dot(eye) <= 1e-9) continue;
+        const int a1 = (ax + 1) % 3, a2 = (ax + 2) % 3;
+        // face corners in the plank frame: centre + sg*h[ax]*e_ax +- h[a1] e_a1 +- h[a2] e_a2
+        const int along = h[a1] >= h[a2] ? a1 : a2, across = along == a1 ? a2 : a1;
+        const int pieces_n = std::max(1, static_cast<int>(std::ceil(h[along] / std::max(h[across], 1e-6) - 1e-9)));
+        const double shade = 0.62 + 0.38 * std::max(0.0, n.dot(light));
+        const Rgb col = wood[i % 4].scaled(shade);
+        for (int k = 0; k < pieces_n; ++k) {
+          const double s0 = -h[along] + 2 * h[along] * k / pieces_n, s1 = -h[along] + 2 * h[along] * (k + 1) / pieces_n;
+          auto corner = [&](double sa, double sc) {
+            Vec3 p = Vec3::Zero();
+            p[ax] = sg * h[ax];
+            p[along] = sa;
+            p[across] = sc;
+            return Vec3(T * p);
+          };
+          Piece pc;
+          pc.c = {corner(s0, -h[across]), corner(s1, -h[across]), corner(s1, h[across]), corner(s0, h[across])};
+          pc.edge = {true, k == pieces_n - 1, true, k == 0};
+          Vec3 m = Vec3::Zero();
+          for (const auto& p : pc.c) m += p;
+          m /= 4;
+          pc.depth = m.dot(eye);
+          pc.fill = col;
+          pc.plank = static_cast<int>(i);
+          pieces.push_back(pc);
+        }
+      }
+  }
+  std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.depth < b.depth; });
+  // fit to the image
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  const keva::Bounds b = s.bounds();
+  const double pad = 0.25 * std::max({b.size().x(), b.size().y(), 0.05});
+  std::array<Vec3, 4> table{Vec3(b.min.x() - pad, b.min.y() - pad, 0), Vec3(b.max.x() + pad, b.min.y() - pad, 0),
+                            Vec3(b.max.x() + pad, b.max.y() + pad, 0), Vec3(b.min.x() - pad, b.max.y() + pad, 0)};
+  auto grow = [&](const Vec3& p) {
+    const auto q = isometric_project(p);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  };
+  for (const auto& pc : pieces)
+    for (const auto& p : pc.c) grow(p);
+  if (opt.table)
+    for (const auto& p : table) grow(p);
+  if (pieces.empty() && !opt.table) {
+    lo = {0, 0};
+    hi = {1, 1};
+  }
+  const double top = opt.title ? 22.0 : 0.0;
+  const double scale = (opt.width - 2 * opt.margin) / std::max(1e-9, hi.x() - lo.x());
+  d.width = opt.width;
+  d.height = static_cast<int>(std::ceil((hi.y() - lo.y()) * scale + 2 * opt.margin + top));
+  auto px = [&](const Vec3& p) {
+    const auto q = isometric_project(p);
+    return Eigen::Vector2d(opt.margin + (q.x() - lo.x()) * scale, opt.margin + top + (q.y() - lo.y()) * scale);
+  };
+  if (opt.table) {
+    DrawPolygon t;
+    for (const auto& p : table) t.points.push_back(px(p));
+    t.fill = {226, 230, 236};
+    d.polygons.push_back(std::move(t));
+  }
+  for (const auto& pc : pieces) {
+    DrawPolygon p;
+    for (const auto& c : pc.c) p.points.push_back(px(c));
+    p.fill = pc.fill;
+    p.plank = pc.plank;
+    for (int k = 0; k < 4; ++k)
+      if (pc.edge[static_cast<std::size_t>(k)]) p.outline.emplace_back(k, (k + 1) % 4);
+    d.polygons.push_back(std::move(p));
+  }
+  d.edge_width = std::clamp(scale * 0.0006, 0.6, 2.0);
+  return d;
+}
+
+/// The drawing as an SVG document.
+[[nodiscard]] inline std::string drawing_svg(const Drawing& d) {
+  auto f = [](double v) {
+    char b[24];
+    std::snprintf(b, sizeof b, "%.2f", v);
+    return std::string(b);
+  };
+  auto esc = [](const std::string& s) {
+    std::string o;
+    for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return o;
+  };
+  std::string o = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(d.width) + "\" height=\"" +
+                  std::to_string(d.height) + "\" viewBox=\"0 0 " + std::to_string(d.width) + " " + std::to_string(d.height) + "\">\n";
+  o += "<title>" + esc(d.title) + "</title>\n<rect width=\"100%\" height=\"100%\" fill=\"" + d.background.hex() + "\"/>\n";
+  for (const auto& p : d.polygons) {
+    o += "<polygon points=\"";
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      if (k) o += ' ';
+      o += f(p.points[k].x());
+      o += ',';
+      o += f(p.points[k].y());
+    }
+    // the fill's own colour as a hairline stroke hides the seams between the pieces of one face
+    o += "\" fill=\"" + p.fill.hex() + "\" stroke=\"" + p.fill.hex() + "\" stroke-width=\"0.6\" stroke-linejoin=\"round\"";
+    if (p.plank >= 0) o += " data-plank=\"" + std::to_string(p.plank) + "\"";
+    o += "/>";
+    if (!p.outline.empty()) {
+      o += "<path d=\"";
+      for (const auto& [a, b] : p.outline) {
+        const auto& pa = p.points[static_cast<std::size_t>(a)];
+        const auto& pb = p.points[static_cast<std::size_t>(b)];
+        o += 'M';
+        o += f(pa.x());
+        o += ' ';
+        o += f(pa.y());
+        o += 'L';
+        o += f(pb.x());
+        o += ' ';
+        o += f(pb.y());
+      }
+      o += "\" stroke=\"" + d.edge.hex() + "\" stroke-width=\"" + f(d.edge_width) + "\" stroke-linecap=\"round\" fill=\"none\"/>";
+    }
+    o += "\n";
+  }
+  if (!d.title.empty())
+    o += "<text x=\"10\" y=\"18\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"14\" fill=\"#333\">" +
+         esc(d.title) + "</text>\n";
+  o += "</svg>\n";
+  return o;
+}
+
+}  // namespace plankton::viewer
+// #include <plankton/viewer/raster.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer/raster.hpp
+/// A small rasteriser for `Drawing`s (convex polygons + outlines, 3 x 3 supersampling) and a dependency-free PNG
+/// encoder (RFC 2083 / ISO 15948: 8-bit RGB, "Sub" row filter; zlib stream, RFC 1950, with one deflate block of
+/// fixed Huffman codes and greedy hash-chain LZ77 matching, RFC 1951). Text (the caption) is not rasterised.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace plankton::viewer {
+
+/// An 8-bit RGB image, rows top to bottom.
+struct Image {
+  int width = 0, height = 0;           ///< pixels
+  std::vector<std::uint8_t> rgb;       ///< width * height * 3 bytes
+  /// Pixel (x, y).
+  [[nodiscard]] Rgb at(int x, int y) const noexcept {
+    const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+};
+
+namespace detail {
+
+/// Fill a convex polygon into an RGB buffer (pixel centres inside the polygon).
+inline void fill_convex(std::vector<std::uint8_t>& buf, int W, int H, const std::vector<Eigen::Vector2d>& p, Rgb c) noexcept {
+  if (p.size() < 3) return;
+  double ymin = 1e300, ymax = -1e300;
+  for (const auto& q : p) {
+    ymin = std::min(ymin, q.y());
+    ymax = std::max(ymax, q.y());
+  }
+  const int y0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5))), y1 = std::min(H - 1, static_cast<int>(std::floor(ymax - 0.5)));
+  for (int y = y0; y <= y1; ++y) {
+    const double yc = y + 0.5;
+    double xl = 1e300, xr = -1e300;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const auto& a = p[k];
+      const auto& b = p[(k + 1) % p.size()];
+      if ((a.y() <= yc && b.y() > yc) || (b.y() <= yc && a.y() > yc)) {
+        const double x = a.x() + (yc - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+        xl = std::min(xl, x);
+        xr = std::max(xr, x);
+      }
+    }
+    if (xl > xr) continue;
+    const int x0 = std::max(0, static_cast<int>(std::ceil(xl - 0.5))), x1 = std::min(W - 1, static_cast<int>(std::ceil(xr - 0.5)) - 1);
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x)) * 3;
+      buf[i] = c.r;
+      buf[i + 1] = c.g;
+      buf[i + 2] = c.b;
+    }
+  }
+}
+
+/// A segment of width `w` as a convex quad.
+inline std::vector<Eigen::Vector2d> thick_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double w) {
+  Eigen::Vector2d d = b - a;
+  const double n = d.norm();
+  if (n < 1e-12) d = {1, 0};
+  else d /= n;
+  const Eigen::Vector2d o(-d.y() * w / 2, d.x() * w / 2), e = d * w / 2;
+  return {a - e + o, b + e + o, b + e - o, a - e - o};
+}
+
+inline std::uint32_t crc32(const std::uint8_t* p, std::size_t n, std::uint32_t c = 0xffffffffu) noexcept {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t x = i;
+      for (int k = 0; k < 8; ++k) x = (x & 1) ? 0xedb88320u ^ (x >> 1) : x >> 1;
+      t[i] = x;
+    }
+    return t;
+  }();
+  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xff] ^ (c >> 8);
+  return c;
+}
+
+/// LSB-first bit writer of a deflate stream.
+struct BitWriter {
+  std::vector<std::uint8_t> out;
+  std::uint32_t acc = 0;
+  int n = 0;
+  void put(std::uint32_t v, int bits) {
+    acc |= v << n;
+    n += bits;
+    while (n >= 8) {
+      out.push_back(static_cast<std::uint8_t>(acc & 0xff));
+      acc >>= 8;
+      n -= 8;
+    }
+  }
+  void huff(std::uint32_t code, int len) {  // Huffman codes are sent most significant bit first
+    std::uint32_t r = 0;
+    for (int i = 0; i < len; ++i) r |= ((code >> i) & 1u) << (len - 1 - i);
+    put(r, len);
+  }
+  void flush() {
+    if (n > 0) out.push_back(static_cast<std::uint8_t>(acc & 0xff));
+    acc = 0;
+    n = 0;
+  }
+};
+
+inline void put_literal(BitWriter& w, int v) {  // fixed literal/length code (RFC 1951 3.2.6)
+  if (v < 144) w.huff(static_cast<std::uint32_t>(0x30 + v), 8);
+  else if (v < 256) w.huff(static_cast<std::uint32_t>(0x190 + v - 144), 9);
+  else if (v < 280) w.huff(static_cast<std::uint32_t>(v - 256), 7);
+  else w.huff(static_cast<std::uint32_t>(0xc0 + v - 280), 8);
+}
+
+}  // namespace detail
+
+/// zlib stream (RFC 1950) of `data`: one final deflate block with fixed Huffman codes and LZ77 matches.
+[[nodiscard]] inline std::vector<std::uint8_t> zlib_compress(const std::vector<std::uint8_t>& data) {
+  static constexpr int len_base[] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+  static constexpr int len_extra[] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+  static constexpr int dist_base[] = {1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129, 193, 257, 385, 513, 769, 1025,
+                                      1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+  static constexpr int dist_extra[] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+  detail::BitWriter w;
+  w.out = {0x78, 0x01};
+  w.put(1, 1);  // BFINAL
+  w.put(1, 2);  // BTYPE = 01, fixed Huffman
+  const std::size_t n = data.size();
+  constexpr std::size_t window = 32768, hash_size = 1 << 15;
+  constexpr int max_chain = 24;
+  std::vector<std::int64_t> head(hash_size, -1), prev(n, -1);
+  auto hash = [&](std::size_t i) {
+    return ((static_cast<std::size_t>(data[i]) << 10) ^ (static_cast<std::size_t>(data[i + 1]) << 5) ^ data[i + 2]) & (hash_size - 1);
+  };
+  auto insert = [&](std::size_t i) {
+    if (i + 2 >= n) return;
+    const std::size_t h = hash(i);
+    prev[i] = head[h];
+    head[h] = static_cast<std::int64_t>(i);
+  };
+  std::size_t i = 0;
+  while (i < n) {
+    std::size_t best = 0, best_d = 0;
+    if (i + 2 < n) {
+      std::int64_t c = head[hash(i)];
+      for (int chain = 0; c >= 0 && chain < max_chain; ++chain, c = prev[static_cast<std::size_t>(c)]) {
+        const std::size_t cand = static_cast<std::size_t>(c);
+        if (i - cand > window) break;
+        std::size_t l = 0;
+        while (l < 258 && i + l < n && data[cand + l] == data[i + l]) ++l;
+        if (l > best) {
+          best = l;
+          best_d = i - cand;
+          if (l == 258) break;
+        }
+      }
+    }
+    if (best >= 3) {
+      int k = 28;
+      while (len_base[k] > static_cast<int>(best)) --k;
+      detail::put_literal(w, 257 + k);
+      w.put(static_cast<std::uint32_t>(static_cast<int>(best) - len_base[k]), len_extra[k]);
+      int dk = 29;
+      while (dist_base[dk] > static_cast<int>(best_d)) --dk;
+      w.huff(static_cast<std::uint32_t>(dk), 5);
+      w.put(static_cast<std::uint32_t>(static_cast<int>(best_d) - dist_base[dk]), dist_extra[dk]);
+      for (std::size_t k2 = 0; k2 < best; ++k2) insert(i + k2);
+      i += best;
+    } else {
+      detail::put_literal(w, data[i]);
+      insert(i);
+      ++i;
+    }
+  }
+  detail::put_literal(w, 256);
+  w.flush();
+  std::uint32_t s1 = 1, s2 = 0;
+  for (std::uint8_t b : data) {
+    s1 = (s1 + b) % 65521;
+    s2 = (s2 + s1) % 65521;
+  }
+  const std::uint32_t adler = (s2 << 16) | s1;
+  for (int k = 3; k >= 0; --k) w.out.push_back(static_cast<std::uint8_t>((adler >> (8 * k)) & 0xff));
+  return w.out;
+}
+
+/// PNG file bytes of `img` (8-bit RGB).
+[[nodiscard]] inline std::vector<std::uint8_t> encode_png(const Image& img) {
+  std::vector<std::uint8_t> raw;
+  const auto W = static_cast<std::size_t>(img.width), H = static_cast<std::size_t>(img.height);
+  raw.reserve(H * (W * 3 + 1));
+  for (std::size_t y = 0; y < H; ++y) {
+    raw.push_back(1);  // filter "Sub"
+    const std::uint8_t* row = img.rgb.data() + y * W * 3;
+    for (std::size_t x = 0; x < W * 3; ++x) raw.push_back(static_cast<std::uint8_t>(row[x] - (x >= 3 ? row[x - 3] : 0)));
+  }
+  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  auto be32 = [](std::vector<std::uint8_t>& v, std::uint32_t x) {
+    for (int k = 3; k >= 0; --k) v.push_back(static_cast<std::uint8_t>((x >> (8 * k)) & 0xff));
+  };
+  auto chunk = [&](const char* type, const std::vector<std::uint8_t>& body) {
+    be32(png, static_cast<std::uint32_t>(body.size()));
+    std::vector<std::uint8_t> tb(type, type + 4);
+    tb.insert(tb.end(), body.begin(), body.end());
+    png.insert(png.end(), tb.begin(), tb.end());
+    be32(png, detail::crc32(tb.data(), tb.size()) ^ 0xffffffffu);
+  };
+  std::vector<std::uint8_t> ihdr;
+  be32(ihdr, static_cast<std::uint32_t>(img.width));
+  be32(ihdr, static_cast<std::uint32_t>(img.height));
+  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8-bit, RGB, deflate, adaptive filtering, no interlace
+  chunk("IHDR", ihdr);
+  chunk("IDAT", zlib_compress(raw));
+  chunk("IEND", {});
+  return png;
+}
+
+/// Rasterise `d` (polygons and outlines, `supersample`^2 samples per pixel).
+[[nodiscard]] inline Image rasterize(const Drawing& d, int supersample = 3) {
+  const int S = std::clamp(supersample, 1, 8);
+  const int W = d.width * S, H = d.height * S;
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 3);
+  for (std::size_t i = 0; i < buf.size(); i += 3) {
+    buf[i] = d.background.r;
+    buf[i + 1] = d.background.g;
+    buf[i + 2] = d.background.b;
+  }
+  for (const auto& p : d.polygons) {
+    std::vector<Eigen::Vector2d> q;
+    for (const auto& x : p.points) q.push_back(x * S);
+    detail::fill_convex(buf, W, H, q, p.fill);
+    for (const auto& [a, b] : p.outline)
+      detail::fill_convex(buf, W, H, detail::thick_segment(q[static_cast<std::size_t>(a)], q[static_cast<std::size_t>(b)], d.edge_width * S), d.edge);
+  }
+  Image img;
+  img.width = d.width;
+  img.height = d.height;
+  img.rgb.assign(static_cast<std::size_t>(d.width) * static_cast<std::size_t>(d.height) * 3, 0);
+  for (int y = 0; y < d.height; ++y)
+    for (int x = 0; x < d.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int sy = 0; sy < S; ++sy)
+          for (int sx = 0; sx < S; ++sx)
+            sum += buf[(static_cast<std::size_t>(y * S + sy) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x * S + sx)) * 3 + static_cast<std::size_t>(c)];
+        img.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(d.width) + static_cast<std::size_t>(x)) * 3 + static_cast<std::size_t>(c)] =
+            static_cast<std::uint8_t>((sum + S * S / 2) / (S * S));
+      }
+  return img;
+}
+
+/// Write `bytes` to `path`. @throws InputError `plankton.viewer.io.write`.
+inline void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f || !f.write(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    plankton::detail::throw_input_error("plankton.viewer.io.write", {path.string(), 0, 0, ""}, "cannot write the file");
+}
+
+}  // namespace plankton::viewer
+// #include <plankton/viewer/svg_chart.hpp>
+// SPDX-License-Identifier: MIT
+/// @file viewer/svg_chart.hpp
+/// A small SVG chart writer for experiment results: a category chart (one group per category, one box + strip
+/// of points per series, e.g. planning vs refinement time per structure, like thesis Figure 5.2) with axes,
+/// "nice" ticks (Heckbert, "Nice numbers for graph labels", Graphics Gems 1990), labels, title, legend and an
+/// optional log scale. Boxes: quartiles with linear interpolation (Hyndman & Fan 1996, type 7), whiskers to the
+/// most extreme point within 1.5 IQR (Tukey), every value drawn as a point (deterministic jitter).
+///
+/// ```
+/// plankton::viewer::CategoryChart c({.title = "time per structure", .y_label = "seconds", .log_y = true});
+/// c.add("pi", "planning", 0.02);
+/// c.add("pi", "refinement", 1.4);
+/// std::ofstream("times.svg") << c.svg();
+/// ```
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace plankton::viewer {
+
+/// Five-number summary of a sample (plus the whisker ends and the count).
+struct BoxStats {
+  double min = 0, q1 = 0, median = 0, q3 = 0, max = 0;  ///< order statistics (type-7 quartiles)
+  double whisker_lo = 0, whisker_hi = 0;                 ///< most extreme values within 1.5 IQR of the box
+  std::size_t n = 0;                                     ///< sample size
+};
+
+/// Quantile `p` in [0, 1] of sorted `v` (type 7: linear interpolation between order statistics).
+[[nodiscard]] inline double quantile_sorted(const std::vector<double>& v, double p) noexcept {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double h = (static_cast<double>(v.size()) - 1) * std::clamp(p, 0.0, 1.0);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+/// Box statistics of `values` (any order; NaN-free). An empty sample gives n = 0 and zeros.
+[[nodiscard]] inline BoxStats box_stats(std::vector<double> values) {
+  BoxStats b;
+  b.n = values.size();
+  if (values.empty()) return b;
+  std::sort(values.begin(), values.end());
+  b.min = values.front();
+  b.max = values.back();
+  b.q1 = quantile_sorted(values, 0.25);
+  b.median = quantile_sorted(values, 0.5);
+  b.q3 = quantile_sorted(values, 0.75);
+  const double iqr = b.q3 - b.q1, lo = b.q1 - 1.5 * iqr, hi = b.q3 + 1.5 * iqr;
+  b.whisker_lo = b.q1;
+  b.whisker_hi = b.q3;
+  for (double x : values) {
+    if (x >= lo) b.whisker_lo = std::min(b.whisker_lo, x);
+    if (x <= hi) b.whisker_hi = std::max(b.whisker_hi, x);
+  }
+  return b;
+}
+
+/// A value axis: linear or log10, mapping data values to pixels, with tick positions and labels.
+struct ValueAxis {
+  double lo = 0, hi = 1;   ///< data range shown (log: both > 0)
+  bool log = false;        ///< log10 scale
+  double px_lo = 0, px_hi = 100;  ///< pixel of `lo` and of `hi` (SVG y grows downwards: px_lo > px_hi)
+
+  /// Pixel of value `v`.
+  [[nodiscard]] double to_px(double v) const noexcept {
+    const double a = log ? std::log10(lo) : lo, b = log ? std::log10(hi) : hi;
+    const double x = log ? std::log10(v) : v;
+    return px_lo + (x - a) / (b - a) * (px_hi - px_lo);
+  }
+
+  /// "Nice" step for a range divided into about `n` intervals: 1, 2 or 5 times a power of ten (Heckbert).
+  [[nodiscard]] static double nice_step(double range, int n) noexcept {
+    const double raw = range / std::max(1, n);
+    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+    const double f = raw / mag;
+    return (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * mag;
+  }
+
+  /// Axis for data in [dmin, dmax]: linear ranges are widened to nice multiples (and include 0 when the data
+  /// is non-negative and close to it); log ranges to whole decades.
+  [[nodiscard]] static ValueAxis fit(double dmin, double dmax, bool log_scale, int n_ticks = 5) {
+    ValueAxis a;
+    a.log = log_scale;
+    if (!(dmin <= dmax)) dmin = dmax = 1;
+    if (log_scale) {
+      a.lo = std::pow(10.0, std::floor(std::log10(dmin)));
+      a.hi = std::pow(10.0, std::ceil(std::log10(dmax)));
+      if (a.hi <= a.lo) a.hi = a.lo * 10;
+      return a;
+    }
+    if (dmin >= 0 && dmin <= 0.5 * dmax) dmin = 0;
+    if (dmax == dmin) {
+      dmax = dmin + (dmin == 0 ? 1 : std::abs(dmin) * 0.5);
+      dmin = dmin - (dmin == 0 ? 0 : std::abs(dmin) * 0.5);
+    }
+    const double step = nice_step(dmax - dmin, n_ticks);
+    a.lo = std::floor(dmin / step) * step;
+    a.hi = std::ceil(dmax / step) * step;
+    return a;
+  }
+
+  /// Tick values: nice linear steps; for log, each decade (plus 2 and 5 when the range spans <= 2 decades).
+  [[nodiscard]] std::vector<double> ticks(int n_ticks = 5) const {
+    std::vector<double> t;
+    if (log) {
+      const int d0 = static_cast<int>(std::floor(std::log10(lo) + 1e-9)), d1 = static_cast<int>(std::ceil(std::log10(hi) - 1e-9));
+      for (int d = d0; d <= d1; ++d)
+        for (double m : (d1 - d0 <= 2 ? std::vector<double>{1, 2, 5} : std::vector<double>{1})) {
+          const double v = m * std::pow(10.0, d);
+          if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) t.push_back(v);
+        }
+      return t;
+    }
+    const double step = nice_step(hi - lo, n_ticks);
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) t.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+    return t;
+  }
+
+  /// Short label of a tick value ("0.5", "20", "1e-03", "1e+04").
+  [[nodiscard]] static std::string label(double v) {
+    char b[32];
+    const double a = std::abs(v);
+    if (v != 0 && (a < 1e-3 || a >= 1e5)) std::snprintf(b, sizeof b, "%.0e", v);
+    else std::snprintf(b, sizeof b, "%g", v);
+    return b;
+  }
+};
+
+/// Options of a chart.
+struct ChartOptions {
+  std::string title;              ///< title above the plot
+  std::string x_label;            ///< label under the category axis
+  std::string y_label;            ///< label of the value axis
+  bool log_y = false;             ///< log10 value axis (every value must be > 0)
+  double width = 760, height = 440;  ///< SVG size (px)
+  bool boxes = true;              ///< draw boxes and whiskers
+  bool points = true;             ///< draw every value as a point (strip plot)
+};
+
+/// XML-escape text for SVG.
+[[nodiscard]] inline std::string svg_escape(std::string_view s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+/// Box + strip chart of several series per category (categories and series keep their insertion order).
+class CategoryChart {
+ public:
+  /// A chart with options `o`.
+  explicit CategoryChart(ChartOptions o = {}) : opt_(std::move(o)) {}
+
+  /// Add one value of `series` in `category`. @throws InputError `plankton.viewer.chart.value` for a non-finite
+  /// value, or one <= 0 on a log axis.
+  void add(const std::string& category, const std::string& series, double value) {
+    if (!std::isfinite(value) || (opt_.log_y && value <= 0))
+      plankton::detail::throw_input_error("plankton.viewer.chart.value", {"<chart>", 0, 0, category + "/" + series},
+                                          opt_.log_y ? "log-scale values must be positive and finite" : "values must be finite");
+    index(categories_, category);
+    index(series_, series);
+    data_[{category, series}].push_back(value);
+  }
+  /// Fix the colour of a series (CSS colour); default colours otherwise.
+  void set_color(const std::string& series, std::string color) { colors_[series] = std::move(color); }
+
+  /// Categories in insertion order.
+  [[nodiscard]] const std::vector<std::string>& categories() const noexcept { return categories_; }
+  /// Series in insertion order.
+  [[nodiscard]] const std::vector<std::string>& series() const noexcept { return series_; }
+  /// Values of (category, series), empty if none.
+  [[nodiscard]] std::vector<double> values(const std::string& category, const std::string& series) const {
+    const auto it = data_.find({category, series});
+    return it == data_.end() ? std::vector<double>{} : it->second;
+  }
+  /// The value axis the chart draws (range fitted to the data, pixels of the plot area).
+  [[nodiscard]] ValueAxis value_axis() const {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& [k, v] : data_)
+      for (double x : v) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    if (!(lo <= hi)) lo = hi = 1;
+    ValueAxis a = ValueAxis::fit(lo, hi, opt_.log_y);
+    a.px_lo = opt_.height - margin_bottom;
+    a.px_hi = margin_top;
+    return a;
+  }
+  /// Horizontal pixel centre of (category c, series s) by index.
+  [[nodiscard]] double x_of(std::size_t c, std::size_t s) const noexcept {
+    const double w = (opt_.width - margin_left - margin_right) / static_cast<double>(std::max<std::size_t>(1, categories_.size()));
+    const double slot = w * 0.8 / static_cast<double>(std::max<std::size_t>(1, series_.size()));
+    return margin_left + w * (static_cast<double>(c) + 0.1) + slot * (static_cast<double>(s) + 0.5);
+  }
+
+  /// The SVG document.
+  [[nodiscard]] std::string svg() const {
+    const double W = opt_.width, H = opt_.height;
+    const ValueAxis ax = value_axis();
+    std::string o;
+    auto f = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.1f", v);
+      return std::string(b);
+    };
+    o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + f(W) + "\" height=\"" + f(H) + "\" viewBox=\"0 0 " + f(W) + " " + f(H) +
+         "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
+    o += "<title>" + svg_escape(opt_.title) + "</title>\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+    if (!opt_.title.empty())
+      o += "<text x=\"" + f(W / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">" + svg_escape(opt_.title) + "</text>\n";
+    const double x0 = margin_left, x1 = W - margin_right, y0 = ax.px_lo, y1 = ax.px_hi;
+    // grid + ticks
+    o += "<g class=\"y-axis\">\n";
+    for (double t : ax.ticks()) {
+      const double y = ax.to_px(t);
+      o += "<line x1=\"" + f(x0) + "\" x2=\"" + f(x1) + "\" y1=\"" + f(y) + "\" y2=\"" + f(y) + "\" stroke=\"#e4e7eb\"/>";
+      o += "<line x1=\"" + f(x0 - 5) + "\" x2=\"" + f(x0) + "\" y1=\"" + f(y) + "\" y2=\"" + f(y) + "\" stroke=\"#333\"/>";
+      o += "<text class=\"tick\" x=\"" + f(x0 - 8) + "\" y=\"" + f(y + 4) + "\" text-anchor=\"end\">" + ValueAxis::label(t) + "</text>\n";
+    }
+    o += "</g>\n";
+    o += "<line x1=\"" + f(x0) + "\" x2=\"" + f(x0) + "\" y1=\"" + f(y0) + "\" y2=\"" + f(y1) + "\" stroke=\"#333\"/>\n";
+    o += "<line x1=\"" + f(x0) + "\" x2=\"" + f(x1) + "\" y1=\"" + f(y0) + "\" y2=\"" + f(y0) + "\" stroke=\"#333\"/>\n";
+    if (!opt_.y_label.empty())
+      o += "<text x=\"18\" y=\"" + f((y0 + y1) / 2) + "\" text-anchor=\"middle\" transform=\"rotate(-90 18 " + f((y0 + y1) / 2) + ")\">" +
+           svg_escape(opt_.y_label) + (opt_.log_y ? " (log scale)" : "") + "</text>\n";
+    if (!opt_.x_label.empty())
+      o += "<text x=\"" + f((x0 + x1) / 2) + "\" y=\"" + f(H - 12) + "\" text-anchor=\"middle\">" + svg_escape(opt_.x_label) + "</text>\n";
+    // categories
+    const double cw = (x1 - x0) / static_cast<double>(std::max<std::size_t>(1, categories_.size()));
+    const double bw = std::min(40.0, cw * 0.8 / static_cast<double>(std::max<std::size_t>(1, series_.size())) * 0.7);
+    for (std::size_t c = 0; c < categories_.size(); ++c) {
+      const double cx = x0 + cw * (static_cast<double>(c) + 0.5);
+      o += "<line x1=\"" + f(x0 + cw * static_cast<double>(c + 1)) + "\" x2=\"" + f(x0 + cw * static_cast<double>(c + 1)) + "\" y1=\"" + f(y0) +
+           "\" y2=\"" + f(y0 + 5) + "\" stroke=\"#333\"/>";
+      o += "<text class=\"category\" x=\"" + f(cx) + "\" y=\"" + f(y0 + 18) + "\" text-anchor=\"middle\">" + svg_escape(categories_[c]) + "</text>\n";
+      for (std::size_t s = 0; s < series_.size(); ++s) {
+        const auto it = data_.find({categories_[c], series_[s]});
+        if (it == data_.end()) continue;
+        const std::string col = color_of(s);
+        const double x = x_of(c, s);
+        const BoxStats b = box_stats(it->second);
+        o += "<g class=\"series\" data-series=\"" + svg_escape(series_[s]) + "\" data-category=\"" + svg_escape(categories_[c]) + "\">";
+        if (opt_.boxes) {
+          o += "<line x1=\"" + f(x) + "\" x2=\"" + f(x) + "\" y1=\"" + f(ax.to_px(b.whisker_lo)) + "\" y2=\"" + f(ax.to_px(b.whisker_hi)) +
+               "\" stroke=\"" + col + "\"/>";
+          for (double wv : {b.whisker_lo, b.whisker_hi})
+            o += "<line x1=\"" + f(x - bw / 4) + "\" x2=\"" + f(x + bw / 4) + "\" y1=\"" + f(ax.to_px(wv)) + "\" y2=\"" + f(ax.to_px(wv)) +
+                 "\" stroke=\"" + col + "\"/>";
+          const double ytop = ax.to_px(b.q3), ybot = ax.to_px(b.q1);
+          o += "<rect x=\"" + f(x - bw / 2) + "\" y=\"" + f(ytop) + "\" width=\"" + f(bw) + "\" height=\"" + f(std::max(0.5, ybot - ytop)) +
+               "\" fill=\"" + col + "\" fill-opacity=\"0.25\" stroke=\"" + col + "\"/>";
+          o += "<line class=\"median\" x1=\"" + f(x - bw / 2) + "\" x2=\"" + f(x + bw / 2) + "\" y1=\"" + f(ax.to_px(b.median)) + "\" y2=\"" +
+               f(ax.to_px(b.median)) + "\" stroke=\"" + col + "\" stroke-width=\"2.5\"/>";
+        }
+        if (opt_.points) {
+          for (std::size_t i = 0; i < it->second.size(); ++i) {
+            const double jitter = (static_cast<double>((i * 2654435761u) % 1000) / 1000.0 - 0.5) * bw * 0.8;
+            o += "<circle cx=\"" + f(x + jitter) + "\" cy=\"" + f(ax.to_px(it->second[i])) + "\" r=\"2.2\" fill=\"" + col +
+                 "\" fill-opacity=\"0.7\"/>";
+          }
+        }
+        o += "</g>\n";
+      }
+    }
+    // legend
+    double lx = x0 + 8;
+    o += "<g class=\"legend\">";
+    for (std::size_t s = 0; s < series_.size(); ++s) {
+      o += "<rect x=\"" + f(lx) + "\" y=\"" + f(margin_top - 22) + "\" width=\"12\" height=\"12\" fill=\"" + color_of(s) + "\"/>";
+      o += "<text x=\"" + f(lx + 16) + "\" y=\"" + f(margin_top - 12) + "\">" + svg_escape(series_[s]) + "</text>";
+      lx += 30 + 7.0 * static_cast<double>(series_[s].size());
+    }
+    o += "</g>\n</svg>\n";
+    return o;
+  }
+
+  static constexpr double margin_left = 70, margin_right = 20, margin_top = 58, margin_bottom = 56;  ///< plot margins (px)
+
+ private:
+  static void index(std::vector<std::string>& v, const std::string& s) {
+    if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
+  }
+  [[nodiscard]] std::string color_of(std::size_t s) const {
+    static const char* palette[] = {"#3b78d8", "#e0782f", "#3f9d4e", "#b3261e", "#7b4fb3", "#8c6d31", "#d45fa0", "#5f6b7a"};
+    const auto it = colors_.find(series_[s]);
+    return it != colors_.end() ? it->second : palette[s % 8];
+  }
+  ChartOptions opt_;
+  std::vector<std::string> categories_, series_;
+  std::map<std::pair<std::string, std::string>, std::vector<double>> data_;
+  std::map<std::string, std::string> colors_;
+};
+
+}  // namespace plankton::viewer
+#endif
+
 #if defined(PLANKTON_WITH_FCL) && defined(PLANKTON_WITH_KEVA)
 // #include <plankton/tamp.hpp>
 // SPDX-License-Identifier: MIT
@@ -14002,8 +18676,13 @@ struct GripperSpec {
   double palm_margin = 0.003;   ///< keep the part's near face this far in front of the palm (the pads' back end, m)
 
   /// YuMi Smart Gripper with servo fingers: TCP = gripper_*_base + 0.1142 z, fingers close along x, tips at
-  /// 0.1359 (KINEMATICS.md §1.3).
-  [[nodiscard]] static GripperSpec yumi() noexcept { return {}; }
+  /// 0.1359 (KINEMATICS.md §1.3). The usable pad length ends where the gripper base's collision box ends
+  /// (z = 0.0931, KINEMATICS.md §3.1: the finger rails), not at the finger root (0.0837): 0.1359 - 0.0931.
+  [[nodiscard]] static GripperSpec yumi() noexcept {
+    GripperSpec g;
+    g.pad_length = 0.1359 - 0.0931;
+    return g;
+  }
   /// Fetch gripper: TCP = gripper_link, approach +x, closing along y, pads x in [-0.029, 0.031], gap <= 0.10 m
   /// (KINEMATICS.md §2.3).
   [[nodiscard]] static GripperSpec fetch() noexcept {
@@ -14255,7 +18934,7 @@ inline Station add_station(WorkScene& s, std::string id, double x, double y, dou
     s.surface.z = top;
     s.surface.min = {0.60, -0.12};
     s.surface.max = {0.72, 0.08};
-    s.surface.nominal = {0.66, -0.05};
+    s.surface.nominal = {0.62, 0.0};
   }
   return s;
 }
@@ -14393,41 +19072,32 @@ struct SceneFileReader {
 
 namespace plankton::tamp {
 
-/// The YuMi arm view refinement plans with: `kinematics::YumiArm` plus two allowed-collision pairs per arm,
-/// `yumi_body` - `yumi_link_2_*` and `yumi_link_5_*` - `gripper_*_base` (see `yumi_extra_allowed`). The capsule fitted to link 2 (KINEMATICS.md §3.1) overlaps the shoulder box of
-/// the body's three-box split in most configurations, including ABB's calibration pose (the real link sits in
-/// the shoulder housing next to joint 1), so without the pair almost no configuration is valid.
-/// `verify_result` allows the same pair (`yumi_extra_allowed`).
+/// The YuMi arm view refinement plans with: `kinematics::YumiArm` (one 7-DOF arm, the other one frozen at its
+/// tucked configuration). Its checkers use `collision::yumi_checker_settings()` (see `checker_settings`), the
+/// allowed-collision additions that the compiled collision fits need; `verify_result` allows the same pairs.
 class YumiPlanningArm : public kinematics::YumiArm {
  public:
   /// View of `arm` (see `kinematics::YumiArm`).
-  explicit YumiPlanningArm(kinematics::Arm arm, double gripper_opening = 0.0) : kinematics::YumiArm(arm, gripper_opening) {
-    for (const char* s : {"l", "r"}) {
-      extra_.emplace_back(link_index("yumi_body"), link_index(std::string("yumi_link_2_") + s));
-      extra_.emplace_back(link_index(std::string("yumi_link_5_") + s), link_index(std::string("gripper_") + s + "_base"));
-    }
-  }
-  /// The SRDF pairs of `kinematics::YumiArm` plus `yumi_extra_allowed`.
-  [[nodiscard]] bool allowed_collision(int a, int b) const noexcept {
-    if (kinematics::YumiArm::allowed_collision(a, b)) return true;
-    for (const auto& [x, y] : extra_)
-      if ((a == x && b == y) || (a == y && b == x)) return true;
-    return false;
-  }
-
- private:
-  std::vector<std::pair<int, int>> extra_;
+  explicit YumiPlanningArm(kinematics::Arm arm, double gripper_opening = 0.0) : kinematics::YumiArm(arm, gripper_opening) {}
 };
 
-/// Link pairs (names) that the YuMi planning model allows beyond the SRDF (see `YumiPlanningArm`):
-/// `yumi_body` - `yumi_link_2_*` and `yumi_link_5_*` - `gripper_*_base` (two links apart across the wrist; their
-/// fitted capsule and box overlap whenever joint 6 bends, 43% of random configurations).
-[[nodiscard]] inline bool yumi_extra_allowed(std::string_view a, std::string_view b) noexcept {
-  auto one = [](std::string_view x, std::string_view y) {
-    return (x == "yumi_body" && (y == "yumi_link_2_l" || y == "yumi_link_2_r")) ||
-           (x == "yumi_link_5_l" && y == "gripper_l_base") || (x == "yumi_link_5_r" && y == "gripper_r_base");
-  };
-  return one(a, b) || one(b, a);
+/// Checker settings of a YuMi planning model: the collision presets' allowed pairs.
+[[nodiscard]] inline collision::CheckerSettings checker_settings(const YumiPlanningArm&, collision::CheckerSettings s = {}) {
+  return collision::yumi_checker_settings(s);
+}
+
+/// Checker settings of Fetch: the SRDF pairs of the model only.
+[[nodiscard]] inline collision::CheckerSettings checker_settings(const kinematics::Fetch&, collision::CheckerSettings s = {}) {
+  return s;
+}
+
+/// Link pairs (names) that the planning checkers of `robot` ("yumi" / "fetch") allow beyond the model's SRDF pairs.
+[[nodiscard]] inline bool preset_allowed(std::string_view robot, std::string_view a, std::string_view b) {
+  if (robot != "yumi") return false;
+  static const collision::CheckerSettings s = collision::yumi_checker_settings();
+  for (const auto& [x, y] : s.allowed_pairs)
+    if ((x == a && y == b) || (x == b && y == a)) return true;
+  return false;
 }
 
 /// One independently planned arm (plus torso for Fetch) of a robot.
@@ -14520,44 +19190,9 @@ struct RobotSetup {
   return m;
 }
 
-/// Tucked pose of a YuMi arm, where it waits while the other arm works: the first collision-free pose found by
-/// a seeded search around ABB's calibration pose (which the fitted collision model reports in collision), both
-/// arms mirrored, TCP at least 5 cm above the table and beside the body (|y| >= 0.15, x <= 0.35), clearance
-/// >= 1 cm to the body, the other arm and the default scene. Deterministic; computed once per process.
-[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_pose(kinematics::Arm a) {
-  using C7 = Eigen::Matrix<double, 7, 1>;
-  static const C7 left = [] {
-    auto mirror = [](C7 q) {
-      for (int i : {0, 2, 4, 6}) q[i] = -q[i];
-      return q;
-    };
-    const C7 cal = kinematics::yumi_calibration_pose(kinematics::Arm::left);
-    YumiPlanningArm L(kinematics::Arm::left, 0.02), R(kinematics::Arm::right, 0.02);
-    const WorkScene scene = default_scene(RobotKind::yumi);
-    Rng rng(0x7c4e);
-    for (int it = 0; it < 3000; ++it) {
-      const double sigma = 0.05 + 1.5 * std::min(1.0, it / 20000.0);
-      C7 q = cal;
-      for (int i = 0; i < 7; ++i) q[i] += rng.normal(0, sigma);
-      L.clamp(q);
-      const C7 qr = mirror(q);
-      if (!R.within_limits(qr)) continue;
-      const Vec3 t = L.tcp(q).translation();
-      if (t.z() < scene.surface.z + 0.05 || t.y() < 0.15 || t.x() > 0.35) continue;
-      L.set_other_arm(qr);
-      R.set_other_arm(q);
-      collision::RobotChecker<YumiPlanningArm> cl(L, scene.obstacles.to_world()), cr(R, scene.obstacles.to_world());
-      if (!cl.is_valid(q) || !cr.is_valid(qr)) continue;
-      if (cl.clearance(q).distance < 0.01 || cl.self_clearance(q).distance < 0.01 || cr.self_clearance(qr).distance < 0.01) continue;
-      return q;
-    }
-    return cal;
-  }();
-  C7 q = left;
-  if (a == kinematics::Arm::right)
-    for (int i : {0, 2, 4, 6}) q[i] = -q[i];
-  return q;
-}
+/// Tucked pose of a YuMi arm, where it waits while the other arm works (the collision presets' tuck pose,
+/// collision-free with both arms tucked).
+[[nodiscard]] inline Eigen::Matrix<double, 7, 1> yumi_tuck_pose(kinematics::Arm a) { return collision::yumi_tuck_pose(a); }
 
 /// YuMi: whole configuration = the 14 arm joints (left arm then right arm, URDF chain order) and the two
 /// gripper joints (`gripper_l_joint`, `gripper_r_joint`: per-finger opening), exactly `kinematics::Yumi`'s.
@@ -14747,39 +19382,30 @@ class IkGenerator {
 
 /// Settings of a straight-line Cartesian move.
 struct LineSettings {
-  double step = 0.004;       ///< TCP translation per IK step (m)
-  double angle_step = 0.05;  ///< TCP rotation per IK step (rad)
-  double max_joint_jump = 0.15;  ///< largest joint change between two IK steps (rad); more = branch switch
+  double step = 0.004;           ///< TCP translation per step (m)
+  double angle_step = 0.05;      ///< TCP rotation per step (rad)
+  double max_joint_jump = 0.1;   ///< largest joint change between two steps (rad); more = branch switch
 };
 
 /// Joint path that moves the TCP on the straight line (linear position, slerp orientation) from its pose at
-/// `q0` to `goal`, every step solved by IK on the branch of the previous one and checked for joint continuity,
-/// limits and collisions (motion check between steps). Empty when the line is infeasible.
+/// `q0` to `goal`: `motion::cartesian_line` (damped least squares seeded from the previous step, so the arm stays
+/// on its IK branch) with joint-continuity, limit and collision checks (motion check between steps). Empty when
+/// the line is infeasible; `why` (optional) receives the reason.
 template <class M>
 [[nodiscard]] std::vector<typename M::Config> cartesian_line(collision::RobotChecker<M>& checker,
                                                              const typename M::Config& q0, const Pose& goal,
-                                                             const LineSettings& s = {}) {
-  using Config = typename M::Config;
-  const Pose start = checker.robot().tcp(q0);
-  const double dist = translation_distance(start, goal), ang = rotation_distance(start, goal);
-  const int n = std::max(1, static_cast<int>(std::ceil(std::max(dist / s.step, ang / s.angle_step))));
-  const Quat qa(start.linear()), qb(goal.linear());
-  std::vector<Config> path{q0};
-  kinematics::IkOptions o;
-  o.budget = Budget::of_seconds(0.01);
-  for (int k = 1; k <= n; ++k) {
-    const double f = static_cast<double>(k) / n;
-    Pose T = Pose::Identity();
-    T.linear() = qa.slerp(f, qb).toRotationMatrix();
-    T.translation() = (1 - f) * start.translation() + f * goal.translation();
-    const auto r = solve_ik_near(checker.robot(), T, path.back(), o);
-    if (r.solutions.empty()) return {};
-    const Config& q = r.solutions.front();  // nearest to the previous step
-    if ((q - path.back()).cwiseAbs().maxCoeff() > s.max_joint_jump) return {};
-    if (!checker.is_motion_valid(path.back(), q)) return {};
-    path.push_back(q);
-  }
-  return path;
+                                                             const LineSettings& s = {},
+                                                             motion::CartesianFailure* why = nullptr) {
+  motion::CartesianSettings cs;
+  cs.max_translation_step = s.step;
+  cs.max_rotation_step = s.angle_step;
+  cs.max_joint_step = s.max_joint_jump;
+  cs.position_tolerance = 1e-5;
+  cs.orientation_tolerance = 1e-4;
+  auto r = motion::cartesian_line(checker.robot(), checker, q0, goal, cs);
+  if (why) *why = r.failure;
+  if (!r.ok()) return {};
+  return std::move(r.path);
 }
 
 }  // namespace plankton::tamp
@@ -15013,7 +19639,7 @@ class RefineWorld {
     const long key = g * 100000L + std::lround(gap * 1e4);
     auto it = checkers_.find(key);
     if (it == checkers_.end()) {
-      collision::CheckerSettings cs;
+      collision::CheckerSettings cs = checker_settings(setup_->groups[static_cast<std::size_t>(g)].model);
       cs.resolution = settings_.resolution;
       auto c = std::make_unique<collision::RobotChecker<M>>(with_gripper(setup_->groups[static_cast<std::size_t>(g)].model, gap),
                                                             collision::World{}, cs);
@@ -15143,6 +19769,16 @@ struct PlaceCandidate {
   return out;
 }
 
+/// Whether a grasp can pick a plank lying on a station at `station_pose`: the gripper must not come from below
+/// (approach direction's upward component <= 0.3) and the fingers must not close vertically (one finger would
+/// have to go under the plank, into the station). Filters candidates before any IK is solved.
+[[nodiscard]] inline bool pickable(const BoxGrasp& g, const Pose& station_pose, const GripperSpec& spec) noexcept {
+  const Pose T = gripper_pose(station_pose, g);
+  const Vec3 approach = approach_direction(T, spec);
+  const Vec3 closing = T.linear() * spec.closing_axis.normalized();
+  return approach.z() <= 0.3 && std::abs(closing.z()) < 0.7;
+}
+
 /// Everything a transfer needs to know.
 template <class M>
 struct TransferRequest {
@@ -15181,12 +19817,18 @@ template <class M>
   // transfer motion, transit motion
   std::size_t f_down = 0, f_retreat = 0, f_home = 0, f_pick = 0, f_approach = 0, f_lift = 0, f_transfer = 0, f_transit = 0;
   IkRejections pick_all;
+  std::map<std::string, std::size_t> line_why;  // straight-line failures by phase and reason (for the log)
   double planner_s = 0;
   std::uint64_t mseed = req.seed * 7919 + 17;
   why = {};
   auto out_of_time = [&] { return clock.expired_now(); };
+  std::size_t skipped_at_station = 0;
   while (auto cand = candidates.next()) {
     const BoxGrasp* g = &cand->grasp;
+    if (!pickable(*g, req.station_pose, spec)) {  // cheap geometric pre-filter, before any IK
+      ++skipped_at_station;
+      continue;
+    }
     if (tried++ >= s.max_grasps) break;
     if (out_of_time()) {
       why = {TransferFailure::Kind::budget, "", "time budget exhausted"};
@@ -15204,8 +19846,10 @@ template <class M>
     for (const Config& q_put : put_sols) {
       auto& hold2 = world.checker(req.group, hold_gap);
       hold2.attach(req.plank, held, tcp_T_object);
-      auto down = cartesian_line(hold2, q_put, lifted(T_put, s.pre_put), s.line);
+      motion::CartesianFailure df{};
+      auto down = cartesian_line(hold2, q_put, lifted(T_put, s.pre_put), s.line, &df);
       if (down.empty()) {
+        ++line_why["down " + std::string(motion::to_string(df))];
         ++f_down;
         continue;
       }
@@ -15213,8 +19857,13 @@ template <class M>
       // retreat with the gripper open, the plank now an obstacle at its target
       world.add({req.plank, full, req.target, true});
       auto& open = world.checker(req.group, open_gap);
-      std::vector<Config> retreat = open.is_valid(q_put) ? cartesian_line(open, q_put, backed_off(T_put, spec, s.approach), s.line)
+          motion::CartesianFailure rf = motion::CartesianFailure::invalid_start;
+      std::vector<Config> retreat = open.is_valid(q_put) ? cartesian_line(open, q_put, backed_off(T_put, spec, s.approach), s.line, &rf)
                                                          : std::vector<Config>{};
+      if (retreat.empty()) {
+        ++line_why["retreat " + std::string(motion::to_string(rf))];
+        if (rf == motion::CartesianFailure::invalid_start) ++line_why["retreat start: " + open.explain(q_put).describe()];
+      }
       std::vector<Config> home;
       if (retreat.empty()) ++f_retreat;
       if (!retreat.empty() && req.go_home) {
@@ -15222,6 +19871,7 @@ template <class M>
         if (home.empty()) {
           retreat.clear();
           ++f_home;
+          if (!open.is_valid(grp.home)) ++line_why["home pose in collision: " + open.explain(grp.home).describe()];
         }
       }
       world.remove(req.plank);
@@ -15238,8 +19888,10 @@ template <class M>
       for (const auto& [k, n] : pick_why.pairs) pick_all.pairs[k] += n;
       for (const Config& q_grasp : grasp_sols) {
         auto& op = world.checker(req.group, open_gap);
-        auto approach = cartesian_line(op, q_grasp, backed_off(T_grasp, spec, s.approach), s.line);
+        motion::CartesianFailure af{};
+        auto approach = cartesian_line(op, q_grasp, backed_off(T_grasp, spec, s.approach), s.line, &af);
         if (approach.empty()) {
+          ++line_why["approach " + std::string(motion::to_string(af))];
           ++f_approach;
           continue;
         }
@@ -15248,7 +19900,12 @@ template <class M>
         world.remove(req.station_item);
         auto& hl = world.checker(req.group, hold_gap);
         hl.attach(req.plank, held, tcp_T_object);
-        auto lift = cartesian_line(hl, q_grasp, lifted(T_grasp, s.lift), s.line);
+        motion::CartesianFailure lf{};
+        auto lift = cartesian_line(hl, q_grasp, lifted(T_grasp, s.lift), s.line, &lf);
+        if (lift.empty()) {
+          ++line_why["lift " + std::string(motion::to_string(lf))];
+          if (lf == motion::CartesianFailure::invalid_start) ++line_why["lift start: " + hl.explain(q_grasp).describe()];
+        }
         std::vector<Config> transfer;
         if (!lift.empty()) {
           auto& ht = world.checker(req.group, hold_gap);
@@ -15303,13 +19960,18 @@ template <class M>
       why = {TransferFailure::Kind::obstructed, best, "placed plank " + best + " obstructs the put-down of " + req.plank};
     else
       why = {TransferFailure::Kind::motion, "", "no candidate of " + req.plank + " could be refined (" + std::to_string(tried) +
-                                                      " candidates; failed at down " + std::to_string(f_down) + ", retreat " + std::to_string(f_retreat) +
+                                                      " candidates, " + std::to_string(skipped_at_station) + " not pickable at the station; failed at down " + std::to_string(f_down) + ", retreat " + std::to_string(f_retreat) +
                                                       ", home " + std::to_string(f_home) + ", pick IK " + std::to_string(f_pick) +
                                                       (pick_all.pairs.empty() ? std::string() : " [" + pick_all.top_pairs(2) + "]") +
                                                       ", approach " + std::to_string(f_approach) + ", lift " + std::to_string(f_lift) +
                                                       ", transfer " + std::to_string(f_transfer) + ", transit " + std::to_string(f_transit) + "; " +
                                                       std::to_string(put_why.in_collision) + " put-down IK solutions in collision" +
-                                                      (put_why.pairs.empty() ? std::string() : ": " + put_why.top_pairs()) + ")"};
+                                                      (put_why.pairs.empty() ? std::string() : ": " + put_why.top_pairs()) +
+                                                      [&] {
+                                                        std::string l;
+                                                        for (const auto& [k, n] : line_why) l += "; " + k + " x" + std::to_string(n);
+                                                        return l;
+                                                      }() + ")"};
   }
   return std::nullopt;
 }
@@ -15534,8 +20196,12 @@ template <class M>
     std::optional<TransferPlan<M>> transfer; // put-down steps: the refined transfer
     int group = -1;
     std::size_t plank = 0;
+    std::vector<WorldItem> deferred_before;  // station planks placed while a pick was pending, not yet in the world
   };
   RefineWorld<M> world(setup, scene, opt.refine);
+  // A person puts a plank on a station the robot has just picked from only once the picked plank has gone:
+  // such placements wait until the pending transfer is refined (pick and put-down are refined together).
+  std::vector<WorldItem> deferred;
   std::vector<Config> configs;
   for (const auto& g : setup.groups) configs.push_back(g.home);
   std::vector<Committed> done;
@@ -15552,9 +20218,15 @@ template <class M>
     while (!world.items().empty()) world.remove(world.items().back().id);
     for (const auto& it : done[k].world_before) world.add(it);
     configs = done[k].configs_before;
+    deferred = done[k].deferred_before;
     done.resize(k);
   };
+  std::function<void()> undo_last_fact;     // takes back the fact added by the last replan
+  std::string last_fact;                    // that fact, as logged
+  std::vector<std::string> rejected_facts;  // facts that left the abstract problem without a plan
+  auto is_rejected = [&](const std::string& f) { return std::find(rejected_facts.begin(), rejected_facts.end(), f) != rejected_facts.end(); };
   for (int replan = 0;; ++replan) {
+    if (replan > opt.max_replans) return fail("plankton.tamp.refinement", "too many replans");
     if (clock.expired_now()) return fail("plankton.tamp.budget", "time budget exhausted");
     Stopwatch tw;
     const keva::AbstractModel model = keva::make_abstract_model(structure, analysis, mo, hooks);
@@ -15562,9 +20234,19 @@ template <class M>
     so.budget = Budget::of_seconds(std::max(0.01, clock.remaining()));
     const keva::BuildPlan bp = keva::solve_abstract(model, structure, analysis, so);
     out.stats.task_planning_s += tw.seconds();
+    if (!has_solution(bp.status) && undo_last_fact && bp.status != Status::budget_exhausted) {
+      // the newest failure fact leaves no plan: it is taken back and never asserted again; refinement backtracks
+      // over the geometry instead when it meets the same failure
+      undo_last_fact();
+      undo_last_fact = nullptr;
+      rejected_facts.push_back(last_fact);
+      log("retract", last_fact + ": the abstract problem has no plan with it; backtracking over the geometry instead");
+      continue;
+    }
     if (!has_solution(bp.status))
       return fail("plankton.tamp.task_planning", "the abstract problem has no plan (" + std::string(to_string(bp.status)) + ")" +
                                                      (replan > 0 ? " after adding the failure facts" : ""));
+    undo_last_fact = nullptr;
     if (!bp.stability.stable)
       return fail("plankton.tamp.unstable", "the task plan's build order has an unstable stage: " + bp.stability.result.message);
     out.plan = bp.steps;
@@ -15583,14 +20265,27 @@ template <class M>
       const std::string& step = bp.steps[i];
       const auto tok = detail::action_tokens(step);
       if (opt.progress) opt.progress("action " + std::to_string(i + 1) + " of " + std::to_string(bp.steps.size()) + ": " + step);
-      Committed c{step, world.items(), configs, std::nullopt, -1, 0};
+      Committed c{step, world.items(), configs, std::nullopt, -1, 0, deferred};
       if (tok.empty()) return fail("plankton.tamp.plan", "empty plan step");
       if (tok[0] == "human_place_plank" && tok.size() >= 3) {
         const auto p = model.plank_of(tok[1]);
         const int st = detail::pddl_index(tok[2]);
         if (!p || st < 0 || st >= static_cast<int>(scene.stations.size())) return fail("plankton.tamp.plan", "cannot interpret " + step);
-        world.add({structure.planks[*p].name + "@" + scene.stations[static_cast<std::size_t>(st)].id,
-                   plank_geometry(structure.size), scene.stations[static_cast<std::size_t>(st)].plank_pose, false});
+        WorldItem item{structure.planks[*p].name + "@" + scene.stations[static_cast<std::size_t>(st)].id,
+                       plank_geometry(structure.size), scene.stations[static_cast<std::size_t>(st)].plank_pose, false};
+        bool pick_pending = false;  // a pick_plank from this station whose put-down is not refined yet
+        std::vector<std::string> put_down_planks;
+        for (std::size_t k = done.size(); k-- > 0;) {
+          const auto t2 = detail::action_tokens(done[k].action);
+          if (done[k].transfer && t2.size() >= 3) put_down_planks.push_back(t2[2]);
+          if (t2.size() >= 4 && t2[0] == "pick_plank" && t2[3] == tok[2] &&
+              std::find(put_down_planks.begin(), put_down_planks.end(), t2[2]) == put_down_planks.end()) {
+            pick_pending = true;
+            break;
+          }
+        }
+        if (pick_pending) deferred.push_back(std::move(item));
+        else world.add(std::move(item));
         c.plank = *p;
         done.push_back(std::move(c));
         ++i;
@@ -15635,6 +20330,8 @@ template <class M>
       if (tp) {
         out.stats.motion_planning_s += tp->motion_seconds;
         configs[static_cast<std::size_t>(g)] = tp->home.empty() ? tp->retreat.back() : tp->home.back();
+        for (auto& d : deferred) world.add(std::move(d));
+        deferred.clear();
         c.transfer = std::move(tp);
         c.group = g;
         c.plank = *p;
@@ -15647,25 +20344,37 @@ template <class M>
       if (why.kind == TransferFailure::Kind::budget) return fail("plankton.tamp.budget", "time budget exhausted during refinement");
       const std::string gname = setup.groups[static_cast<std::size_t>(g)].name;
       if (why.kind == TransferFailure::Kind::unreachable) {
-        hooks.cannot_place.emplace_back(g, *p);
-        log("fact", "(cannot-place " + tok[1] + " " + tok[2] + ")  arm " + gname + " cannot put " + plank.name + " down");
-        replan_needed = true;
-        break;
+        const std::pair<int, std::size_t> f{g, *p};
+        const std::string fact = "(cannot-place " + tok[1] + " " + tok[2] + ")";
+        if (!is_rejected(fact) && std::find(hooks.cannot_place.begin(), hooks.cannot_place.end(), f) == hooks.cannot_place.end()) {
+          hooks.cannot_place.emplace_back(g, *p);
+          undo_last_fact = [&hooks] { hooks.cannot_place.pop_back(); };
+          last_fact = fact;
+          log("fact", fact + "  arm " + gname + " cannot put " + plank.name + " down");
+          replan_needed = true;
+          break;
+        }
       }
       if (why.kind == TransferFailure::Kind::station_unreachable) {
         const std::pair<int, int> f{g, st};
-        if (std::find(hooks.cannot_pick.begin(), hooks.cannot_pick.end(), f) == hooks.cannot_pick.end()) {
+        const std::string fact = "(cannot-pick " + tok[1] + " s" + std::to_string(st + 1) + ")";
+        if (!is_rejected(fact) && std::find(hooks.cannot_pick.begin(), hooks.cannot_pick.end(), f) == hooks.cannot_pick.end()) {
           hooks.cannot_pick.push_back(f);
-          log("fact", "(cannot-pick " + tok[1] + " s" + std::to_string(st + 1) + ")  " + why.detail);
+          undo_last_fact = [&hooks] { hooks.cannot_pick.pop_back(); };
+          last_fact = fact;
+          log("fact", fact + "  " + why.detail);
           replan_needed = true;
           break;
         }
       }
       if (why.kind == TransferFailure::Kind::obstructed) {
         const auto q = structure.find(why.blocker);
-        if (q && std::find(hooks.obstructs.begin(), hooks.obstructs.end(), std::make_pair(*q, *p)) == hooks.obstructs.end()) {
+        const std::string fact = q ? "(obstructs " + model.plank_object[*q] + " " + tok[2] + ")" : std::string();
+        if (q && !is_rejected(fact) && std::find(hooks.obstructs.begin(), hooks.obstructs.end(), std::make_pair(*q, *p)) == hooks.obstructs.end()) {
           hooks.obstructs.emplace_back(*q, *p);
-          log("fact", "(obstructs " + model.plank_object[*q] + " " + tok[2] + ")  " + why.detail);
+          undo_last_fact = [&hooks] { hooks.obstructs.pop_back(); };
+          last_fact = fact;
+          log("fact", fact + "  " + why.detail);
           replan_needed = true;
           break;
         }
@@ -15686,7 +20395,6 @@ template <class M>
     }
     refine_s += rw.seconds();
     if (!replan_needed) break;
-    if (replan + 1 > opt.max_replans) return fail("plankton.tamp.refinement", "too many replans");
     ++out.stats.replans;
     log("replan", "from action " + std::to_string(done.size() + 1) + " with the new facts");
   }
@@ -15977,7 +20685,7 @@ struct ResultReader {
 /// The code path shares nothing with the planner's checks: it uses the *whole-robot* models
 /// (`kinematics::Yumi` with both arms and grippers in the configuration, `kinematics::Fetch` with its fingers
 /// set per state), builds its own link bodies and self-collision pairs (SRDF-allowed, rigid and YuMi's
-/// body - link 2 pairs skipped, see `YumiPlanningArm`)
+/// pairs of the collision presets skipped, see `preset_allowed`)
 /// and its own world, and interpolates every trajectory segment at a fine resolution (default 0.01 rad) where
 /// the planner checked at 0.02 rad. It checks:
 ///  - the trajectory: `t` strictly increasing, joint steps <= 0.05, positions and velocities within the URDF
@@ -15992,9 +20700,11 @@ struct ResultReader {
 ///  - every intermediate assembly (after each release) statically stable (`keva::check_stability`).
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16099,7 +20809,7 @@ class Replayer {
       for (std::size_t j = i + 1; j < bodies_.size(); ++j) {
         const int a = bodies_[i].link, b = bodies_[j].link;
         if (a == b || m_.allowed_collision(a, b)) continue;
-        if (yumi_extra_allowed(m_.link(a).name, m_.link(b).name)) continue;
+        if (preset_allowed(f_.robot, m_.link(a).name, m_.link(b).name)) continue;
         bool rigid = true;
         const Pose r0 = samples[0][static_cast<std::size_t>(a)].inverse() * samples[0][static_cast<std::size_t>(b)];
         for (std::size_t k = 1; k < samples.size() && rigid; ++k) {
@@ -16108,6 +20818,22 @@ class Replayer {
         }
         if (!rigid) pairs_.emplace_back(i, j);
       }
+    // pairs that collide in >= 95% of random configurations are treated as adjacent, as MoveIt's setup assistant
+    // does when it writes an SRDF (the fitted primitives of neighbouring links overlap by construction)
+    {
+      std::vector<int> hits(pairs_.size(), 0);
+      const int n_samples = 200;
+      for (int k = 0; k < n_samples; ++k) {
+        m_.fk(m_.random_config(rng), ws_);
+        for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+        for (std::size_t p = 0; p < pairs_.size(); ++p)
+          hits[p] += collision::intersect(bodies_[pairs_[p].first].body, bodies_[pairs_[p].second].body) ? 1 : 0;
+      }
+      std::vector<std::pair<std::size_t, std::size_t>> kept;
+      for (std::size_t p = 0; p < pairs_.size(); ++p)
+        if (hits[p] < 0.95 * n_samples) kept.push_back(pairs_[p]);
+      pairs_ = std::move(kept);
+    }
     // ---- world -----------------------------------------------------------------------------------------
     for (const auto& o : f_.scene.objects) world_.add(o.id, o.geometry, o.pose);
     return true;
@@ -16247,6 +20973,52 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
   std::map<std::size_t, double> last_grasp_at;       // station -> time of the last grasp there
   const collision::Geometry full = collision::Geometry::box(f.plank.length, f.plank.width, f.plank.thickness);
   std::vector<std::pair<double, std::size_t>> station_planks;  // appear time, grasp event
+  // plank -> number of put-down actions before its (human_place_plank p s) in the plan; release event times
+  // (a placement on a station that a pending pick has just emptied waits for that plank's put-down: build.hpp)
+  std::map<std::string, std::size_t> placed_after;
+  {
+    std::vector<std::vector<std::string>> steps;
+    std::vector<std::string> put_order;  // plank token of each put-down, plan order
+    for (const auto& a : f.plan) {
+      std::string t;
+      for (char c : a) t += (c == '(' || c == ')') ? ' ' : c;
+      std::istringstream is(t);
+      std::vector<std::string> w;
+      for (std::string x; is >> x;) w.push_back(x);
+      if (w.size() >= 3 && w[0].rfind("put_down", 0) == 0) put_order.push_back(w[2]);
+      steps.push_back(std::move(w));
+    }
+    std::size_t put_downs = 0;
+    std::map<std::string, std::string> pending;  // picked plank -> station, until its put-down
+    for (const auto& w : steps) {
+      if (w.size() < 3) continue;
+      const std::string& name = w[0];
+      const std::string& plank = w[1];  // human_place_plank: the plank
+      if (name == "pick_plank" && w.size() >= 4) pending[w[2]] = w[3];
+      if (name == "human_place_plank") {
+        std::size_t after = put_downs;
+        for (const auto& [picked, station] : pending)
+          if (station == w[2])
+            for (std::size_t k = 0; k < put_order.size(); ++k)
+              if (put_order[k] == picked) after = std::max(after, k + 1);
+        // the PDDL object is the plank id made a PDDL name (lower case, other characters replaced)
+        auto key = [](const std::string& x) {
+          std::string k;
+          for (char c : x)
+            if (std::isalnum(static_cast<unsigned char>(c))) k += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+          return k;
+        };
+        for (const auto& [id, pose] : f.targets)
+          if (key(id) == key(plank) || key("p-" + id) == key(plank)) placed_after.emplace(id, after);
+      } else if (name.rfind("put_down", 0) == 0) {
+        ++put_downs;
+        pending.erase(w[2]);
+      }
+    }
+  }
+  std::vector<double> release_times;
+  for (const auto& ev : f.events)
+    if (ev.type == "release") release_times.push_back(ev.t);
   for (std::size_t e = 0; e < f.events.size(); ++e) {
     if (f.events[e].type != "grasp") continue;
     int found = -1;
@@ -16257,7 +21029,10 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
       continue;
     }
     const auto s = static_cast<std::size_t>(found);
-    const double t_appear = last_grasp_at.count(s) ? last_grasp_at[s] : -1.0;
+    double t_appear = last_grasp_at.count(s) ? last_grasp_at[s] : -1.0;
+    // the plan says when the person puts the plank down: after the put-downs that precede its human_place action
+    if (const auto it = placed_after.find(f.events[e].plank); it != placed_after.end())
+      t_appear = std::max(t_appear, it->second == 0 ? -1.0 : (it->second <= release_times.size() ? release_times[it->second - 1] : t_appear));
     last_grasp_at[s] = f.events[e].t;
     station_planks.emplace_back(t_appear, e);
   }
@@ -16321,7 +21096,9 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
             }
             ++releases[k];
             present[k] = 1;
-            if (!rp.world().contains(ev.plank)) rp.world().add(ev.plank, full, now);
+            // a released plank touches the fingers that just let go of it and the planks it rests on: it is an
+            // obstacle from now on, checked plank_shrink smaller per side (the tolerance for touching contacts)
+            if (!rp.world().contains(ev.plank)) rp.world().add(ev.plank, held_geom, now);
             if (analysis) {
               ++rep.stability_checks;
               const auto sr = keva::check_stability(st, *analysis, present);
