@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// @file bench/kinematics/bench_kinematics.cpp
 /// `plankton-bench-kinematics [--samples N] [--seed S]`: FK/Jacobian cost and IK solve rate/latency of the
-/// analytic solvers and the numeric fallback (and, in the `-kdl` build, KDL's ChainIkSolverPos_NR_JL with
+/// analytic solvers, the previous YuMi solver (j7 sweep + locked-6R LM), the numeric fallback (and, in the `-kdl` build, KDL's ChainIkSolverPos_NR_JL with
 /// random restarts) on the same random reachable poses (FK of uniform in-limit configurations), 5 ms budget.
 /// CSV on stdout. median_us_all is measured on the first min(N, 1000) poses (ik_all runs to its budget).
 #include <algorithm>
@@ -202,7 +202,8 @@ int main(int argc, char** argv) {
     yt.push_back(yumi.tcp(yq.back()));
   }
   const std::string ychain = "yumi_body->gripper_l_base+tcp";
-  print(run_solver("yumi_left", ychain, "j7_sweep_lm", yumi, YumiIk(yumi), yt, yq));
+  print(run_solver("yumi_left", ychain, "j7_q5_subproblem", yumi, YumiIk(yumi), yt, yq));
+  print(run_solver("yumi_left", ychain, "j7_sweep_lm", yumi, YumiIk(yumi, YumiIkMethod::lm_sweep), yt, yq));
   print(run_solver("yumi_left", ychain, "numeric_lm", yumi, NumericIk<YumiArm>(yumi), yt, yq));
 #ifdef PLANKTON_BENCH_KDL
   const std::string robots = PLANKTON_SHARED_ROBOTS;
