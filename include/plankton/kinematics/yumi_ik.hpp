@@ -28,6 +28,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -78,17 +79,26 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
   /// The method in use.
   [[nodiscard]] YumiIkMethod method() const noexcept { return method_; }
 
+  /// A root of the search whose joints fall just outside the limits (clamped), and by how much (rad).
+  struct NearMiss {
+    Config q = Config::Zero();                                   ///< the clamped configuration
+    double excess = std::numeric_limits<double>::infinity();     ///< worst limit violation before clamping
+  };
+  static constexpr double max_near_miss = 0.3;  ///< near misses farther outside the limits are not kept (rad)
+
   /// All solutions at j7 = `v` found by the 1-D search, offered to `sink` (verified there). Returns the number
-  /// of candidates offered. Stops early when the sink is full.
+  /// of candidates offered. Stops early when the sink is full. Roots outside the limits update `near`.
   template <class Sink>
-  int solve_cell(const Pose& target, double v, Sink& sink, IkStats& stats) const noexcept {
+  int solve_cell(const Pose& target, double v, Sink& sink, IkStats& stats, NearMiss* near = nullptr) const noexcept {
     Cell cell = make_cell(target, v);
-    const double lo = r_.lower()[5], hi = r_.upper()[5];
+    // The q5 grid reaches one step past each limit, so roots just inside a limit are still bracketed.
+    const double step5 = (r_.upper()[5] - r_.lower()[5]) / (samples_ - 1);
+    const double lo = r_.lower()[5] - step5, hi = r_.upper()[5] + step5;
     std::array<Branch, 4> prev{}, cur{};
     int np = 0, offered = 0;
     double qe_prev = 0;
-    for (int k = 0; k < samples_; ++k) {
-      const double qe = lo + (hi - lo) * k / (samples_ - 1);
+    for (int k = 0; k < samples_ + 2; ++k) {
+      const double qe = lo + (hi - lo) * k / (samples_ + 1);
       const int nc = branches(cell, qe, cur);
       for (int i = 0; i < np; ++i) {
         const Branch& a = prev[static_cast<std::size_t>(i)];
@@ -96,7 +106,7 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
         if (j < 0) continue;
         const Branch& b = cur[static_cast<std::size_t>(j)];
         if ((a.e > 0) == (b.e > 0)) continue;
-        offered += refine_and_offer(target, cell, qe_prev, a, qe, b, sink, stats);
+        offered += refine_and_offer(target, cell, qe_prev, a, qe, b, sink, stats, near);
         if (sink.full()) return offered;
       }
       prev = cur;
@@ -173,7 +183,14 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
       const double v = o.free_value ? *o.free_value : lo + idx * h;
       if (sub) {
         ++res.stats.attempts;
-        solve_cell(target, v, sink, res.stats);
+        NearMiss near;
+        const std::size_t before = res.solutions.size();
+        solve_cell(target, v, sink, res.stats, &near);
+        if (res.solutions.size() == before && near.excess < max_near_miss && !o.free_value) {
+          // Roots just outside the limits: the unlocked projected LM from the clamped root (j7 may move).
+          ++res.stats.attempts;
+          if (detail::lm_solve(r_, target, near.q, o.max_iterations, -1, res.stats)) sink.offer(near.q);
+        }
         // Interleaved unlocked restarts (first solution only): they find most easy poses sooner than a cell.
         for (int rr = 0; o.first_only && !o.free_value && rr < restarts_per_cell && !sink.full(); ++rr) lm_restart(false);
       } else {
@@ -306,7 +323,7 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
   /// Regula falsi (Illinois) on the bracket [(x0, a), (x1, b)], then j4, j6, the polish and the 2 pi variants.
   template <class Sink>
   int refine_and_offer(const Pose& target, const Cell& cell, double x0, Branch a, double x1, Branch b, Sink& sink,
-                       IkStats& stats) const noexcept {
+                       IkStats& stats, NearMiss* near) const noexcept {
     std::array<Branch, 4> tmp{};
     double x = x1;
     Branch m = b;
@@ -345,22 +362,36 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
     const double q6 = detail::sp::sp1(perp_f_, RDE.transpose() * N * perp_f_, hF).theta;
     Config q;
     q << m.q1, m.q2, cell.v, m.q3, q4, x, q6;
-    if (!into_limits(q)) return 0;
-    ++stats.attempts;
+    const double excess = into_limits(q);
+    if (excess > 1e-9) {  // outside the limits: remember the nearest miss (seed of an unlocked LM run)
+      if (near && excess < near->excess && excess < max_near_miss) {
+        near->q = q;
+        near->excess = excess;
+      }
+      return 0;
+    }
     detail::lm_solve(r_, target, q, 10, free_index, stats);  // Newton polish (quadratic from here)
     return offer_periodic(q, sink);
   }
 
-  /// Move every angle to a 2 pi multiple inside its limits (nearest to the value); false if there is none.
-  bool into_limits(Config& q) const noexcept {
+  /// Move every angle to the 2 pi multiple nearest its limits and clamp; returns how far the worst joint was
+  /// outside its limits (0: `q` is a solution candidate, > 0: a near miss).
+  double into_limits(Config& q) const noexcept {
+    double excess = 0;
     for (int i = 0; i < 7; ++i) {
       const double lo = r_.lower()[i], hi = r_.upper()[i];
-      double x = std::remainder(q[i], two_pi);
-      while (x < lo - 1e-9) x += two_pi;
-      if (x > hi + 1e-9) return false;
-      q[i] = std::clamp(x, lo, hi);
+      double x = std::remainder(q[i], two_pi), best = x, out = std::numeric_limits<double>::infinity();
+      for (double y = x - two_pi; y <= x + two_pi + 1e-12; y += two_pi) {
+        const double d = y < lo ? lo - y : (y > hi ? y - hi : 0.0);
+        if (d < out) {
+          out = d;
+          best = y;
+        }
+      }
+      excess = std::max(excess, out);
+      q[i] = std::clamp(best, lo, hi);
     }
-    return true;
+    return excess;
   }
 
   /// Offer `q` and its 2 pi multiples inside the limits (j4 and j6 span more than 2 pi).
