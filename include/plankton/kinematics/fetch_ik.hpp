@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <plankton/kinematics/fetch.hpp>
 #include <plankton/kinematics/ik.hpp>
@@ -113,6 +114,30 @@ class FetchIk : public IkSolverBase<FetchIk, Fetch> {
       solve_cell(target, o.torso ? *o.torso : std::clamp(seed[0], tlo, thi),
                  o.free_value ? *o.free_value : std::clamp(seed[1], plo, phi), sink);
     }
+    if (o.first_only && !o.torso && !o.free_value && pn > 1) {
+      // First solution: pan values coarse to fine (van der Corput order from the seed's), every torso value
+      // (outward from the seed's) at each, so a pose whose solutions lie far from the seed is found early.
+      std::vector<char> seen(static_cast<std::size_t>(pn), 0);
+      for (int k = 0; k < pn && !sink.full() && !exhausted; ++k) {
+        int pk = (p0 + static_cast<int>(van_der_corput(static_cast<unsigned>(k)) * pn)) % pn;
+        for (int tries = 0; seen[static_cast<std::size_t>(pk)] && tries < pn; ++tries) pk = (pk + 1) % pn;
+        seen[static_cast<std::size_t>(pk)] = 1;
+        Outward tw{t0, tn};
+        int tk = 0;
+        while (tw.next(tk)) {
+          ++res.stats.attempts;
+          solve_cell(target, tlo + tk * tstep, plo + pk * pstep, sink);
+          if (sink.full()) break;
+          if (clock.exhausted(res.stats.attempts)) {
+            exhausted = true;
+            break;
+          }
+        }
+      }
+      sink.finish(exhausted);
+      res.stats.seconds = clock.elapsed();
+      return res;
+    }
     Outward tw{t0, tn};
     int tk = 0;
     while (!sink.full() && !exhausted && tw.next(tk)) {
@@ -138,6 +163,13 @@ class FetchIk : public IkSolverBase<FetchIk, Fetch> {
   [[nodiscard]] const Fetch& robot() const noexcept { return r_; }
 
  private:
+  /// k-th point of the base-2 van der Corput sequence in [0, 1).
+  static double van_der_corput(unsigned k) noexcept {
+    double x = 0, b = 0.5;
+    for (; k; k >>= 1, b *= 0.5)
+      if (k & 1u) x += b;
+    return x;
+  }
   /// Indices c, c+1, c-1, c+2, c-2, ... restricted to [0, n).
   struct Outward {
     int c, n, step = 0;
