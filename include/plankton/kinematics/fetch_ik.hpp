@@ -9,7 +9,8 @@
 /// (two branches), then the X-Y-X Euler angles of the spherical wrist (two branches): up to 8 solutions per
 /// (t, q1), plus the 2 pi multiples of the continuous joints inside their planning range. The free parameters are
 /// swept on a grid that starts at the seed and alternates outward (`IkOptions::free_resolution`,
-/// `torso_samples`), or fixed by `IkOptions::free_value` / `IkOptions::torso`.
+/// `torso_samples`; for the first solution only, pan values coarse to fine with every torso value at each), or
+/// fixed by `IkOptions::free_value` / `IkOptions::torso`.
 #pragma once
 
 #include <array>
