@@ -20,10 +20,10 @@
 ///     the 2 pi multiples of j4/j6 inside the limits, and FK verification by the solution sink.
 /// What it does not do: roots where e touches zero without changing sign, and roots closer together than one
 /// grid step of the same branch, are missed; near q5 = 0 (j4 and j6 collinear, c at infinity) samples with
-/// sin(angle(j4, j6)) < 1e-3 are skipped. The unlocked LM iteration (`IkSolverBase`/`NumericIk`'s algorithm) is
-/// kept as a first attempt from the seed and as interleaved random restarts (measured to help the first-solution
-/// time and the 5 ms solve rate, see docs/kinematics.md); `YumiIkMethod::lm_sweep` selects the previous solver
-/// (j7 sweep + locked-6R LM) for comparison.
+/// sin(angle(j4, j6)) < 1e-3 are skipped. The unlocked LM iteration (`NumericIk`'s algorithm) is kept where it
+/// was measured to help (docs/kinematics.md): as the first attempt from the seed in `ik_near` (median first-solution
+/// time 53 -> 18 us), from a cell's nearest root just outside the limits, and as random restarts when every cell
+/// failed. `YumiIkMethod::lm_sweep` selects the previous solver (j7 sweep + locked-6R LM) for comparison.
 #pragma once
 
 #include <array>
@@ -53,7 +53,7 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
   using Result = IkResult<7>;      ///< result type
   static constexpr int free_index = 2;                     ///< chain position of yumi_joint_7_*
   static constexpr double default_resolution = 0.1;        ///< j7 sweep step (rad)
-  static constexpr int restarts_per_cell = 2;              ///< random (LM) restarts at each j7 value
+  static constexpr int restarts_per_cell = 2;              ///< random restarts per j7 value (`lm_sweep` only)
   static constexpr int default_search_samples = 32;        ///< q5 grid of the 1-D search per j7 value
 
   /// Solver for `robot`; reads the joint axes at q = 0 from the Jacobian (product-of-exponentials form).
@@ -191,8 +191,6 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
           ++res.stats.attempts;
           if (detail::lm_solve(r_, target, near.q, o.max_iterations, -1, res.stats)) sink.offer(near.q);
         }
-        // Interleaved unlocked restarts (first solution only): they find most easy poses sooner than a cell.
-        for (int rr = 0; o.first_only && !o.free_value && rr < restarts_per_cell && !sink.full(); ++rr) lm_restart(false);
       } else {
         std::vector<Config>& prev = idx >= c ? up_prev : down_prev;
         cur.clear();
