@@ -208,3 +208,32 @@ TEST_CASE("numeric fallback solves a chain plankton has no closed form for", "[k
   }
   CHECK(solved >= 297);
 }
+
+TEST_CASE("YumiIk: both methods (subproblem search, previous LM sweep) solve and agree on the laws",
+          "[kinematics][ik][yumi]") {
+  const YumiArm robot(Arm::right);
+  for (YumiIkMethod m : {YumiIkMethod::subproblem, YumiIkMethod::lm_sweep}) {
+    const YumiIk ik(robot, m);
+    CHECK(ik.method() == m);
+    Rng rng(31);
+    IkOptions o;
+    o.budget = Budget::of_iterations(400);
+    o.max_solutions = 16;
+    int solved = 0;
+    for (int k = 0; k < 200; ++k) {
+      const auto q = robot.random_config(rng);
+      const auto seed = robot.random_config(rng);
+      const Pose target = robot.tcp(q);
+      const auto near = ik.ik_near(target, seed, o);
+      REQUIRE(near.solutions.size() <= 1);
+      solved += near.ok();
+      check_solutions(robot, target, near, seed);
+      if (k % 10 == 0) {
+        const auto all = ik.ik_all(target, seed, o);
+        REQUIRE(all.ok());
+        check_solutions(robot, target, all, seed);
+      }
+    }
+    CHECK(solved >= 198);
+  }
+}
