@@ -100,15 +100,30 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
     for (int k = 0; k < samples_ + 2; ++k) {
       const double qe = lo + (hi - lo) * k / (samples_ + 1);
       const int nc = branches(cell, qe, cur);
+      std::array<bool, 4> matched{};
+      std::array<int, 4> ended{};
+      int ne = 0;
       for (int i = 0; i < np; ++i) {
         const Branch& a = prev[static_cast<std::size_t>(i)];
         const int j = nearest(a, cur, nc);
-        if (j < 0) continue;
+        if (j < 0) {
+          ended[static_cast<std::size_t>(ne++)] = i;
+          continue;
+        }
+        matched[static_cast<std::size_t>(j)] = true;
         const Branch& b = cur[static_cast<std::size_t>(j)];
         if ((a.e > 0) == (b.e > 0)) continue;
         offered += refine_and_offer(target, cell, qe_prev, a, qe, b, sink, stats, near);
         if (sink.full()) return offered;
       }
+      // Branches that end (or start) inside this interval: roots on the arc up to the fold.
+      std::array<int, 4> started{};
+      int ns = 0;
+      for (int j = 0; j < nc; ++j)
+        if (!matched[static_cast<std::size_t>(j)] && k > 0) started[static_cast<std::size_t>(ns++)] = j;
+      offered += fold_pairs(target, cell, qe_prev, qe, prev, ended, ne, sink, stats, near);
+      offered += fold_pairs(target, cell, qe, qe_prev, cur, started, ns, sink, stats, near);
+      if (sink.full()) return offered;
       prev = cur;
       np = nc;
       qe_prev = qe;
@@ -303,6 +318,38 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
     return n;
   }
 
+  /// Branches `idx` of `br` exist at q5 = `qe` but have no neighbour at `q_gone` (they end in pairs where two
+  /// roots of the quartic merge). e is continuous through the fold, so for a member whose pair has the opposite
+  /// sign of e, the fold is located by bisection (10 halvings, following the member) and a sign change between the
+  /// sample and the fold is refined like any other bracket.
+  template <class Sink>
+  int fold_pairs(const Pose& target, const Cell& cell, double qe, double q_gone, const std::array<Branch, 4>& br,
+                 const std::array<int, 4>& idx, int n, Sink& sink, IkStats& stats, NearMiss* near) const noexcept {
+    int offered = 0;
+    std::array<Branch, 4> tmp{};
+    for (int a = 0; a < n && !sink.full(); ++a) {
+      const Branch& x = br[static_cast<std::size_t>(idx[static_cast<std::size_t>(a)])];
+      bool opposite = false;
+      for (int b = 0; b < n; ++b)
+        opposite = opposite || (b != a && (br[static_cast<std::size_t>(idx[static_cast<std::size_t>(b)])].e > 0) != (x.e > 0));
+      if (!opposite) continue;
+      double in = qe, out = q_gone;
+      Branch ref = x;
+      for (int it = 0; it < 10; ++it) {
+        const double mid = 0.5 * (in + out);
+        const int j = nearest(ref, tmp, branches(cell, mid, tmp));
+        if (j >= 0) {
+          in = mid;
+          ref = tmp[static_cast<std::size_t>(j)];
+        } else {
+          out = mid;
+        }
+      }
+      if ((ref.e > 0) != (x.e > 0)) offered += refine_and_offer(target, cell, qe, x, in, ref, sink, stats, near);
+    }
+    return offered;
+  }
+
   /// Index of the branch of `cur` closest to `a` in (q1, q3), -1 if none is within 0.5 rad.
   static int nearest(const Branch& a, const std::array<Branch, 4>& cur, int nc) noexcept {
     int best = -1;
@@ -349,7 +396,14 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
         side = -1;
       }
     }
-    // j4 from the j6 axis (subproblem 1), j6 from a vector perpendicular to it.
+    return complete_and_offer(target, cell, x, m, 10, sink, stats, near);
+  }
+
+  /// j4 and j6 for the shoulder branch `m` at q5 = `x` (subproblem 1 twice: j4 on the j6 axis, j6 on a vector
+  /// perpendicular to it), then the locked-j7 Newton/LM polish (`iterations`) and the 2 pi variants.
+  template <class Sink>
+  int complete_and_offer(const Pose& target, const Cell& cell, double x, const Branch& m, int iterations, Sink& sink,
+                         IkStats& stats, NearMiss* near) const noexcept {
     const Vec3 &hD = h_[4], &hE = h_[5], &hF = h_[6];
     const Eigen::Matrix3d RE = detail::sp::rot(hE, x);
     const Eigen::Matrix3d R0C = detail::sp::rot(h_[0], m.q1) * detail::sp::rot(h_[1], m.q2) *
@@ -368,9 +422,10 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
       }
       return 0;
     }
-    detail::lm_solve(r_, target, q, 10, free_index, stats);  // Newton polish (quadratic from here)
+    detail::lm_solve(r_, target, q, iterations, free_index, stats);  // Newton polish (quadratic from here)
     return offer_periodic(q, sink);
   }
+
 
   /// Move every angle to the 2 pi multiple nearest its limits and clamp; returns how far the worst joint was
   /// outside its limits (0: `q` is a solution candidate, > 0: a near miss).

@@ -210,6 +210,6 @@ TEST_CASE("YumiIk subproblem search recovers the generating configuration at its
       recovered += res.ok() && (res.solutions[0] - q).norm() < 1e-6;
     }
     INFO("recovered " << recovered << "/" << tried);
-    CHECK(recovered >= tried * 80 / 100);
+    CHECK(recovered >= tried * 85 / 100);
   }
 }
