@@ -16,6 +16,8 @@
 ///  3. The orientation gives j4 by subproblem 1 on the j6 axis; its solvability condition
 ///     e(q5) = h4 . (R5 h6) - h4 . (N h6) is the 1-D error function. Sign changes of e along the q5 grid (per
 ///     branch, matched by the nearest (q1, q3)) are refined by regula falsi, then j4 and j6 by subproblem 1.
+///     Branches end/start in pairs at folds (two quartic roots merge); e is continuous through a fold, so a pair
+///     with opposite signs has a root on the arc to the fold, located by bisection and refined the same way.
 ///  4. Newton polish: the locked-j7 Levenberg-Marquardt iteration (6 x 6, quadratic convergence) to |e| < 1e-11,
 ///     the 2 pi multiples of j4/j6 inside the limits, and FK verification by the solution sink.
 /// What it does not do: roots where e touches zero without changing sign, and roots closer together than one
