@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 /// @file bench/kinematics/bench_kinematics.cpp
 /// `plankton-bench-kinematics [--samples N] [--seed S]`: FK/Jacobian cost and IK solve rate/latency of the
-/// analytic solvers, the previous YuMi solver (j7 sweep + locked-6R LM), the numeric fallback (and, in the `-kdl` build, KDL's ChainIkSolverPos_NR_JL with
-/// random restarts) on the same random reachable poses (FK of uniform in-limit configurations), 5 ms budget.
+/// analytic solvers, the previous YuMi solver (j7 sweep + locked-6R LM), the numeric fallback (and, in the `-kdl`
+/// build, KDL's ChainIkSolverPos_NR_JL with random restarts) on the same random reachable poses (FK of uniform
+/// in-limit configurations), 5 ms budget.
 /// CSV on stdout. median_us_all is measured on the first min(N, 1000) poses (ik_all runs to its budget).
 #include <algorithm>
 #include <cstdio>
