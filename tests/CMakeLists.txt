@@ -19,7 +19,7 @@ function(plankton_test_dir dir name)
   if(NOT srcs)
     return()
   endif()
-  plankton_add_executable(NAME plankton-tests-${name} FLAVOUR test
+  plankton_add_executable(NAME plankton-tests-${name} FLAVOUR test UNITY_BATCH 0
     SOURCES ${srcs} $<TARGET_OBJECTS:plankton_catch_main> LIBS Catch2::Catch2)
   target_include_directories(plankton-tests-${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   set_target_properties(plankton-tests-${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")

@@ -287,5 +287,5 @@ inline int dispatch(const std::string& prefix, const std::vector<Command>& subs,
 #define PLANKTON_CLI_CONCAT(a, b) PLANKTON_CLI_CONCAT2(a, b)
 /// Register a top-level subcommand: PLANKTON_REGISTER_COMMAND("plan", "solve a PDDL problem", 10, run_plan);
 #define PLANKTON_REGISTER_COMMAND(name, summary, order, fn) \
-  static const ::plankton::cli::Registrar PLANKTON_CLI_CONCAT(plankton_cmd_, __LINE__){  \
+  static const ::plankton::cli::Registrar PLANKTON_CLI_CONCAT(plankton_cmd_, __COUNTER__){  \
       ::plankton::cli::Command{name, summary, fn, order}}

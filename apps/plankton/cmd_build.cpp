@@ -17,7 +17,7 @@
 
 #include "cli.hpp"
 
-namespace {
+namespace cmd_build {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
 using namespace plankton;
 
@@ -130,8 +130,8 @@ int run_build(const std::vector<std::string>& args) {
   return go(tamp::fetch_setup());
 }
 
-}  // namespace
+}  // namespace cmd_build
 
-PLANKTON_REGISTER_COMMAND("build", "build a structure: task + motion planning, result.json, verify", 5, run_build);
+PLANKTON_REGISTER_COMMAND("build", "build a structure: task + motion planning, result.json, verify", 5, cmd_build::run_build);
 
 #endif

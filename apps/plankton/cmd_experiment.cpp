@@ -26,7 +26,7 @@
 #include "cli.hpp"
 #include "experiment_chart.hpp"
 
-namespace {
+namespace cmd_experiment {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
 using namespace plankton;
 namespace fs = std::filesystem;
@@ -255,8 +255,8 @@ int run_experiment(const std::vector<std::string>& args) {
   return all_ok ? cli::exit_ok : cli::exit_failure;
 }
 
-}  // namespace
+}  // namespace cmd_experiment
 
-PLANKTON_REGISTER_COMMAND("experiment", "seeded builds of several structures: runs.csv, summary.md, times.svg", 7, run_experiment);
+PLANKTON_REGISTER_COMMAND("experiment", "seeded builds of several structures: runs.csv, summary.md, times.svg", 7, cmd_experiment::run_experiment);
 
 #endif

@@ -12,7 +12,7 @@
 
 #include "cli.hpp"
 
-namespace {
+namespace cmd_kinematics {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
 using namespace plankton;
 using namespace plankton::kinematics;
@@ -162,7 +162,7 @@ int run_ik(const std::vector<std::string>& args) {
   return solve_and_print(model, FetchIk(model), target, seed, all, *b);
 }
 
-}  // namespace
+}  // namespace cmd_kinematics
 
-PLANKTON_REGISTER_COMMAND("fk", "forward kinematics: TCP pose of a YuMi arm or Fetch configuration", 40, run_fk);
-PLANKTON_REGISTER_COMMAND("ik", "inverse kinematics: joint solutions for a YuMi or Fetch TCP pose", 41, run_ik);
+PLANKTON_REGISTER_COMMAND("fk", "forward kinematics: TCP pose of a YuMi arm or Fetch configuration", 40, cmd_kinematics::run_fk);
+PLANKTON_REGISTER_COMMAND("ik", "inverse kinematics: joint solutions for a YuMi or Fetch TCP pose", 41, cmd_kinematics::run_ik);

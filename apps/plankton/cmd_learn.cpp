@@ -19,7 +19,7 @@
 
 #include "cli.hpp"
 
-namespace {
+namespace cmd_learn {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
 using namespace plankton;
 using namespace plankton::learning;
@@ -503,6 +503,6 @@ int run_learn(const std::vector<std::string>& args) {
   throw cli::UsageError("plankton learn: unknown subcommand '" + args[0] + "'\n" + help);
 }
 
-}  // namespace
+}  // namespace cmd_learn
 
-PLANKTON_REGISTER_COMMAND("learn", "learn critical regions and plan with them (Learn and Link)", 60, run_learn);
+PLANKTON_REGISTER_COMMAND("learn", "learn critical regions and plan with them (Learn and Link)", 60, cmd_learn::run_learn);

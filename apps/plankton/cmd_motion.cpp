@@ -26,7 +26,7 @@
 
 #include "cli.hpp"
 
-namespace {
+namespace cmd_motion {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
 using namespace plankton;
 
@@ -193,8 +193,8 @@ int run_motion(const std::vector<std::string>& args) {
               meaning);
 }
 
-}  // namespace
+}  // namespace cmd_motion
 
-PLANKTON_REGISTER_COMMAND("motion", "plan a collision-free arm motion in a scene (YuMi or Fetch)", 40, run_motion);
+PLANKTON_REGISTER_COMMAND("motion", "plan a collision-free arm motion in a scene (YuMi or Fetch)", 40, cmd_motion::run_motion);
 
 #endif  // PLANKTON_WITH_FCL

@@ -10,7 +10,7 @@
 
 #include "cli.hpp"
 
-namespace {
+namespace cmd_plan {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
 using namespace plankton;
 using namespace plankton::symbolic;
@@ -157,6 +157,6 @@ int run_plan(const std::vector<std::string>& args) {
   }
 }
 
-}  // namespace
+}  // namespace cmd_plan
 
-PLANKTON_REGISTER_COMMAND("plan", "solve a PDDL planning problem (FF-class planner)", 10, run_plan);
+PLANKTON_REGISTER_COMMAND("plan", "solve a PDDL planning problem (FF-class planner)", 10, cmd_plan::run_plan);

@@ -17,7 +17,7 @@
 
 #include "cli.hpp"
 
-namespace {
+namespace cmd_structure {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
 namespace keva = plankton::keva;
 using plankton::cli::Parser;
@@ -257,7 +257,7 @@ int run_structure(const std::vector<std::string>& args) {
   return plankton::cli::dispatch("plankton structure", subs, args);
 }
 
-}  // namespace
+}  // namespace cmd_structure
 
-PLANKTON_REGISTER_COMMAND("structure", "inspect, convert and abstract Keva plank structures", 40, run_structure);
+PLANKTON_REGISTER_COMMAND("structure", "inspect, convert and abstract Keva plank structures", 40, cmd_structure::run_structure);
 #endif

@@ -12,7 +12,7 @@
 
 #include "cli.hpp"
 
-namespace {
+namespace cmd_verify {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
 using namespace plankton;
 
@@ -43,8 +43,8 @@ int run_verify(const std::vector<std::string>& args) {
   return rep.ok ? cli::exit_ok : cli::exit_failure;
 }
 
-}  // namespace
+}  // namespace cmd_verify
 
-PLANKTON_REGISTER_COMMAND("verify", "replay a build's result.json independently (collisions, limits, targets)", 6, run_verify);
+PLANKTON_REGISTER_COMMAND("verify", "replay a build's result.json independently (collisions, limits, targets)", 6, cmd_verify::run_verify);
 
 #endif

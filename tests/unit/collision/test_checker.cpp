@@ -14,13 +14,13 @@ using namespace plankton;
 using namespace plankton::collision;
 using kinematics::JointType;
 using kinematics::Shape;
-using Arm = kinematics::SerialChain<3>;
+using Chain3 = kinematics::SerialChain<3>;
 
 namespace {
 
 // Three revolute z joints at height 0.25 (links 0.4, 0.4, 0.3 along x, capsules r = 0.04), a finger at the TCP,
 // a base box, and a fixed "cover" that overlaps the base (a rigid pair the checker must never test).
-Arm planar_arm() {
+Chain3 planar_arm() {
   kinematics::ChainSpec s;
   s.base = "base";
   s.joints.push_back(kinematics::make_joint("j1", JointType::revolute, "base", "l1", Vec3(0, 0, 0.25), Vec3::Zero(), Vec3::UnitZ(), -3, 3, 1, 1));
@@ -38,7 +38,7 @@ Arm planar_arm() {
   s.shapes.push_back({"l3", Shape::capsule_from_segment(Vec3(0, 0, 0), Vec3(0.3, 0, 0), 0.04)});
   s.shapes.push_back({"finger", Shape::sphere_at(Vec3(0, 0, 0), 0.02)});
   s.gripper_links = {"finger"};
-  return Arm(s);
+  return Chain3(s);
 }
 
 World table_world() {
@@ -51,19 +51,19 @@ World table_world() {
 }  // namespace
 
 TEST_CASE("RobotChecker models the motion layer's checker concepts", "[collision][checker]") {
-  STATIC_REQUIRE(motion::MotionValidator<RobotChecker<Arm>, Arm::Config>);
-  STATIC_REQUIRE(motion::CountingChecker<RobotChecker<Arm>>);
+  STATIC_REQUIRE(motion::MotionValidator<RobotChecker<Chain3>, Chain3::Config>);
+  STATIC_REQUIRE(motion::CountingChecker<RobotChecker<Chain3>>);
 }
 
 TEST_CASE("RobotChecker: limits, world and self-collision with names", "[collision][checker]") {
-  RobotChecker<Arm> c(planar_arm(), table_world());
+  RobotChecker<Chain3> c(planar_arm(), table_world());
   CHECK(c.body_count() == 6);
   // the rigid base/cover pair overlaps but is never tested; adjacent pairs are allowed
   REQUIRE(c.static_collisions().size() == 1);
   CHECK(c.static_collisions()[0] == std::pair<std::string, std::string>{"base", "cover"});
   CHECK(c.self_pair_count() > 0);
 
-  const Arm::Config straight(0, 0, 0), sideways(M_PI / 2, 0, 0), folded(0, 2.6, 2.6), outside(3.5, 0, 0);
+  const Chain3::Config straight(0, 0, 0), sideways(M_PI / 2, 0, 0), folded(0, 2.6, 2.6), outside(3.5, 0, 0);
   CHECK_FALSE(c.is_valid(straight));  // the arm along x runs into the post
   auto r = c.explain(straight);
   CHECK(r.violation == Violation::world);
@@ -100,8 +100,8 @@ TEST_CASE("RobotChecker: limits, world and self-collision with names", "[collisi
 
 TEST_CASE("RobotChecker: a static link colliding with the world invalidates every state (cached per world version)",
           "[collision][checker]") {
-  RobotChecker<Arm> c(planar_arm(), World{});
-  const Arm::Config q(M_PI / 2, 0, 0);
+  RobotChecker<Chain3> c(planar_arm(), World{});
+  const Chain3::Config q(M_PI / 2, 0, 0);
   CHECK(c.is_valid(q));
   c.world().add("crate", Geometry::box(0.1, 0.1, 0.1), translation(0.12, 0, 0.1));  // touches the base
   CHECK_FALSE(c.is_valid(q));
@@ -115,8 +115,8 @@ TEST_CASE("RobotChecker: attached plank vs table, robot and gripper, attach/deta
           "[collision][checker][attached]") {
   World w = table_world();
   REQUIRE(w.remove("post"));
-  RobotChecker<Arm> c(planar_arm(), std::move(w));
-  const Arm::Config over_table(0, 0, 0), sideways(M_PI / 2, 0, 0);
+  RobotChecker<Chain3> c(planar_arm(), std::move(w));
+  const Chain3::Config over_table(0, 0, 0), sideways(M_PI / 2, 0, 0);
   REQUIRE(c.is_valid(over_table));
   REQUIRE(c.is_valid(sideways));
 
@@ -159,7 +159,7 @@ TEST_CASE("RobotChecker: attached plank vs table, robot and gripper, attach/deta
   REQUIRE(c.attached().size() == 1);
   CHECK(c.attached()[0].tcp_T_object.isApprox(translation(0, 0, -0.05), 1e-9));
   CHECK(c.is_valid(sideways));
-  const Arm::Config place(M_PI / 2 + 0.6, 0, 0);
+  const Chain3::Config place(M_PI / 2 + 0.6, 0, 0);
   CHECK(c.is_valid(place));
   CHECK(c.detach("p1", place));
   CHECK(c.world().contains("p1"));
@@ -175,8 +175,8 @@ TEST_CASE("RobotChecker: motion checks count states and visit them in bisection 
   w.add("ball", Geometry::sphere(0.02), translation(0, 0.8, 0.25));  // on the arm when it points along +y
   CheckerSettings s;
   s.resolution = 0.01;
-  RobotChecker<Arm> c(planar_arm(), std::move(w), s);
-  const Arm::Config a(M_PI / 2 - 0.5, 0, 0), b(M_PI / 2 + 0.5, 0, 0);
+  RobotChecker<Chain3> c(planar_arm(), std::move(w), s);
+  const Chain3::Config a(M_PI / 2 - 0.5, 0, 0), b(M_PI / 2 + 0.5, 0, 0);
   REQUIRE(c.is_valid(a));
   REQUIRE(c.is_valid(b));
   const std::int64_t n = motion::segment_steps(a, b, s.resolution);
@@ -201,7 +201,7 @@ TEST_CASE("RobotChecker: motion checks count states and visit them in bisection 
   CHECK(c.checks() < static_cast<std::uint64_t>(1 + first_linear));  // finds it sooner than a linear sweep
   // a free segment checks b and all n - 1 interior states
   c.reset_counters();
-  const Arm::Config a2(-M_PI / 2 - 0.3, 0, 0), b2(-M_PI / 2 + 0.3, 0, 0);
+  const Chain3::Config a2(-M_PI / 2 - 0.3, 0, 0), b2(-M_PI / 2 + 0.3, 0, 0);
   CHECK(c.is_motion_valid(a2, b2));
   CHECK(c.checks() == static_cast<std::uint64_t>(motion::segment_steps(a2, b2, s.resolution)));
   CHECK(c.counters().motion_rejections == 0);
@@ -217,14 +217,14 @@ TEST_CASE("RobotChecker: analytic and FCL narrowphase agree on random configurat
   World w = table_world();
   w.add("ball", Geometry::sphere(0.05), translation(-0.5, 0.3, 0.25));
   w.add("rod", Geometry::capsule(0.03, 0.4), translation(0.2, -0.6, 0.25) * rotation(Vec3::UnitX(), M_PI / 2));
-  RobotChecker<Arm> ana(planar_arm(), w);
+  RobotChecker<Chain3> ana(planar_arm(), w);
   CheckerSettings fs;
   fs.narrowphase = Narrowphase::fcl;
-  RobotChecker<Arm> ref(planar_arm(), w, fs);
+  RobotChecker<Chain3> ref(planar_arm(), w, fs);
   Rng rng(3);
   int valid = 0, compared = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Arm::Config q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    const Chain3::Config q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
     // signed where analytic (swept spheres), 0 for FCL pairs in contact: skip near-contact and FCL-contact cases
     const double margin = std::min(std::abs(ana.clearance(q).distance), std::abs(ana.self_clearance(q).distance));
     if (margin < 1e-4) continue;
@@ -237,19 +237,19 @@ TEST_CASE("RobotChecker: analytic and FCL narrowphase agree on random configurat
   CHECK(valid > 100);
   CHECK(valid < compared - 100);
   // a copy is independent of the original
-  RobotChecker<Arm> copy = ana;
+  RobotChecker<Chain3> copy = ana;
   copy.world().clear();
-  CHECK(copy.is_valid(Arm::Config(0, 0, 0)));
-  CHECK_FALSE(ana.is_valid(Arm::Config(0, 0, 0)));
+  CHECK(copy.is_valid(Chain3::Config(0, 0, 0)));
+  CHECK_FALSE(ana.is_valid(Chain3::Config(0, 0, 0)));
 }
 
 TEST_CASE("RobotChecker: the hot path (last-witness test, flat world AABBs) answers as explain() does, also after world edits",
           "[collision][checker]") {
-  RobotChecker<Arm> c(planar_arm(), table_world());
+  RobotChecker<Chain3> c(planar_arm(), table_world());
   Rng rng(21);
   int invalid = 0, compared = 0;
   auto sweep = [&](int n) {
-    Arm::Config q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    Chain3::Config q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
     for (int k = 0; k < n; ++k) {
       // small steps (a witness pair stays relevant) with an occasional jump
       const double step = k % 17 == 0 ? 3.0 : 0.15;

@@ -27,7 +27,7 @@ using kinematics::Yumi;
 using C7 = Eigen::Matrix<double, 7, 1>;
 
 namespace {
-Yumi::Config whole(const C7& l, const C7& r) {
+Yumi::Config both_arms(const C7& l, const C7& r) {
   Yumi::Config q = Yumi::Config::Zero();
   q.head<7>() = l;
   q.segment<7>(7) = r;
@@ -106,16 +106,16 @@ TEST_CASE("YuMi fits: calibration and tuck poses are collision-free with the SRD
   CHECK(c.always_colliding().empty());
   CHECK(c.static_collisions().empty());
   const C7 cl = kinematics::yumi_calibration_pose(Arm::left), cr = kinematics::yumi_calibration_pose(Arm::right);
-  INFO(c.explain(whole(cl, cr)).describe());
-  CHECK(c.is_valid(whole(cl, cr)));
+  INFO(c.explain(both_arms(cl, cr)).describe());
+  CHECK(c.is_valid(both_arms(cl, cr)));
   const C7 tl = kinematics::yumi_tuck_configuration(Arm::left), tr = kinematics::yumi_tuck_configuration(Arm::right);
-  INFO(c.explain(whole(tl, tr)).describe());
-  CHECK(c.is_valid(whole(tl, tr)));
-  CHECK(c.self_clearance(whole(tl, tr)).distance > 0.002);
+  INFO(c.explain(both_arms(tl, tr)).describe());
+  CHECK(c.is_valid(both_arms(tl, tr)));
+  CHECK(c.self_clearance(both_arms(tl, tr)).distance > 0.002);
   CHECK((yumi_tuck_pose(Arm::left) - tl).norm() == 0.0);
   // mixed: one arm tucked, the other at calibration
-  CHECK(c.is_valid(whole(tl, cr)));
-  CHECK(c.is_valid(whole(cl, tr)));
+  CHECK(c.is_valid(both_arms(tl, cr)));
+  CHECK(c.is_valid(both_arms(cl, tr)));
   // the single-arm views (other arm tucked) agree
   for (Arm a : {Arm::left, Arm::right}) {
     auto arm = yumi_checker(a, World{});
@@ -123,7 +123,7 @@ TEST_CASE("YuMi fits: calibration and tuck poses are collision-free with the SRD
     CHECK(arm.is_valid(kinematics::yumi_calibration_pose(a)));
   }
   // the TCP of the tucked arm is beside the body, above its base plate
-  const Vec3 t = Yumi{}.tcp(whole(tl, tr), Arm::left).translation();
+  const Vec3 t = Yumi{}.tcp(both_arms(tl, tr), Arm::left).translation();
   CHECK(t.y() > 0.15);
   CHECK(t.z() > 0.0);
 }
@@ -139,7 +139,7 @@ TEST_CASE("YuMi fits: random self-collision rates are near the mesh rates", "[co
   for (int k = 0; k < n; ++k) {
     C7 q;
     for (int i = 0; i < 7; ++i) q[i] = rng.uniform(c.robot().lower()[i], c.robot().upper()[i]);
-    const auto r = c.explain(whole(q, cr));
+    const auto r = c.explain(both_arms(q, cr));
     invalid += !r.valid();
     body_l2 += is_pair(r, "yumi_body", "yumi_link_2_l");
     l2_l4 += is_pair(r, "yumi_link_2_l", "yumi_link_4_l");

@@ -100,7 +100,7 @@ const std::string mix_problem = R"((define (problem m1) (:domain mix)
   (:goal (and (happy tom) (happy rex) (parked home))))
 )";
 
-const std::string cost_domain = R"((define (domain costs)
+const std::string ground_cost_domain = R"((define (domain costs)
   (:requirements :strips :action-costs)
   (:predicates (at ?x) (road ?x ?y))
   (:functions (total-cost) - number (len ?x ?y) - number)
@@ -111,7 +111,7 @@ const std::string cost_domain = R"((define (domain costs)
     :precondition (and (at ?x) (road ?y ?x))
     :effect (and (not (at ?x)) (at ?y) (increase (total-cost) 7))))
 )";
-const std::string cost_problem = R"((define (problem c1) (:domain costs)
+const std::string ground_cost_problem = R"((define (problem c1) (:domain costs)
   (:objects a b c)
   (:init (at a) (road a b) (road b c) (= (total-cost) 0) (= (len a b) 3) (= (len b c) 2.5))
   (:goal (at c))
@@ -291,7 +291,7 @@ TEST_CASE("grounding: disjunction split, imply, either types, constants, conditi
 }
 
 TEST_CASE("grounding: action costs from numbers and static functions", "[pddl][ground]") {
-  const auto r = pd::load_strings(cost_domain, cost_problem);
+  const auto r = pd::load_strings(ground_cost_domain, ground_cost_problem);
   const auto& t = r.task;
   CHECK(t.has_costs);
   CHECK(t.actions[*t.find_action("(go a b)")].cost == 3.0);
@@ -299,7 +299,7 @@ TEST_CASE("grounding: action costs from numbers and static functions", "[pddl][g
   CHECK(t.actions[*t.find_action("(jump b a)")].cost == 7.0);
   CHECK_FALSE(has_atom(t, "(road a b)"));
   // Costs are in use through the increase effects even without a metric.
-  const auto nm = pd::load_strings(cost_domain, replace(cost_problem, "(:metric minimize (total-cost))", ""));
+  const auto nm = pd::load_strings(ground_cost_domain, replace(ground_cost_problem, "(:metric minimize (total-cost))", ""));
   CHECK(nm.task.has_costs);
   CHECK(nm.task.actions[*nm.task.find_action("(go a b)")].cost == 3.0);
   // Without increase effects and metric every action costs 1, even with :action-costs declared.
@@ -307,7 +307,7 @@ TEST_CASE("grounding: action costs from numbers and static functions", "[pddl][g
   CHECK_FALSE(b.task.has_costs);
   for (const auto& a : b.task.actions) CHECK(a.cost == 1.0);
   // With costs in use, an action without increase costs 0 (IPC semantics).
-  const auto z = pd::load_strings(replace(cost_domain, "(increase (total-cost) 7)", "(and)"), cost_problem);
+  const auto z = pd::load_strings(replace(ground_cost_domain, "(increase (total-cost) 7)", "(and)"), ground_cost_problem);
   CHECK(z.task.actions[*z.task.find_action("(jump b a)")].cost == 0.0);
 }
 
@@ -357,7 +357,7 @@ TEST_CASE("grounding: Keva-style problem with 100 planks and static supports", "
 TEST_CASE("grounding: the join-based fixpoint finds exactly what naive enumeration finds", "[pddl][ground]") {
   std::vector<std::pair<std::string, std::string>> pairs = {
       {blocks_domain, blocks_problem}, {reach_domain, reach_problem}, {quant_domain, quant_problem},
-      {cost_domain, cost_problem}, keva_style(9)};
+      {ground_cost_domain, ground_cost_problem}, keva_style(9)};
   const auto shared = plankton::test::shared_dir();
   if (!shared.empty() && std::filesystem::exists(shared / "keva/pddl"))
     pairs.emplace_back(pd::read_file((shared / "keva/pddl/keva_deterministic_domain.pddl").string()),
@@ -450,7 +450,7 @@ TEST_CASE("Keva files: strict mode rejects each quirk with its id", "[pddl][keva
 TEST_CASE("writer: parse -> write -> parse gives the same grounded task", "[pddl][writer]") {
   std::vector<std::pair<std::string, std::string>> pairs = {
       {blocks_domain, blocks_problem}, {reach_domain, reach_problem}, {quant_domain, quant_problem},
-      {mix_domain, mix_problem},       {cost_domain, cost_problem},   keva_style(12)};
+      {mix_domain, mix_problem},       {ground_cost_domain, ground_cost_problem},   keva_style(12)};
   const auto shared = plankton::test::shared_dir();
   if (!shared.empty() && std::filesystem::exists(shared / "keva/pddl")) {
     pairs.emplace_back(pd::read_file((shared / "keva/pddl/keva_deterministic_domain.pddl").string()),
@@ -524,7 +524,7 @@ TEST_CASE("writer: an AST built in code loads", "[pddl][writer]") {
 
 TEST_CASE("fuzz: mutated files load or throw InputError, never anything else", "[pddl][fuzz]") {
   std::vector<std::pair<std::string, std::string>> seeds = {
-      {blocks_domain, blocks_problem}, {quant_domain, quant_problem}, {mix_domain, mix_problem}, {cost_domain, cost_problem}};
+      {blocks_domain, blocks_problem}, {quant_domain, quant_problem}, {mix_domain, mix_problem}, {ground_cost_domain, ground_cost_problem}};
   const auto shared = plankton::test::shared_dir();
   if (!shared.empty() && std::filesystem::exists(shared / "keva/pddl"))
     seeds.emplace_back(pd::read_file((shared / "keva/pddl/keva_deterministic_domain.pddl").string()),

@@ -9,7 +9,7 @@
 namespace pv = plankton::viewer;
 
 namespace {
-std::size_t count(const std::string& s, const std::string& what) {
+std::size_t occurrences(const std::string& s, const std::string& what) {
   std::size_t n = 0;
   for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
   return n;
@@ -83,10 +83,10 @@ TEST_CASE("svg chart: the document has title, labels, legend and one box per ser
   CHECK(s.find("time per structure &lt;pi &amp; tower&gt;") != std::string::npos);
   CHECK(s.find("seconds (log scale)") != std::string::npos);
   CHECK(s.find(">structure</text>") != std::string::npos);
-  CHECK(count(s, "class=\"series\"") == 4);
-  CHECK(count(s, "class=\"median\"") == 4);
-  CHECK(count(s, "<circle") == 31);
-  CHECK(count(s, "class=\"category\"") == 2);
+  CHECK(occurrences(s, "class=\"series\"") == 4);
+  CHECK(occurrences(s, "class=\"median\"") == 4);
+  CHECK(occurrences(s, "<circle") == 31);
+  CHECK(occurrences(s, "class=\"category\"") == 2);
   CHECK(s.find(">planning</text>") != std::string::npos);
   CHECK(s.find(">refinement</text>") != std::string::npos);
   CHECK(s.find(">0.01</text>") != std::string::npos);   // lowest decade tick (data min 0.01)
