@@ -5938,11 +5938,13 @@ class Fetch : public SerialChain<8> {
 /// (two branches), then the X-Y-X Euler angles of the spherical wrist (two branches): up to 8 solutions per
 /// (t, q1), plus the 2 pi multiples of the continuous joints inside their planning range. The free parameters are
 /// swept on a grid that starts at the seed and alternates outward (`IkOptions::free_resolution`,
-/// `torso_samples`), or fixed by `IkOptions::free_value` / `IkOptions::torso`.
+/// `torso_samples`; for the first solution only, pan values coarse to fine with every torso value at each), or
+/// fixed by `IkOptions::free_value` / `IkOptions::torso`.
 
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 // #include <plankton/kinematics/ik.hpp>
 // SPDX-License-Identifier: MIT
@@ -6283,6 +6285,30 @@ class FetchIk : public IkSolverBase<FetchIk, Fetch> {
       solve_cell(target, o.torso ? *o.torso : std::clamp(seed[0], tlo, thi),
                  o.free_value ? *o.free_value : std::clamp(seed[1], plo, phi), sink);
     }
+    if (o.first_only && !o.torso && !o.free_value && pn > 1) {
+      // First solution: pan values coarse to fine (van der Corput order from the seed's), every torso value
+      // (outward from the seed's) at each, so a pose whose solutions lie far from the seed is found early.
+      std::vector<char> seen(static_cast<std::size_t>(pn), 0);
+      for (int k = 0; k < pn && !sink.full() && !exhausted; ++k) {
+        int pk = (p0 + static_cast<int>(van_der_corput(static_cast<unsigned>(k)) * pn)) % pn;
+        for (int tries = 0; seen[static_cast<std::size_t>(pk)] && tries < pn; ++tries) pk = (pk + 1) % pn;
+        seen[static_cast<std::size_t>(pk)] = 1;
+        Outward tw{t0, tn};
+        int tk = 0;
+        while (tw.next(tk)) {
+          ++res.stats.attempts;
+          solve_cell(target, tlo + tk * tstep, plo + pk * pstep, sink);
+          if (sink.full()) break;
+          if (clock.exhausted(res.stats.attempts)) {
+            exhausted = true;
+            break;
+          }
+        }
+      }
+      sink.finish(exhausted);
+      res.stats.seconds = clock.elapsed();
+      return res;
+    }
     Outward tw{t0, tn};
     int tk = 0;
     while (!sink.full() && !exhausted && tw.next(tk)) {
@@ -6308,6 +6334,13 @@ class FetchIk : public IkSolverBase<FetchIk, Fetch> {
   [[nodiscard]] const Fetch& robot() const noexcept { return r_; }
 
  private:
+  /// k-th point of the base-2 van der Corput sequence in [0, 1).
+  static double van_der_corput(unsigned k) noexcept {
+    double x = 0, b = 0.5;
+    for (; k; k >>= 1, b *= 0.5)
+      if (k & 1u) x += b;
+    return x;
+  }
   /// Indices c, c+1, c-1, c+2, c-2, ... restricted to [0, n).
   struct Outward {
     int c, n, step = 0;
@@ -6976,24 +7009,323 @@ class YumiArm : public SerialChain<7> {
 /// @file kinematics/yumi_ik.hpp
 /// IK of one YuMi arm with `yumi_joint_7_*` (ABB axis 7, chain position 3) as the free joint.
 ///
-/// What this solver is (and is not): YuMi has no closed form for any single free joint (KINEMATICS.md §1.4;
-/// Elias & Wen 2025 solve the 6R left after locking j7 with IK-Geo's `IK_4_6_intersecting`, a 1-D search over q5
-/// with closed-form subproblems). plankton does **not** implement that subproblem scheme yet. It sweeps the free
-/// joint j7 on a grid that starts at the seed and alternates outward; at each j7 value the remaining 6R is solved
-/// by a projected Levenberg-Marquardt iteration (6 x 6, square, so Newton converges quadratically near a solution)
-/// seeded by continuation (the solutions found at the neighbouring j7 value), by the caller's seed and by random
-/// restarts. Every solution is polished to |e| < 1e-11 and FK-verified. `ik_near` (first solution) does not
-/// sweep: it runs the unlocked 7-DOF iteration from the seed (the nearest solution when the seed is close) and
-/// then from random restarts, which succeeds more often per attempt than the locked 6R. `ik_all` sweeps; if the
-/// sweep finds nothing, unlocked random restarts use the rest of the budget.
+/// YuMi has no closed form for any single free joint (KINEMATICS.md §1.4). With j7 locked, the 6R left over
+/// (j1, j2, j3, j4, j5, j6) has j4 and j6 always intersecting; following the idea of Elias & Wen (IK-Geo,
+/// arXiv:2211.05737, 2022/2025: `IK_4_6_intersecting`, a 1-D search over q5 with closed-form subproblems) this
+/// solver searches q5 and solves the rest in closed form at each sample. The decomposition is derived here in
+/// product-of-exponentials form (axes h_i through points o_i at q = 0, tool M = TCP(0), g = T* M^-1):
+///  1. q5 fixed: the j6 axis line is known from the target (g maps it), and the j4 and j6 axes meet at a point c
+///     whose place on the j4 axis (link frame) and on the j6 axis (base frame, P + t f) depend on q5 only.
+///  2. c does not move with j4, so j1, j2, j3 (j7 locked) must place it: the j2-axis component and the norm of
+///     the j2-relative vector give two equations that are linear in (cos, sin) of q1 and of q3, A u + b = C w,
+///     an ellipse/circle intersection (a quartic, `detail::sp::coupled_circles`, up to 4 branches); then q2 by
+///     subproblem 1.
+///  3. The orientation gives j4 by subproblem 1 on the j6 axis; its solvability condition
+///     e(q5) = h4 . (R5 h6) - h4 . (N h6) is the 1-D error function. Sign changes of e along the q5 grid (per
+///     branch, matched by the nearest (q1, q3)) are refined by regula falsi, then j4 and j6 by subproblem 1.
+///     Branches end/start in pairs at folds (two quartic roots merge); e is continuous through a fold, so a pair
+///     with opposite signs has a root on the arc to the fold, located by bisection and refined the same way.
+///  4. Newton polish: the locked-j7 Levenberg-Marquardt iteration (6 x 6, quadratic convergence) to |e| < 1e-11,
+///     the 2 pi multiples of j4/j6 inside the limits, and FK verification by the solution sink.
+/// What it does not do: roots where e touches zero without changing sign, and roots closer together than one
+/// grid step of the same branch, are missed; near q5 = 0 (j4 and j6 collinear, c at infinity) samples with
+/// sin(angle(j4, j6)) < 1e-3 are skipped. The unlocked LM iteration (`NumericIk`'s algorithm) is kept where it
+/// was measured to help (docs/kinematics.md): as the first attempt from the seed in `ik_near` (median first-solution
+/// time 53 -> 18 us), from a cell's nearest root just outside the limits, and as random restarts when every cell
+/// failed. `YumiIkMethod::lm_sweep` selects the previous solver (j7 sweep + locked-6R LM) for comparison.
 
+#include <array>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <vector>
 
+// #include <plankton/kinematics/detail/subproblems.hpp>
+// SPDX-License-Identifier: MIT
+/// @file kinematics/detail/subproblems.hpp
+/// Closed-form geometric subproblems of inverse kinematics (private to the IK solvers; not API).
+///
+/// Paden-Kahan subproblems 1-4 (B. Paden, "Kinematics and Control of Robot Manipulators", PhD thesis, UC
+/// Berkeley, 1986; R. Murray, Z. Li, S. Sastry, "A Mathematical Introduction to Robotic Manipulation", 1994, §3.3),
+/// in the vector form and naming of A. J. Elias and J. T. Wen, "IK-Geo: Unified Robot Inverse Kinematics Using
+/// Subproblem Decomposition" (arXiv:2211.05737, 2022; Mechanism and Machine Theory, 2025). Every axis passes
+/// through the origin and is a unit vector; `rot(k, t)` is the rotation about `k` by `t` (Rodrigues). Each solver
+/// returns its candidate angles and whether they solve the equation exactly; when no exact solution exists it
+/// returns the least-squares angle(s) flagged `exact = false` (as IK-Geo does), so a 1-D search can follow a
+/// continuous error. `coupled_circles` is the two-rotation planar problem A u + b = C w (u, w unit 2-vectors),
+/// written here for the YuMi shoulder (the 3R position step of `YumiIk`); it is the ellipse/circle intersection
+/// behind IK-Geo's subproblems 5 and 6, a quartic solved as the roots of a degree-2 trigonometric polynomial.
+/// All functions are noexcept and allocation-free.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/Geometry>
+
+namespace plankton::kinematics::detail::sp {
+
+using Vec3 = Eigen::Vector3d;
+
+/// Rotation matrix about unit axis `k` by `t` (Rodrigues' formula).
+[[nodiscard]] inline Eigen::Matrix3d rot(const Vec3& k, double t) noexcept {
+  return Eigen::AngleAxisd(t, k).toRotationMatrix();
+}
+
+/// Up to `Cap` candidate angles (or angle pairs) of one subproblem.
+template <class T, int Cap>
+struct Solutions {
+  std::array<T, Cap> v{};  ///< candidates, `n` of them
+  int n = 0;               ///< number of candidates
+  bool exact = true;       ///< false: the equation has no solution and `v` are least-squares approximations
+  /// Append one candidate (ignored when full).
+  void push(const T& x) noexcept {
+    if (n < Cap) v[static_cast<std::size_t>(n++)] = x;
+  }
+};
+
+/// Subproblem 1 result: one angle.
+struct Angle {
+  double theta = 0;   ///< the angle
+  bool exact = true;  ///< false: no exact solution (|p| components differ, or p on the axis)
+};
+
+/// Subproblem 1 (Paden-Kahan): theta with rot(k, theta) p = q; otherwise the least-squares theta (p, q projected
+/// onto the plane perpendicular to k aligned). Any theta solves it when p and q lie on the axis; 0 is returned.
+[[nodiscard]] inline Angle sp1(const Vec3& p, const Vec3& q, const Vec3& k) noexcept {
+  const Vec3 pp = p - k.dot(p) * k, qp = q - k.dot(q) * k;
+  Angle a;
+  a.theta = std::atan2(k.dot(pp.cross(qp)), pp.dot(qp));
+  const double scale = std::max({1.0, p.norm(), q.norm()});
+  a.exact = std::abs(k.dot(p) - k.dot(q)) <= 1e-9 * scale && std::abs(pp.norm() - qp.norm()) <= 1e-9 * scale;
+  return a;
+}
+
+/// Subproblem 2 (Paden-Kahan): (theta1, theta2) with rot(k1, theta1) rot(k2, theta2) p = q, k1 not parallel to k2;
+/// up to 2 solutions; no candidate when the axes are parallel, the least-squares pair when the circles miss.
+[[nodiscard]] inline Solutions<std::array<double, 2>, 2> sp2(const Vec3& p, const Vec3& q, const Vec3& k1,
+                                                             const Vec3& k2) noexcept {
+  Solutions<std::array<double, 2>, 2> s;
+  const double c = k1.dot(k2);
+  const Vec3 n = k1.cross(k2);
+  const double n2 = n.squaredNorm();
+  if (n2 < 1e-14) {
+    s.exact = false;
+    return s;
+  }
+  // z = rot(k2, t2) p = rot(k1, -t1) q = alpha k1 + beta k2 + gamma (k1 x k2): z.k1 = k1.q, z.k2 = k2.p, |z| = |p|.
+  const double alpha = (k1.dot(q) - c * k2.dot(p)) / (1 - c * c);
+  const double beta = (k2.dot(p) - c * k1.dot(q)) / (1 - c * c);
+  const double g2 = (p.squaredNorm() - alpha * alpha - beta * beta - 2 * alpha * beta * c) / n2;
+  const bool ok = g2 >= 0;
+  s.exact = ok && std::abs(p.norm() - q.norm()) <= 1e-9 * std::max(1.0, p.norm());
+  const double g = ok ? std::sqrt(g2) : 0.0;
+  for (int sign = 0; sign < (ok && g > 0 ? 2 : 1); ++sign) {
+    const Vec3 z = alpha * k1 + beta * k2 + (sign == 0 ? g : -g) * n;
+    s.push({sp1(z, q, k1).theta, sp1(p, z, k2).theta});
+  }
+  return s;
+}
+
+/// Subproblem 3 (Paden-Kahan): theta with |rot(k, theta) p - q| = d (d >= 0); up to 2 solutions, else the
+/// least-squares angle (the one minimising ||rot p - q| - d|).
+[[nodiscard]] inline Solutions<double, 2> sp3(const Vec3& p, const Vec3& q, const Vec3& k, double d) noexcept {
+  Solutions<double, 2> s;
+  const Vec3 pp = p - k.dot(p) * k, qp = q - k.dot(q) * k;
+  const double dz = k.dot(p - q);
+  const double d2 = d * d - dz * dz;  // squared distance left for the plane perpendicular to k
+  const double a = pp.norm(), b = qp.norm();
+  const double t0 = std::atan2(k.dot(pp.cross(qp)), pp.dot(qp));  // angle that aligns p' with q'
+  if (a * b < 1e-14) {  // p or q on the axis: the distance does not depend on theta
+    s.exact = std::abs(a * a + b * b - d2) <= 1e-9;
+    s.push(t0);
+    return s;
+  }
+  const double cphi = (a * a + b * b - d2) / (2 * a * b);  // cos of the angle between rot(theta) p' and q'
+  if (cphi > 1 || cphi < -1) {
+    s.exact = false;
+    s.push(cphi > 1 ? t0 : t0 + std::numbers::pi);
+    return s;
+  }
+  const double phi = std::acos(cphi);
+  s.push(t0 + phi);
+  if (phi > 0) s.push(t0 - phi);
+  return s;
+}
+
+/// Subproblem 4 (Paden-Kahan): theta with h . rot(k, theta) p = d; up to 2 solutions, else the least-squares one.
+[[nodiscard]] inline Solutions<double, 2> sp4(const Vec3& h, const Vec3& p, const Vec3& k, double d) noexcept {
+  Solutions<double, 2> s;
+  // h . rot p = (k.p)(h.k) + cos(theta) h.p_perp + sin(theta) h.(k x p)
+  const Vec3 pp = p - k.dot(p) * k;
+  const double A = h.dot(pp), B = h.dot(k.cross(p)), rhs = d - k.dot(p) * h.dot(k);
+  const double r = std::hypot(A, B);
+  if (r < 1e-14) {  // the left side does not depend on theta
+    s.exact = std::abs(rhs) <= 1e-12;
+    s.push(0.0);
+    return s;
+  }
+  const double t0 = std::atan2(B, A), c = rhs / r;
+  if (c > 1 || c < -1) {
+    s.exact = false;
+    s.push(c > 1 ? t0 : t0 + std::numbers::pi);
+    return s;
+  }
+  const double phi = std::acos(c);
+  s.push(t0 + phi);
+  if (phi > 0) s.push(t0 - phi);
+  return s;
+}
+
+/// Roots in (-pi, pi] of f(t) = a0 + a1 cos t + b1 sin t + a2 cos 2t + b2 sin 2t (at most 4; the half-angle
+/// substitution makes it a quartic). Found by bracketing on a 64-point grid: sign changes of f are refined by
+/// safeguarded Newton/bisection; in an interval where f keeps its sign but f' changes sign, the extremum is
+/// located first, and splits the interval into two brackets when f changes sign there (two close roots) or is a
+/// (near-)double root itself. Roots are missed only where f' changes sign twice within one grid interval.
+/// Every root returned has |f| <= 1e-10 max|coefficient|.
+[[nodiscard]] inline Solutions<double, 4> trig2_roots(double a0, double a1, double b1, double a2, double b2) noexcept {
+  Solutions<double, 4> s;
+  const double scale = std::max({std::abs(a0), std::abs(a1), std::abs(b1), std::abs(a2), std::abs(b2)});
+  if (!(scale > 0) || !std::isfinite(scale)) return s;
+  auto f = [&](double t) {
+    return a0 + a1 * std::cos(t) + b1 * std::sin(t) + a2 * std::cos(2 * t) + b2 * std::sin(2 * t);
+  };
+  auto df = [&](double t) {
+    return -a1 * std::sin(t) + b1 * std::cos(t) - 2 * a2 * std::sin(2 * t) + 2 * b2 * std::cos(2 * t);
+  };
+  auto ddf = [&](double t) {
+    return -a1 * std::cos(t) - b1 * std::sin(t) - 4 * a2 * std::cos(2 * t) - 4 * b2 * std::sin(2 * t);
+  };
+  constexpr int K = 64;
+  constexpr double h = 2 * std::numbers::pi / K;
+  std::array<double, K + 1> fv{}, dv{};
+  {
+    // cos/sin of the grid by rotation recurrence (no trig calls): (c, s) = (cos ih, sin ih).
+    const double ch = std::cos(h), sh = std::sin(h);
+    double c = 1, sn = 0;
+    for (int i = 0; i < K; ++i) {
+      const double c2 = c * c - sn * sn, s2 = 2 * sn * c;
+      fv[static_cast<std::size_t>(i)] = a0 + a1 * c + b1 * sn + a2 * c2 + b2 * s2;
+      dv[static_cast<std::size_t>(i)] = -a1 * sn + b1 * c - 2 * a2 * s2 + 2 * b2 * c2;
+      const double cn = c * ch - sn * sh;
+      sn = sn * ch + c * sh;
+      c = cn;
+    }
+    fv[K] = fv[0];
+    dv[K] = dv[0];
+  }
+  const double tol = 1e-10 * scale;
+  const double m2 = std::abs(a1) + std::abs(b1) + 4 * (std::abs(a2) + std::abs(b2));  // bound on |f''|
+  auto add = [&](double t) {
+    if (!(std::abs(f(t)) <= tol)) return;
+    t = std::remainder(t, 2 * std::numbers::pi);
+    for (int j = 0; j < s.n; ++j)
+      if (std::abs(std::remainder(t - s.v[static_cast<std::size_t>(j)], 2 * std::numbers::pi)) < 1e-8) return;
+    s.push(t);
+  };
+  // Root of g in [a, b] where g(a), g(b) differ in sign (safeguarded Newton/bisection; dg = g').
+  auto bracket = [&](auto&& g, auto&& dg, double a, double b, double ga, double gb) {
+    double x = ga != gb ? a + (b - a) * ga / (ga - gb) : 0.5 * (a + b);
+    for (int it = 0; it < 60; ++it) {
+      const double gx = g(x);
+      if (std::abs(gx) <= 1e-15 * scale) break;
+      if ((gx > 0) == (ga > 0)) {
+        a = x;
+        ga = gx;
+      } else {
+        b = x;
+      }
+      const double d = dg(x);
+      double xn = d != 0 ? x - gx / d : 0.5 * (a + b);
+      if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
+      if (std::abs(xn - x) < 1e-15 * std::max(1.0, std::abs(x))) {
+        x = xn;
+        break;
+      }
+      x = xn;
+    }
+    return x;
+  };
+  for (int i = 0; i < K; ++i) {
+    const double a = i * h, b = a + h;
+    const double fa = fv[static_cast<std::size_t>(i)], fb = fv[static_cast<std::size_t>(i + 1)];
+    if (fa == 0) {
+      add(a);
+      continue;
+    }
+    if (fb != 0 && (fa > 0) != (fb > 0)) {
+      add(bracket(f, df, a, b, fa, fb));
+      continue;
+    }
+    const double da = dv[static_cast<std::size_t>(i)], db = dv[static_cast<std::size_t>(i + 1)];
+    if ((da > 0) == (db > 0) || da == 0) continue;
+    // |f - linear interpolant| <= h^2/8 max|f''| on the interval: far from zero at both ends, no root inside.
+    if (std::min(std::abs(fa), std::abs(fb)) > h * h / 8 * m2) continue;
+    // f keeps its sign at both ends but has an extremum inside: two close roots, a double root, or none.
+    const double xm = bracket(df, ddf, a, b, da, db);
+    const double fm = f(xm);
+    if (std::abs(fm) <= tol) {
+      add(xm);
+    } else if ((fm > 0) != (fa > 0)) {
+      add(bracket(f, df, a, xm, fa, fm));
+      add(bracket(f, df, xm, b, fm, fb));
+    }
+  }
+  return s;
+}
+
+/// Unit 2-vector (cos t, sin t).
+[[nodiscard]] inline Eigen::Vector2d unit2(double t) noexcept { return {std::cos(t), std::sin(t)}; }
+
+/// (tu, tw) with A u + b = C w, u = (cos tu, sin tu), w = (cos tw, sin tw): the intersection of the ellipse
+/// A u + b (u on the unit circle) with the circle C w, as a quartic (up to 4 solutions). The better conditioned
+/// of A and C is inverted; no candidate when both are singular.
+[[nodiscard]] inline Solutions<std::array<double, 2>, 4> coupled_circles(const Eigen::Matrix2d& A,
+                                                                         const Eigen::Vector2d& b,
+                                                                         const Eigen::Matrix2d& C) noexcept {
+  Solutions<std::array<double, 2>, 4> s;
+  const double dA = std::abs(A.determinant()) / std::max(A.squaredNorm(), 1e-300);
+  const double dC = std::abs(C.determinant()) / std::max(C.squaredNorm(), 1e-300);
+  const bool swap = dA > dC;  // invert A instead: C w - b = A u
+  const Eigen::Matrix2d& X = swap ? C : A;  // matrix of the variable we solve for first
+  const Eigen::Matrix2d& Y = swap ? A : C;  // matrix we invert
+  const Eigen::Vector2d bb = swap ? Eigen::Vector2d(-b) : b;
+  if (std::max(dA, dC) < 1e-12) {
+    s.exact = false;
+    return s;
+  }
+  const Eigen::Matrix2d Yi = Y.inverse();
+  // |Yi (X x + bb)|^2 = 1  ->  x^T Q x + 2 r^T x + (s0 - 1) = 0 on the unit circle.
+  const Eigen::Matrix2d G = Yi.transpose() * Yi;
+  const Eigen::Matrix2d Q = X.transpose() * G * X;
+  const Eigen::Vector2d r = X.transpose() * G * bb;
+  const double s0 = bb.dot(G * bb) - 1.0;
+  const auto roots = trig2_roots((Q(0, 0) + Q(1, 1)) / 2 + s0, 2 * r[0], 2 * r[1], (Q(0, 0) - Q(1, 1)) / 2,
+                                 (Q(0, 1) + Q(1, 0)) / 2);
+  for (int i = 0; i < roots.n; ++i) {
+    const double tx = roots.v[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d y = Yi * (X * unit2(tx) + bb);
+    const double ty = std::atan2(y[1], y[0]);
+    s.push(swap ? std::array<double, 2>{ty, tx} : std::array<double, 2>{tx, ty});
+  }
+  s.exact = s.n > 0;
+  return s;
+}
+
+}  // namespace plankton::kinematics::detail::sp
 
 namespace plankton::kinematics {
 
-/// Free-joint (j7) sweep + locked 6R Levenberg-Marquardt IK for a `YumiArm` (kept by reference).
+/// How `YumiIk` solves the 6R left at each j7 value.
+enum class YumiIkMethod : std::uint8_t {
+  subproblem,  ///< 1-D search over q5 + closed-form subproblems + Newton polish (default)
+  lm_sweep,    ///< the previous solver: projected Levenberg-Marquardt on the locked 6R (for comparison)
+};
+
+/// Free-joint (j7) sweep IK for a `YumiArm` (kept by reference): subproblem decomposition per j7 value.
 class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
  public:
   using IkSolverBase<YumiIk, YumiArm>::ik_all;  // (target, options); ik_near comes from the base too
@@ -7001,10 +7333,83 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
   using Result = IkResult<7>;      ///< result type
   static constexpr int free_index = 2;                     ///< chain position of yumi_joint_7_*
   static constexpr double default_resolution = 0.1;        ///< j7 sweep step (rad)
-  static constexpr int restarts_per_cell = 2;              ///< random restarts at each j7 value
+  static constexpr int restarts_per_cell = 2;              ///< random restarts per j7 value (`lm_sweep` only)
+  static constexpr int default_search_samples = 32;        ///< q5 grid of the 1-D search per j7 value
 
-  /// Solver for `robot`.
-  explicit YumiIk(const YumiArm& robot) noexcept : r_(robot) {}
+  /// Solver for `robot`; reads the joint axes at q = 0 from the Jacobian (product-of-exponentials form).
+  explicit YumiIk(const YumiArm& robot, YumiIkMethod method = YumiIkMethod::subproblem) noexcept
+      : r_(robot), method_(method) {
+    YumiArm::Jacobian J;
+    r_.tcp_and_jacobian(Config::Zero(), M_, J);
+    const Vec3 p = M_.translation();
+    for (int i = 0; i < 7; ++i) {
+      // Column i = [v; h], v = h x (p - o): h x v = -(p - o) off-axis part, so p + h x v lies on the axis.
+      const Vec3 hv = J.col(i).tail<3>(), v = J.col(i).head<3>();
+      h_[static_cast<std::size_t>(i)] = hv.normalized();
+      o_[static_cast<std::size_t>(i)] = p + hv.normalized().cross(v);
+    }
+    const Vec3 hf = h_[6];
+    perp_f_ = (std::abs(hf.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(hf).normalized();
+  }
+
+  /// Number of q5 samples of the 1-D search per j7 value (>= 2).
+  void set_search_samples(int n) noexcept { samples_ = std::max(2, n); }
+  /// Unlocked LM random restarts `ik_near` runs after the seed attempt and before the first search cell.
+  void set_restarts_before_search(int n) noexcept { restarts_first_ = std::max(0, n); }
+  /// The method in use.
+  [[nodiscard]] YumiIkMethod method() const noexcept { return method_; }
+
+  /// A root of the search whose joints fall just outside the limits (clamped), and by how much (rad).
+  struct NearMiss {
+    Config q = Config::Zero();                                   ///< the clamped configuration
+    double excess = std::numeric_limits<double>::infinity();     ///< worst limit violation before clamping
+  };
+  static constexpr double max_near_miss = 0.3;  ///< near misses farther outside the limits are not kept (rad)
+
+  /// All solutions at j7 = `v` found by the 1-D search, offered to `sink` (verified there). Returns the number
+  /// of candidates offered. Stops early when the sink is full. Roots outside the limits update `near`.
+  template <class Sink>
+  int solve_cell(const Pose& target, double v, Sink& sink, IkStats& stats, NearMiss* near = nullptr) const noexcept {
+    Cell cell = make_cell(target, v);
+    // The q5 grid reaches one step past each limit, so roots just inside a limit are still bracketed.
+    const double step5 = (r_.upper()[5] - r_.lower()[5]) / (samples_ - 1);
+    const double lo = r_.lower()[5] - step5, hi = r_.upper()[5] + step5;
+    std::array<Branch, 4> prev{}, cur{};
+    int np = 0, offered = 0;
+    double qe_prev = 0;
+    for (int k = 0; k < samples_ + 2; ++k) {
+      const double qe = lo + (hi - lo) * k / (samples_ + 1);
+      const int nc = branches(cell, qe, cur);
+      std::array<bool, 4> matched{};
+      std::array<int, 4> ended{};
+      int ne = 0;
+      for (int i = 0; i < np; ++i) {
+        const Branch& a = prev[static_cast<std::size_t>(i)];
+        const int j = nearest(a, cur, nc);
+        if (j < 0) {
+          ended[static_cast<std::size_t>(ne++)] = i;
+          continue;
+        }
+        matched[static_cast<std::size_t>(j)] = true;
+        const Branch& b = cur[static_cast<std::size_t>(j)];
+        if ((a.e > 0) == (b.e > 0)) continue;
+        offered += refine_and_offer(target, cell, qe_prev, a, qe, b, sink, stats, near);
+        if (sink.full()) return offered;
+      }
+      // Branches that end (or start) inside this interval: roots on the arc up to the fold.
+      std::array<int, 4> started{};
+      int ns = 0;
+      for (int j = 0; j < nc; ++j)
+        if (!matched[static_cast<std::size_t>(j)] && k > 0) started[static_cast<std::size_t>(ns++)] = j;
+      offered += fold_pairs(target, cell, qe_prev, qe, prev, ended, ne, sink, stats, near);
+      offered += fold_pairs(target, cell, qe, qe_prev, cur, started, ns, sink, stats, near);
+      if (sink.full()) return offered;
+      prev = cur;
+      np = nc;
+      qe_prev = qe;
+    }
+    return offered;
+  }
 
   /// Solutions over the j7 sweep (or at `o.free_value`), nearest to `seed` first, within the budget.
   [[nodiscard]] Result ik_all(const Pose& target, const Config& seed, const IkOptions& o = {}) const noexcept {
@@ -7017,51 +7422,89 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
     detail::SolutionSink<YumiArm> sink(r_, target, seed, o, res);
     Rng rng(o.seed);
     bool exhausted = false;
+    auto lm_restart = [&](bool from_seed) {
+      Config q = from_seed ? seed : r_.random_config(rng);
+      r_.clamp(q);
+      ++res.stats.attempts;
+      if (detail::lm_solve(r_, target, q, o.max_iterations, -1, res.stats)) sink.offer(q);
+    };
+    const bool sub = method_ == YumiIkMethod::subproblem;
     if (o.first_only && !o.free_value) {
-      // First solution: unlocked 7-DOF iterations from the seed, then from random restarts. (Measured: an
-      // unlocked restart succeeds more often than a locked one, so the j7 sweep is kept for ik_all.)
-      for (std::uint64_t attempt = 0; !sink.full(); ++attempt) {
-        if (attempt > 0 && (clock.expired_now() || attempt >= o.budget.iterations)) {
-          exhausted = true;
-          break;
+      // First solution: the unlocked 7-DOF iteration from the seed (the nearest solution when the seed is close).
+      lm_restart(true);
+      for (int rr = 0; sub && rr < restarts_first_ && !sink.full(); ++rr) lm_restart(false);
+      if (!sub) {
+        // Previous solver: unlocked restarts only (measured: they succeed more often than locked ones).
+        for (std::uint64_t attempt = 1; !sink.full(); ++attempt) {
+          if (clock.expired_now() || attempt >= o.budget.iterations) {
+            exhausted = true;
+            break;
+          }
+          lm_restart(false);
         }
-        Config q = attempt == 0 ? seed : r_.random_config(rng);
-        r_.clamp(q);
-        ++res.stats.attempts;
-        if (detail::lm_solve(r_, target, q, o.max_iterations, -1, res.stats)) sink.offer(q);
+        sink.finish(exhausted);
+        res.stats.seconds = clock.elapsed();
+        return res;
       }
-      sink.finish(exhausted);
-      res.stats.seconds = clock.elapsed();
-      return res;
     }
     const double lo = r_.lower()[free_index], hi = r_.upper()[free_index];
     const double step = o.free_resolution > 0 ? o.free_resolution : default_resolution;
     const int n = o.free_value ? 1 : static_cast<int>(std::ceil((hi - lo) / step)) + 1;
     const double h = n > 1 ? (hi - lo) / (n - 1) : 0.0;
     const int c = n > 1 ? static_cast<int>(std::lround((std::clamp(seed[free_index], lo, hi) - lo) / h)) : 0;
-    // Cells c, c+1, c-1, c+2, c-2, ...: the upward and downward walks each continue their own solutions.
+    // Cells c, c+1, c-1, c+2, c-2, ...: the upward and downward walks each continue their own solutions (LM).
+    // ik_near with the subproblem method visits the cells coarse to fine instead (van der Corput order from the
+    // seed's cell), so the whole j7 range is covered early in the budget.
+    const bool spread = sub && o.first_only && !o.free_value;
+    std::vector<char> seen(spread ? static_cast<std::size_t>(n) : 0, 0);
     std::vector<Config> up_prev, down_prev, cur;
     for (int k = 0; k <= 2 * n && !sink.full(); ++k) {
-      const int idx = k == 0 ? c : (k % 2 == 1 ? c + (k + 1) / 2 : c - k / 2);
+      if (clock.expired_now()) {
+        exhausted = true;
+        break;
+      }
+      int idx = k == 0 ? c : (k % 2 == 1 ? c + (k + 1) / 2 : c - k / 2);
+      if (spread) {
+        idx = (c + static_cast<int>(van_der_corput(static_cast<unsigned>(k)) * n)) % n;
+        for (int tries = 0; seen[static_cast<std::size_t>(idx)] && tries < n; ++tries) idx = (idx + 1) % n;
+        if (seen[static_cast<std::size_t>(idx)]) break;
+        seen[static_cast<std::size_t>(idx)] = 1;
+      }
       if (idx < 0 || idx >= n) continue;
+      if (res.stats.attempts >= o.budget.iterations) {
+        exhausted = true;
+        break;
+      }
       const double v = o.free_value ? *o.free_value : lo + idx * h;
-      std::vector<Config>& prev = idx >= c ? up_prev : down_prev;
-      cur.clear();
-      auto attempt = [&](Config q) {
-        q[free_index] = v;
-        r_.clamp(q);
+      if (sub) {
         ++res.stats.attempts;
-        if (!detail::lm_solve(r_, target, q, o.max_iterations, free_index, res.stats)) return;
-        sink.offer(q);
-        for (const auto& x : cur)
-          if ((x - q).cwiseAbs().maxCoeff() < o.distinct_tolerance) return;
-        cur.push_back(q);
-      };
-      for (const auto& p : prev) attempt(p);
-      if (!sink.full()) attempt(seed);
-      for (int rr = 0; rr < restarts_per_cell && !sink.full(); ++rr) attempt(r_.random_config(rng));
-      prev = cur;
-      if (idx == c) down_prev = cur;
+        NearMiss near;
+        const std::size_t before = res.solutions.size();
+        solve_cell(target, v, sink, res.stats, &near);
+        if (res.solutions.size() == before && near.excess < max_near_miss && !o.free_value) {
+          // Roots just outside the limits: the unlocked projected LM from the clamped root (j7 may move).
+          ++res.stats.attempts;
+          if (detail::lm_solve(r_, target, near.q, o.max_iterations, -1, res.stats)) sink.offer(near.q);
+        }
+      } else {
+        std::vector<Config>& prev = idx >= c ? up_prev : down_prev;
+        cur.clear();
+        auto attempt = [&](Config q) {
+          q[free_index] = v;
+          r_.clamp(q);
+          ++res.stats.attempts;
+          if (!detail::lm_solve(r_, target, q, o.max_iterations, free_index, res.stats)) return;
+          sink.offer(q);
+          for (const auto& x : cur)
+            if ((x - q).cwiseAbs().maxCoeff() < o.distinct_tolerance) return;
+          cur.push_back(q);
+        };
+        for (const auto& p : prev) attempt(p);
+        if (!sink.full()) attempt(seed);
+        for (int rr = 0; rr < restarts_per_cell && !sink.full(); ++rr) attempt(r_.random_config(rng));
+        prev = cur;
+        if (idx == c) down_prev = cur;
+      }
       if (clock.expired_now()) {
         exhausted = true;
         break;
@@ -7073,9 +7516,7 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
         exhausted = true;
         break;
       }
-      Config q = r_.random_config(rng);
-      ++res.stats.attempts;
-      if (detail::lm_solve(r_, target, q, o.max_iterations, -1, res.stats)) sink.offer(q);
+      lm_restart(false);
     }
     sink.finish(exhausted);
     res.stats.seconds = clock.elapsed();
@@ -7085,12 +7526,242 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
   [[nodiscard]] const YumiArm& robot() const noexcept { return r_; }
 
  private:
+  static constexpr double two_pi = 2 * std::numbers::pi;
+  /// k-th point of the base-2 van der Corput sequence in [0, 1).
+  static double van_der_corput(unsigned k) noexcept {
+    double x = 0, b = 0.5;
+    for (; k; k >>= 1, b *= 0.5)
+      if (k & 1u) x += b;
+    return x;
+  }
+  /// Per (target, j7) constants of the search.
+  struct Cell {
+    double v = 0;               // j7 value
+    Eigen::Matrix3d Rg, RL;     // rotation of g = T* M^-1; rotation of the locked joint
+    Vec3 P, f;                  // a point on the j6 axis and its direction (base frame)
+    Vec3 k, hc;                 // o_L - o_B + R_L (o_C - o_L); R_L h_C
+  };
+  /// One branch of the 3R position step at one q5 sample.
+  struct Branch {
+    double q1 = 0, q2 = 0, q3 = 0, e = 0;  // shoulder angles and the orientation error function
+  };
+
+  [[nodiscard]] Cell make_cell(const Pose& target, double v) const noexcept {
+    Cell c;
+    c.v = v;
+    const Pose g = target * M_.inverse();
+    c.Rg = g.linear();
+    c.P = g * o_[6];
+    c.f = c.Rg * h_[6];
+    c.RL = detail::sp::rot(h_[2], v);
+    c.k = o_[2] - o_[1] + c.RL * (o_[3] - o_[2]);
+    c.hc = c.RL * h_[3];
+    return c;
+  }
+
+  /// Shoulder branches (q1, q2, q3) placing the j4/j6 intersection point for this q5, with e(q5) each.
+  int branches(const Cell& cell, double qe, std::array<Branch, 4>& out) const noexcept {
+    const Vec3 &hA = h_[0], &hB = h_[1], &hD = h_[4], &hE = h_[5], &hF = h_[6];
+    const Vec3 &oA = o_[0], &oB = o_[1], &oC = o_[3], &oD = o_[4], &oE = o_[5], &oF = o_[6];
+    const Eigen::Matrix3d RE = detail::sp::rot(hE, qe);
+    // j6 axis rotated by q5 (link-4 coordinates at q = 0) against the j4 axis: intersection c0 = oD + s hD.
+    const Vec3 pf = oE + RE * (oF - oE), fe = RE * hF;
+    const double b = hD.dot(fe), den = 1 - b * b;
+    if (den < 1e-6) return 0;  // j4 and j6 (nearly) collinear: c at infinity
+    const Vec3 w0 = oD - pf;
+    const double d0 = hD.dot(w0), e0 = fe.dot(w0);
+    const double s = (b * e0 - d0) / den, t = (e0 - b * d0) / den;
+    const Vec3 c0 = oD + s * hD, cb = cell.P + t * cell.f;
+    // R_A^T d - eAB = R_B (k + R(hc, q3) p), d = cb - oA, eAB = oB - oA, p = R_L (c0 - oC).
+    const Vec3 d = cb - oA, eab = oB - oA, p = cell.RL * (c0 - oC);
+    const Vec3 dpar = hA.dot(d) * hA, dperp = d - dpar, hxd = hA.cross(d);
+    const Vec3 ppar = cell.hc.dot(p) * cell.hc, pperp = p - ppar, hxp = cell.hc.cross(p);
+    Eigen::Matrix2d A, C;
+    Eigen::Vector2d bl, br;
+    A << hB.dot(dperp), -hB.dot(hxd), -2 * eab.dot(dperp), 2 * eab.dot(hxd);
+    bl << hB.dot(dpar) - hB.dot(eab), d.squaredNorm() + eab.squaredNorm() - 2 * eab.dot(dpar);
+    C << hB.dot(pperp), hB.dot(hxp), 2 * cell.k.dot(pperp), 2 * cell.k.dot(hxp);
+    br << hB.dot(cell.k) + hB.dot(ppar), cell.k.squaredNorm() + p.squaredNorm() + 2 * cell.k.dot(ppar);
+    const auto sol = detail::sp::coupled_circles(A, bl - br, C);
+    int n = 0;
+    const Vec3 v6 = RE * hF;
+    for (int i = 0; i < sol.n; ++i) {
+      const double q1 = sol.v[static_cast<std::size_t>(i)][0], q3 = sol.v[static_cast<std::size_t>(i)][1];
+      const Eigen::Matrix3d RA = detail::sp::rot(hA, q1), RC = detail::sp::rot(cell.hc, q3);
+      const Vec3 x = RA.transpose() * d - eab, y = cell.k + RC * p;
+      const double q2 = detail::sp::sp1(y, x, hB).theta;
+      // R_0C = R_A R_B R_L R_C = R_A R_B R(hc, q3) R_L; N = R_0C^T R_g.
+      const Eigen::Matrix3d R0C = RA * detail::sp::rot(hB, q2) * RC * cell.RL;
+      const Vec3 nf = R0C.transpose() * (cell.Rg * hF);
+      out[static_cast<std::size_t>(n++)] = Branch{q1, q2, q3, hD.dot(v6) - hD.dot(nf)};
+    }
+    return n;
+  }
+
+  /// Branches `idx` of `br` exist at q5 = `qe` but have no neighbour at `q_gone` (they end in pairs where two
+  /// roots of the quartic merge). e is continuous through the fold, so for a member whose pair has the opposite
+  /// sign of e, the fold is located by bisection (10 halvings, following the member) and a sign change between the
+  /// sample and the fold is refined like any other bracket.
+  template <class Sink>
+  int fold_pairs(const Pose& target, const Cell& cell, double qe, double q_gone, const std::array<Branch, 4>& br,
+                 const std::array<int, 4>& idx, int n, Sink& sink, IkStats& stats, NearMiss* near) const noexcept {
+    int offered = 0;
+    std::array<Branch, 4> tmp{};
+    for (int a = 0; a < n && !sink.full(); ++a) {
+      const Branch& x = br[static_cast<std::size_t>(idx[static_cast<std::size_t>(a)])];
+      bool opposite = false;
+      for (int b = 0; b < n; ++b)
+        opposite = opposite || (b != a && (br[static_cast<std::size_t>(idx[static_cast<std::size_t>(b)])].e > 0) != (x.e > 0));
+      if (!opposite) continue;
+      double in = qe, out = q_gone;
+      Branch ref = x;
+      for (int it = 0; it < 10; ++it) {
+        const double mid = 0.5 * (in + out);
+        const int j = nearest(ref, tmp, branches(cell, mid, tmp));
+        if (j >= 0) {
+          in = mid;
+          ref = tmp[static_cast<std::size_t>(j)];
+        } else {
+          out = mid;
+        }
+      }
+      if ((ref.e > 0) != (x.e > 0)) offered += refine_and_offer(target, cell, qe, x, in, ref, sink, stats, near);
+    }
+    return offered;
+  }
+
+  /// Index of the branch of `cur` closest to `a` in (q1, q3), -1 if none is within 0.5 rad.
+  static int nearest(const Branch& a, const std::array<Branch, 4>& cur, int nc) noexcept {
+    int best = -1;
+    double bd = 0.5;
+    for (int j = 0; j < nc; ++j) {
+      const Branch& b = cur[static_cast<std::size_t>(j)];
+      const double dd = std::abs(std::remainder(a.q1 - b.q1, two_pi)) + std::abs(std::remainder(a.q3 - b.q3, two_pi));
+      if (dd < bd) {
+        bd = dd;
+        best = j;
+      }
+    }
+    return best;
+  }
+
+  /// Regula falsi (Illinois) on the bracket [(x0, a), (x1, b)], then j4, j6, the polish and the 2 pi variants.
+  template <class Sink>
+  int refine_and_offer(const Pose& target, const Cell& cell, double x0, Branch a, double x1, Branch b, Sink& sink,
+                       IkStats& stats, NearMiss* near) const noexcept {
+    std::array<Branch, 4> tmp{};
+    double x = x1;
+    Branch m = b;
+    int side = 0;
+    for (int it = 0; it < 8; ++it) {
+      double fa = a.e, fb = b.e;
+      if (side == -1) fa *= 0.5;
+      if (side == 1) fb *= 0.5;
+      x = (x0 * fb - x1 * fa) / (fb - fa);
+      Branch guess = a;
+      const double w = (x - x0) / (x1 - x0);
+      guess.q1 = a.q1 + w * std::remainder(b.q1 - a.q1, two_pi);
+      guess.q3 = a.q3 + w * std::remainder(b.q3 - a.q3, two_pi);
+      const int j = nearest(guess, tmp, branches(cell, x, tmp));
+      if (j < 0) break;
+      m = tmp[static_cast<std::size_t>(j)];
+      if (std::abs(m.e) < 1e-12) break;
+      if ((m.e > 0) == (a.e > 0)) {
+        x0 = x;
+        a = m;
+        side = 1;
+      } else {
+        x1 = x;
+        b = m;
+        side = -1;
+      }
+    }
+    return complete_and_offer(target, cell, x, m, 10, sink, stats, near);
+  }
+
+  /// j4 and j6 for the shoulder branch `m` at q5 = `x` (subproblem 1 twice: j4 on the j6 axis, j6 on a vector
+  /// perpendicular to it), then the locked-j7 Newton/LM polish (`iterations`) and the 2 pi variants.
+  template <class Sink>
+  int complete_and_offer(const Pose& target, const Cell& cell, double x, const Branch& m, int iterations, Sink& sink,
+                         IkStats& stats, NearMiss* near) const noexcept {
+    const Vec3 &hD = h_[4], &hE = h_[5], &hF = h_[6];
+    const Eigen::Matrix3d RE = detail::sp::rot(hE, x);
+    const Eigen::Matrix3d R0C = detail::sp::rot(h_[0], m.q1) * detail::sp::rot(h_[1], m.q2) *
+                                detail::sp::rot(cell.hc, m.q3) * cell.RL;
+    const Eigen::Matrix3d N = R0C.transpose() * cell.Rg;
+    const double q4 = detail::sp::sp1(RE * hF, N * hF, hD).theta;
+    const Eigen::Matrix3d RDE = detail::sp::rot(hD, q4) * RE;
+    const double q6 = detail::sp::sp1(perp_f_, RDE.transpose() * N * perp_f_, hF).theta;
+    Config q;
+    q << m.q1, m.q2, cell.v, m.q3, q4, x, q6;
+    const double excess = into_limits(q);
+    if (excess > 1e-9) {  // outside the limits: remember the nearest miss (seed of an unlocked LM run)
+      if (near && excess < near->excess && excess < max_near_miss) {
+        near->q = q;
+        near->excess = excess;
+      }
+      return 0;
+    }
+    detail::lm_solve(r_, target, q, iterations, free_index, stats);  // Newton polish (quadratic from here)
+    return offer_periodic(q, sink);
+  }
+
+
+  /// Move every angle to the 2 pi multiple nearest its limits and clamp; returns how far the worst joint was
+  /// outside its limits (0: `q` is a solution candidate, > 0: a near miss).
+  double into_limits(Config& q) const noexcept {
+    double excess = 0;
+    for (int i = 0; i < 7; ++i) {
+      const double lo = r_.lower()[i], hi = r_.upper()[i];
+      double x = std::remainder(q[i], two_pi), best = x, out = std::numeric_limits<double>::infinity();
+      for (double y = x - two_pi; y <= x + two_pi + 1e-12; y += two_pi) {
+        const double d = y < lo ? lo - y : (y > hi ? y - hi : 0.0);
+        if (d < out) {
+          out = d;
+          best = y;
+        }
+      }
+      excess = std::max(excess, out);
+      q[i] = std::clamp(best, lo, hi);
+    }
+    return excess;
+  }
+
+  /// Offer `q` and its 2 pi multiples inside the limits (j4 and j6 span more than 2 pi).
+  template <class Sink>
+  int offer_periodic(Config q, Sink& sink) const noexcept {
+    int offered = 0;
+    auto rec = [&](auto&& self, int i) -> void {
+      if (i == 7) {
+        ++offered;
+        sink.offer(q);
+        return;
+      }
+      const double base = q[i], lo = r_.lower()[i], hi = r_.upper()[i];
+      double x = base;
+      while (x - two_pi >= lo - 1e-12) x -= two_pi;
+      for (; x <= hi + 1e-12 && !sink.full(); x += two_pi) {
+        q[i] = std::clamp(x, lo, hi);
+        self(self, i + 1);
+      }
+      q[i] = base;
+    };
+    rec(rec, 0);
+    return offered;
+  }
+
   const YumiArm& r_;
+  YumiIkMethod method_ = YumiIkMethod::subproblem;
+  int samples_ = default_search_samples;
+  int restarts_first_ = 0;
+  std::array<Vec3, 7> h_{}, o_{};  // joint axes and points on them at q = 0 (base frame), chain order
+  Pose M_ = Pose::Identity();      // TCP at q = 0
+  Vec3 perp_f_ = Vec3::UnitX();    // a unit vector perpendicular to the j6 axis at q = 0
 };
 
 /// The best IK solver plankton has for `robot`: analytic for Fetch.
 [[nodiscard]] inline FetchIk make_ik(const Fetch& robot) { return FetchIk(robot); }
-/// The best IK solver plankton has for `robot`: the j7 sweep for a YuMi arm.
+/// The best IK solver plankton has for `robot`: the j7 sweep + q5 subproblem search for a YuMi arm.
 [[nodiscard]] inline YumiIk make_ik(const YumiArm& robot) noexcept { return YumiIk(robot); }
 /// The best IK solver plankton has for `robot`: numeric for any other chain.
 template <int N>
@@ -15987,6 +16658,8 @@ struct ModelOptions {
   int table_capacity = 0;          ///< planks on the table footprint; 0: max(3, planks on the table in the target)
   int plank_capacity = 3;          ///< planks side by side on one plank (the thesis: 3, the gripper width rule)
   bool stability_order = true;     ///< add `must-precede` facts from the stability analysis
+  bool one_in_the_air = true;      ///< at most one plank held at a time (`hands-idle`): an arm picks only when no
+                                   ///< other holds a plank, as the refinement (the other arm waits tucked) assumes
   StabilityOptions stability{};    ///< parameters of that analysis
 };
 
@@ -16152,6 +16825,7 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
   pred("cannot-place", {{"?g", "gripper"}, {"?p", "plank"}});
   pred("cannot-pick", {{"?g", "gripper"}, {"?s", "station"}});
   pred("must-precede", {{"?q", "plank"}, {"?p", "plank"}});
+  if (opt.one_in_the_air) pred("hands-idle", {});
 
   {  // human_place_plank: a person puts a plank at a free station
     pddl::ActionDecl act;
@@ -16166,10 +16840,15 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
     pddl::ActionDecl act;
     act.name = "pick_plank";
     act.params = detail::vars({{"?g", "gripper"}, {"?p", "plank"}, {"?s", "station"}});
-    act.precondition = F::make_and({atom("free", {"?g"}), atom("at-station", {"?p", "?s"}),
-                                    F::make_not(atom("cannot-pick", {"?g", "?s"}))});
-    act.effect = E::make_and({E::make_del("free", {"?g"}), E::make_del("at-station", {"?p", "?s"}),
-                              E::make_add("station-free", {"?s"}), E::make_add("holding", {"?g", "?p"})});
+    std::vector<F> pre{atom("free", {"?g"}), atom("at-station", {"?p", "?s"}), F::make_not(atom("cannot-pick", {"?g", "?s"}))};
+    std::vector<E> eff{E::make_del("free", {"?g"}), E::make_del("at-station", {"?p", "?s"}),
+                       E::make_add("station-free", {"?s"}), E::make_add("holding", {"?g", "?p"})};
+    if (opt.one_in_the_air) {
+      pre.push_back(atom("hands-idle", {}));
+      eff.push_back(E::make_del("hands-idle", {}));
+    }
+    act.precondition = F::make_and(std::move(pre));
+    act.effect = E::make_and(std::move(eff));
     d.actions.push_back(std::move(act));
   }
   // Hooks without quantified preconditions (whose DNF would explode): putting p down makes every plank it
@@ -16185,6 +16864,7 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
   auto common_eff = [&](std::vector<E> eff) {
     eff.push_back(E::make_del("holding", {"?g", "?p"}));
     eff.push_back(E::make_add("free", {"?g"}));
+    if (opt.one_in_the_air) eff.push_back(E::make_add("hands-idle", {}));
     eff.push_back(E::make_add("placed", {"?p"}));
     eff.push_back(E::make_add("oriented", {"?p", "?o"}));
     eff.push_back(E::make_forall(detail::vars({{"?x", "plank"}}),
@@ -16243,6 +16923,7 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
   for (const auto& o : m.plank_object) init("in-stock", {o}), init("slots", {o, cnt(0)}), init("unblocked", {o});
   for (int k = 0; k < opt.stations; ++k) init("station-free", {"s" + std::to_string(k + 1)});
   for (int g = 0; g < opt.robot.grippers; ++g) init("free", {"g" + std::to_string(g + 1)});
+  if (opt.one_in_the_air) init("hands-idle", {});
   init("table-slots", {cnt(0)});
   for (int k = 0; k < max_count; ++k) init("succ", {cnt(k), cnt(k + 1)});
   // a plank takes at most plank_capacity (3) planks side by side; the static facts stop at the number it
@@ -18816,13 +19497,17 @@ struct BoxGrasp {
 ///  "work_surface": {"z": -0.1, "min": [0.25, -0.3], "max": [0.55, 0.3]}}
 /// ```
 /// A station's `pose` is the pose of a plank's centre frame (x along the length, z along the thickness) when it
-/// lies on the station, in the robot base frame. `work_surface` (optional) gives the table height on which
+/// lies flat on the station, in the robot base frame. A plank whose target orientation is sideways is presented
+/// on its long edge instead (station_rest_pose: the flat pose turned by +90 deg about the plank's length and raised
+/// by (width - thickness) / 2, so it stands on the same support), because no single parallel-jaw grasp both picks
+/// a flat plank from above and puts it down on its edge. `work_surface` (optional) gives the table height on which
 /// structures stand and the area (x, y) automatic placement samples from; without it the default scene's is kept.
 /// Every field is checked: ids `plankton.tamp.scene.{parse, io, type, missing_field, unknown_field, value,
 /// duplicate_id, no_station}`; object errors are the collision module's `plankton.scene.*` with field paths.
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -18849,6 +19534,25 @@ struct Station {
   std::string id;                ///< e.g. "station_left"
   Pose plank_pose = Pose::Identity();  ///< pose of a plank's centre frame lying on the station (base frame)
 };
+
+/// How a plank rests on a station: flat (the station pose) or on its long edge (for sideways targets).
+enum class StationRest : std::uint8_t {
+  flat,     ///< thickness axis vertical: the station's own pose
+  on_edge,  ///< width axis vertical: turned +90 deg about the plank's length, raised by (width - thickness) / 2
+};
+
+/// The rest a plank with target orientation `o` gets on a station: on its edge for sideways targets, else flat.
+[[nodiscard]] constexpr StationRest station_rest_for(keva::Orientation o) noexcept {
+  return o == keva::Orientation::sideways ? StationRest::on_edge : StationRest::flat;
+}
+
+/// Pose of a plank resting on a station whose flat plank pose is `flat` (the scene file's station `pose`).
+[[nodiscard]] inline Pose station_rest_pose(const Pose& flat, StationRest rest, const keva::PlankSize& plank) noexcept {
+  if (rest == StationRest::flat) return flat;
+  Pose T = flat * rotation(Vec3::UnitX(), 1.5707963267948966);
+  T.translation() += flat.linear() * Vec3(0, 0, (plank.width - plank.thickness) / 2);
+  return T;
+}
 
 /// The table area structures are placed on.
 struct WorkSurface {
@@ -18897,10 +19601,12 @@ inline collision::SceneObject box_object(std::string id, double sx, double sy, d
 /// A station pad (a low box) with a plank lying on it, length along base x; returns the station.
 inline Station add_station(WorkScene& s, std::string id, double x, double y, double table_z, double yaw,
                            const keva::PlankSize& plank, double pad_h) {
-  // a narrow pedestal under the plank's middle: fingers closing around the plank clear it
+  // a narrow pedestal under the plank's middle, narrower than the plank's thickness so that fingers closing
+  // around the plank clear it whether it lies flat or stands on its edge
   Pose pad = rotation(Vec3::UnitZ(), yaw);
   pad.translation() = Vec3(x, y, table_z + pad_h / 2);
-  s.obstacles.objects.push_back({id + "_pad", collision::Geometry::box(plank.length * 0.4, plank.width * 0.5, pad_h), pad});
+  const double pad_w = std::min(plank.width * 0.5, plank.thickness * 0.8);
+  s.obstacles.objects.push_back({id + "_pad", collision::Geometry::box(plank.length * 0.4, pad_w, pad_h), pad});
   Station st;
   st.id = std::move(id);
   st.plank_pose = rotation(Vec3::UnitZ(), yaw);
@@ -19420,7 +20126,8 @@ template <class M>
 /// trapezoidal profile with peak rate s <= 1 and acceleration alpha = s * min_j(a_j / v_j). Joint velocities
 /// qd_j = dq_j/du * u'(t) then stay within s * v_j and joint accelerations within segments within a_j. The
 /// path starts and ends at rest; at interior waypoints the velocity direction changes (no blending), which the
-/// position-controlled robots of plankton accept at these speeds.
+/// position-controlled robots of plankton accept at these speeds. Every waypoint is a sample, so the samples'
+/// piecewise-linear interpolation is exactly the collision-checked path.
 
 #include <algorithm>
 #include <cmath>
@@ -19497,26 +20204,53 @@ struct Trajectory {
         ud = acc * r;
       }
     };
+    // u(t)^-1: the time at which the profile reaches u (interior waypoints become samples, so that linear
+    // interpolation between samples is exactly the checked polyline: no corner is cut)
+    auto time_of = [&](double u) {
+      const double ua = 0.5 * acc * ta * ta;
+      if (u <= ua) return std::sqrt(2 * u / acc);
+      if (u <= ua + peak * tc) return ta + (u - ua) / peak;
+      return T - std::sqrt(std::max(0.0, 2 * (D - u) / acc));
+    };
     std::size_t seg = 1;
-    auto sample = [&](double t, bool last) {
+    auto sample = [&](double t, std::size_t waypoint) {  // waypoint: index of the waypoint at t, or 0
       double u = 0, ud = 0;
       profile(t, u, ud);
-      if (last) {
+      if (waypoint == path.size() - 1) {
         u = D;
         ud = 0;
+      } else if (waypoint > 0) {
+        u = d[waypoint];
       }
       while (seg + 1 < path.size() && u > d[seg]) ++seg;
       const double len = d[seg] - d[seg - 1];
       const double f = len > 0 ? std::clamp((u - d[seg - 1]) / len, 0.0, 1.0) : 1.0;
-      Eigen::VectorXd q = path[seg - 1] + f * (path[seg] - path[seg - 1]);
+      Eigen::VectorXd q = waypoint > 0 ? path[waypoint] : Eigen::VectorXd(path[seg - 1] + f * (path[seg] - path[seg - 1]));
       Eigen::VectorXd qd = len > 0 ? Eigen::VectorXd((path[seg] - path[seg - 1]) / len * ud)
                                    : Eigen::VectorXd::Zero(q.size());
-      if (last) q = path.back();
       points.push_back({t0 + t, std::move(q), std::move(qd)});
     };
     const auto n = static_cast<long>(std::ceil(T / dt - 1e-9));
-    for (long k = 1; k < n; ++k) sample(static_cast<double>(k) * T / static_cast<double>(n), false);
-    sample(T, true);
+    std::size_t next_wp = 1;
+    constexpr double merge = 1e-9;  // a uniform sample this close to a waypoint's time is the waypoint
+    for (long k = 1; k <= n; ++k) {
+      const double t = k == n ? T : static_cast<double>(k) * T / static_cast<double>(n);
+      double last_t = points.back().t - t0;
+      for (; next_wp + 1 < path.size(); ++next_wp) {  // interior waypoints up to t
+        if (d[next_wp] <= d[next_wp - 1]) continue;    // repeated waypoint: nothing to add
+        const double tw = time_of(d[next_wp]);
+        if (tw > t + merge) break;
+        if (tw > last_t + merge && tw < t - merge) {
+          sample(tw, next_wp);
+          last_t = tw;
+        } else if (tw >= t - merge) {
+          break;  // coincides with the uniform sample: handled below
+        }
+      }
+      std::size_t wp = k == n ? path.size() - 1 : 0;
+      if (wp == 0 && next_wp + 1 < path.size() && std::abs(time_of(d[next_wp]) - t) <= merge) wp = next_wp++;
+      sample(t, wp);
+    }
     return duration();
   }
 };
@@ -19564,9 +20298,13 @@ struct RefineSettings {
   double lift = 0.05;               ///< post-grasp lift (m, world z)
   double pre_put = 0.04;            ///< pre-put-down height above the target (m, world z)
   double plank_margin = 0.0005;     ///< held plank checked this much smaller per side (touching contacts)
-  double resolution = 0.02;         ///< joint-space collision-check resolution (rad)
-  double motion_seconds = 1.5;      ///< time limit per motion query (s)
-  double ik_seconds = 0.01;         ///< time limit per IK call (s)
+  double resolution = 0.005;        ///< joint-space collision-check resolution (rad): finer than verify's 0.01, so
+                                    ///< grazing contacts between the planner's check points are rare
+  std::uint64_t motion_iterations = 4000;  ///< RRT-Connect iterations per motion query (the budget: same seed, same result)
+  std::uint64_t bitstar_iterations = 100000;  ///< BIT* loop iterations (edges and batches) per motion query
+  double motion_seconds = 5.0;      ///< wall-time safety cap per motion query (s); reached only on a stalled machine
+  std::uint64_t ik_iterations = 200;       ///< IK restarts per call (numeric solvers; the budget)
+  double ik_seconds = 0.1;          ///< wall-time safety cap per IK call (s)
   int shortcut_iterations = 60;     ///< random shortcutting attempts per motion
   LineSettings line{};              ///< straight-line moves
 };
@@ -19706,7 +20444,8 @@ template <class M>
   } else {
     motion::JointSpace<M::dof> space(checker.robot().lower(), checker.robot().upper());
     auto problem = motion::make_problem<Config>(a, b);
-    const Budget budget = Budget::of_seconds(std::max(0.01, seconds));
+    Budget budget = Budget::of_iterations(s.planner == MotionPlanner::bit_star ? s.bitstar_iterations : s.motion_iterations);
+    budget.seconds = std::max(0.01, seconds);
     if (s.planner == MotionPlanner::bit_star) {
       motion::BitStarSettings bs;
       bs.stop_at_cost_factor = 1.3;
@@ -19806,7 +20545,8 @@ template <class M>
   const Vec3 dims(plank.length, plank.width, plank.thickness);
   ShuffledGenerator<PlaceCandidate> candidates(ordered_candidates(dims, spec, req.target, s, req.seed), req.seed, false);
   kinematics::IkOptions io;
-  io.budget = Budget::of_seconds(s.ik_seconds);
+  io.budget = Budget::of_iterations(s.ik_iterations);
+  io.budget.seconds = s.ik_seconds;
   io.max_solutions = 16;
   io.seed = req.seed;
   const collision::Geometry held = plank_geometry(plank, s.plank_margin);
@@ -20096,7 +20836,8 @@ template <class M>
   const Vec3 dims(s.size.length, s.size.width, s.size.thickness);
   const auto grasps = box_grasps(dims, setup.gripper);
   kinematics::IkOptions io;
-  io.budget = Budget::of_seconds(rs.ik_seconds);
+  io.budget = Budget::of_iterations(rs.ik_iterations);
+  io.budget.seconds = rs.ik_seconds;
   io.max_solutions = 8;
   io.seed = seed;
   std::size_t bad = 0;
@@ -20185,10 +20926,19 @@ template <class M>
   double refine_s = refine_watch.seconds();
   const Pose W = out.placement.pose(scene.surface.z);
   for (const auto& p : structure.planks) out.targets.push_back(W * p.pose);
+  // a plank waits on its station flat, or on its edge when its target is sideways (scene.hpp, station_rest_pose)
+  auto station_pose_of = [&](int st, std::size_t plank) {
+    const auto rest = station_rest_for(keva::classify(out.targets[plank]).orientation);
+    return station_rest_pose(scene.stations[static_cast<std::size_t>(st)].plank_pose, rest, structure.size);
+  };
   log("placement", "x " + std::to_string(out.placement.x) + " y " + std::to_string(out.placement.y) + " yaw " +
                        std::to_string(out.placement.yaw));
 
   // ---- refinement state --------------------------------------------------------------------------------
+  struct Deferred {
+    std::string after_put_down;  // PDDL name of the plank whose put-down frees the station
+    WorldItem item;              // the plank the person puts on the station then
+  };
   struct Committed {
     std::string action;                      // the plan step this entry refines
     std::vector<WorldItem> world_before;     // world items before this step (for rollback)
@@ -20196,12 +20946,12 @@ template <class M>
     std::optional<TransferPlan<M>> transfer; // put-down steps: the refined transfer
     int group = -1;
     std::size_t plank = 0;
-    std::vector<WorldItem> deferred_before;  // station planks placed while a pick was pending, not yet in the world
+    std::vector<Deferred> deferred_before;   // station planks placed while a pick was pending, not yet in the world
   };
   RefineWorld<M> world(setup, scene, opt.refine);
   // A person puts a plank on a station the robot has just picked from only once the picked plank has gone:
   // such placements wait until the pending transfer is refined (pick and put-down are refined together).
-  std::vector<WorldItem> deferred;
+  std::vector<Deferred> deferred;
   std::vector<Config> configs;
   for (const auto& g : setup.groups) configs.push_back(g.home);
   std::vector<Committed> done;
@@ -20272,19 +21022,19 @@ template <class M>
         const int st = detail::pddl_index(tok[2]);
         if (!p || st < 0 || st >= static_cast<int>(scene.stations.size())) return fail("plankton.tamp.plan", "cannot interpret " + step);
         WorldItem item{structure.planks[*p].name + "@" + scene.stations[static_cast<std::size_t>(st)].id,
-                       plank_geometry(structure.size), scene.stations[static_cast<std::size_t>(st)].plank_pose, false};
-        bool pick_pending = false;  // a pick_plank from this station whose put-down is not refined yet
+                       plank_geometry(structure.size), station_pose_of(st, *p), false};
+        std::string pick_pending;  // the plank of a pick_plank from this station whose put-down is not refined yet
         std::vector<std::string> put_down_planks;
         for (std::size_t k = done.size(); k-- > 0;) {
           const auto t2 = detail::action_tokens(done[k].action);
           if (done[k].transfer && t2.size() >= 3) put_down_planks.push_back(t2[2]);
           if (t2.size() >= 4 && t2[0] == "pick_plank" && t2[3] == tok[2] &&
               std::find(put_down_planks.begin(), put_down_planks.end(), t2[2]) == put_down_planks.end()) {
-            pick_pending = true;
+            pick_pending = t2[2];
             break;
           }
         }
-        if (pick_pending) deferred.push_back(std::move(item));
+        if (!pick_pending.empty()) deferred.push_back({pick_pending, std::move(item)});
         else world.add(std::move(item));
         c.plank = *p;
         done.push_back(std::move(c));
@@ -20315,7 +21065,7 @@ template <class M>
       req.group = g;
       req.plank = plank.name;
       req.station_item = plank.name + "@" + scene.stations[static_cast<std::size_t>(st)].id;
-      req.station_pose = scene.stations[static_cast<std::size_t>(st)].plank_pose;
+      req.station_pose = station_pose_of(st, *p);
       req.target = out.targets[*p];
       req.start = configs[static_cast<std::size_t>(g)];
       req.go_home = setup.groups.size() > 1;
@@ -20330,8 +21080,15 @@ template <class M>
       if (tp) {
         out.stats.motion_planning_s += tp->motion_seconds;
         configs[static_cast<std::size_t>(g)] = tp->home.empty() ? tp->retreat.back() : tp->home.back();
-        for (auto& d : deferred) world.add(std::move(d));
-        deferred.clear();
+        // the person puts the next plank on a station once the plank picked from it has been put down
+        for (auto it = deferred.begin(); it != deferred.end();) {
+          if (it->after_put_down == tok[2]) {
+            world.add(std::move(it->item));
+            it = deferred.erase(it);
+          } else {
+            ++it;
+          }
+        }
         c.transfer = std::move(tp);
         c.group = g;
         c.plank = *p;
@@ -21022,8 +21779,10 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
   for (std::size_t e = 0; e < f.events.size(); ++e) {
     if (f.events[e].type != "grasp") continue;
     int found = -1;
+    // a station holds a plank flat or on its long edge (scene.hpp, station_rest_pose)
     for (std::size_t s = 0; s < f.stations.size(); ++s)
-      if (pose_close(f.stations[s].plank_pose, f.events[e].plank_pose, vs)) found = static_cast<int>(s);
+      for (const auto rest : {StationRest::flat, StationRest::on_edge})
+        if (pose_close(station_rest_pose(f.stations[s].plank_pose, rest, f.plank), f.events[e].plank_pose, vs)) found = static_cast<int>(s);
     if (found < 0) {
       rp.problem("plank " + f.events[e].plank + " is grasped where no station holds a plank");
       continue;

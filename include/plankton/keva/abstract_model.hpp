@@ -66,6 +66,8 @@ struct ModelOptions {
   int table_capacity = 0;          ///< planks on the table footprint; 0: max(3, planks on the table in the target)
   int plank_capacity = 3;          ///< planks side by side on one plank (the thesis: 3, the gripper width rule)
   bool stability_order = true;     ///< add `must-precede` facts from the stability analysis
+  bool one_in_the_air = true;      ///< at most one plank held at a time (`hands-idle`): an arm picks only when no
+                                   ///< other holds a plank, as the refinement (the other arm waits tucked) assumes
   StabilityOptions stability{};    ///< parameters of that analysis
 };
 
@@ -231,6 +233,7 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
   pred("cannot-place", {{"?g", "gripper"}, {"?p", "plank"}});
   pred("cannot-pick", {{"?g", "gripper"}, {"?s", "station"}});
   pred("must-precede", {{"?q", "plank"}, {"?p", "plank"}});
+  if (opt.one_in_the_air) pred("hands-idle", {});
 
   {  // human_place_plank: a person puts a plank at a free station
     pddl::ActionDecl act;
@@ -245,10 +248,15 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
     pddl::ActionDecl act;
     act.name = "pick_plank";
     act.params = detail::vars({{"?g", "gripper"}, {"?p", "plank"}, {"?s", "station"}});
-    act.precondition = F::make_and({atom("free", {"?g"}), atom("at-station", {"?p", "?s"}),
-                                    F::make_not(atom("cannot-pick", {"?g", "?s"}))});
-    act.effect = E::make_and({E::make_del("free", {"?g"}), E::make_del("at-station", {"?p", "?s"}),
-                              E::make_add("station-free", {"?s"}), E::make_add("holding", {"?g", "?p"})});
+    std::vector<F> pre{atom("free", {"?g"}), atom("at-station", {"?p", "?s"}), F::make_not(atom("cannot-pick", {"?g", "?s"}))};
+    std::vector<E> eff{E::make_del("free", {"?g"}), E::make_del("at-station", {"?p", "?s"}),
+                       E::make_add("station-free", {"?s"}), E::make_add("holding", {"?g", "?p"})};
+    if (opt.one_in_the_air) {
+      pre.push_back(atom("hands-idle", {}));
+      eff.push_back(E::make_del("hands-idle", {}));
+    }
+    act.precondition = F::make_and(std::move(pre));
+    act.effect = E::make_and(std::move(eff));
     d.actions.push_back(std::move(act));
   }
   // Hooks without quantified preconditions (whose DNF would explode): putting p down makes every plank it
@@ -264,6 +272,7 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
   auto common_eff = [&](std::vector<E> eff) {
     eff.push_back(E::make_del("holding", {"?g", "?p"}));
     eff.push_back(E::make_add("free", {"?g"}));
+    if (opt.one_in_the_air) eff.push_back(E::make_add("hands-idle", {}));
     eff.push_back(E::make_add("placed", {"?p"}));
     eff.push_back(E::make_add("oriented", {"?p", "?o"}));
     eff.push_back(E::make_forall(detail::vars({{"?x", "plank"}}),
@@ -322,6 +331,7 @@ inline F atom(const char* p, std::vector<std::string> args) { return F::make_ato
   for (const auto& o : m.plank_object) init("in-stock", {o}), init("slots", {o, cnt(0)}), init("unblocked", {o});
   for (int k = 0; k < opt.stations; ++k) init("station-free", {"s" + std::to_string(k + 1)});
   for (int g = 0; g < opt.robot.grippers; ++g) init("free", {"g" + std::to_string(g + 1)});
+  if (opt.one_in_the_air) init("hands-idle", {});
   init("table-slots", {cnt(0)});
   for (int k = 0; k < max_count; ++k) init("succ", {cnt(k), cnt(k + 1)});
   // a plank takes at most plank_capacity (3) planks side by side; the static facts stop at the number it

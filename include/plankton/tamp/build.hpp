@@ -129,7 +129,8 @@ template <class M>
   const Vec3 dims(s.size.length, s.size.width, s.size.thickness);
   const auto grasps = box_grasps(dims, setup.gripper);
   kinematics::IkOptions io;
-  io.budget = Budget::of_seconds(rs.ik_seconds);
+  io.budget = Budget::of_iterations(rs.ik_iterations);
+  io.budget.seconds = rs.ik_seconds;
   io.max_solutions = 8;
   io.seed = seed;
   std::size_t bad = 0;
@@ -218,10 +219,19 @@ template <class M>
   double refine_s = refine_watch.seconds();
   const Pose W = out.placement.pose(scene.surface.z);
   for (const auto& p : structure.planks) out.targets.push_back(W * p.pose);
+  // a plank waits on its station flat, or on its edge when its target is sideways (scene.hpp, station_rest_pose)
+  auto station_pose_of = [&](int st, std::size_t plank) {
+    const auto rest = station_rest_for(keva::classify(out.targets[plank]).orientation);
+    return station_rest_pose(scene.stations[static_cast<std::size_t>(st)].plank_pose, rest, structure.size);
+  };
   log("placement", "x " + std::to_string(out.placement.x) + " y " + std::to_string(out.placement.y) + " yaw " +
                        std::to_string(out.placement.yaw));
 
   // ---- refinement state --------------------------------------------------------------------------------
+  struct Deferred {
+    std::string after_put_down;  // PDDL name of the plank whose put-down frees the station
+    WorldItem item;              // the plank the person puts on the station then
+  };
   struct Committed {
     std::string action;                      // the plan step this entry refines
     std::vector<WorldItem> world_before;     // world items before this step (for rollback)
@@ -229,12 +239,12 @@ template <class M>
     std::optional<TransferPlan<M>> transfer; // put-down steps: the refined transfer
     int group = -1;
     std::size_t plank = 0;
-    std::vector<WorldItem> deferred_before;  // station planks placed while a pick was pending, not yet in the world
+    std::vector<Deferred> deferred_before;   // station planks placed while a pick was pending, not yet in the world
   };
   RefineWorld<M> world(setup, scene, opt.refine);
   // A person puts a plank on a station the robot has just picked from only once the picked plank has gone:
   // such placements wait until the pending transfer is refined (pick and put-down are refined together).
-  std::vector<WorldItem> deferred;
+  std::vector<Deferred> deferred;
   std::vector<Config> configs;
   for (const auto& g : setup.groups) configs.push_back(g.home);
   std::vector<Committed> done;
@@ -305,19 +315,19 @@ template <class M>
         const int st = detail::pddl_index(tok[2]);
         if (!p || st < 0 || st >= static_cast<int>(scene.stations.size())) return fail("plankton.tamp.plan", "cannot interpret " + step);
         WorldItem item{structure.planks[*p].name + "@" + scene.stations[static_cast<std::size_t>(st)].id,
-                       plank_geometry(structure.size), scene.stations[static_cast<std::size_t>(st)].plank_pose, false};
-        bool pick_pending = false;  // a pick_plank from this station whose put-down is not refined yet
+                       plank_geometry(structure.size), station_pose_of(st, *p), false};
+        std::string pick_pending;  // the plank of a pick_plank from this station whose put-down is not refined yet
         std::vector<std::string> put_down_planks;
         for (std::size_t k = done.size(); k-- > 0;) {
           const auto t2 = detail::action_tokens(done[k].action);
           if (done[k].transfer && t2.size() >= 3) put_down_planks.push_back(t2[2]);
           if (t2.size() >= 4 && t2[0] == "pick_plank" && t2[3] == tok[2] &&
               std::find(put_down_planks.begin(), put_down_planks.end(), t2[2]) == put_down_planks.end()) {
-            pick_pending = true;
+            pick_pending = t2[2];
             break;
           }
         }
-        if (pick_pending) deferred.push_back(std::move(item));
+        if (!pick_pending.empty()) deferred.push_back({pick_pending, std::move(item)});
         else world.add(std::move(item));
         c.plank = *p;
         done.push_back(std::move(c));
@@ -348,7 +358,7 @@ template <class M>
       req.group = g;
       req.plank = plank.name;
       req.station_item = plank.name + "@" + scene.stations[static_cast<std::size_t>(st)].id;
-      req.station_pose = scene.stations[static_cast<std::size_t>(st)].plank_pose;
+      req.station_pose = station_pose_of(st, *p);
       req.target = out.targets[*p];
       req.start = configs[static_cast<std::size_t>(g)];
       req.go_home = setup.groups.size() > 1;
@@ -363,8 +373,15 @@ template <class M>
       if (tp) {
         out.stats.motion_planning_s += tp->motion_seconds;
         configs[static_cast<std::size_t>(g)] = tp->home.empty() ? tp->retreat.back() : tp->home.back();
-        for (auto& d : deferred) world.add(std::move(d));
-        deferred.clear();
+        // the person puts the next plank on a station once the plank picked from it has been put down
+        for (auto it = deferred.begin(); it != deferred.end();) {
+          if (it->after_put_down == tok[2]) {
+            world.add(std::move(it->item));
+            it = deferred.erase(it);
+          } else {
+            ++it;
+          }
+        }
         c.transfer = std::move(tp);
         c.group = g;
         c.plank = *p;

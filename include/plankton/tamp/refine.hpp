@@ -56,9 +56,13 @@ struct RefineSettings {
   double lift = 0.05;               ///< post-grasp lift (m, world z)
   double pre_put = 0.04;            ///< pre-put-down height above the target (m, world z)
   double plank_margin = 0.0005;     ///< held plank checked this much smaller per side (touching contacts)
-  double resolution = 0.02;         ///< joint-space collision-check resolution (rad)
-  double motion_seconds = 1.5;      ///< time limit per motion query (s)
-  double ik_seconds = 0.01;         ///< time limit per IK call (s)
+  double resolution = 0.005;        ///< joint-space collision-check resolution (rad): finer than verify's 0.01, so
+                                    ///< grazing contacts between the planner's check points are rare
+  std::uint64_t motion_iterations = 4000;  ///< RRT-Connect iterations per motion query (the budget: same seed, same result)
+  std::uint64_t bitstar_iterations = 100000;  ///< BIT* loop iterations (edges and batches) per motion query
+  double motion_seconds = 5.0;      ///< wall-time safety cap per motion query (s); reached only on a stalled machine
+  std::uint64_t ik_iterations = 200;       ///< IK restarts per call (numeric solvers; the budget)
+  double ik_seconds = 0.1;          ///< wall-time safety cap per IK call (s)
   int shortcut_iterations = 60;     ///< random shortcutting attempts per motion
   LineSettings line{};              ///< straight-line moves
 };
@@ -198,7 +202,8 @@ template <class M>
   } else {
     motion::JointSpace<M::dof> space(checker.robot().lower(), checker.robot().upper());
     auto problem = motion::make_problem<Config>(a, b);
-    const Budget budget = Budget::of_seconds(std::max(0.01, seconds));
+    Budget budget = Budget::of_iterations(s.planner == MotionPlanner::bit_star ? s.bitstar_iterations : s.motion_iterations);
+    budget.seconds = std::max(0.01, seconds);
     if (s.planner == MotionPlanner::bit_star) {
       motion::BitStarSettings bs;
       bs.stop_at_cost_factor = 1.3;
@@ -298,7 +303,8 @@ template <class M>
   const Vec3 dims(plank.length, plank.width, plank.thickness);
   ShuffledGenerator<PlaceCandidate> candidates(ordered_candidates(dims, spec, req.target, s, req.seed), req.seed, false);
   kinematics::IkOptions io;
-  io.budget = Budget::of_seconds(s.ik_seconds);
+  io.budget = Budget::of_iterations(s.ik_iterations);
+  io.budget.seconds = s.ik_seconds;
   io.max_solutions = 16;
   io.seed = req.seed;
   const collision::Geometry held = plank_geometry(plank, s.plank_margin);

@@ -11,7 +11,10 @@
 ///  "work_surface": {"z": -0.1, "min": [0.25, -0.3], "max": [0.55, 0.3]}}
 /// ```
 /// A station's `pose` is the pose of a plank's centre frame (x along the length, z along the thickness) when it
-/// lies on the station, in the robot base frame. `work_surface` (optional) gives the table height on which
+/// lies flat on the station, in the robot base frame. A plank whose target orientation is sideways is presented
+/// on its long edge instead (station_rest_pose: the flat pose turned by +90 deg about the plank's length and raised
+/// by (width - thickness) / 2, so it stands on the same support), because no single parallel-jaw grasp both picks
+/// a flat plank from above and puts it down on its edge. `work_surface` (optional) gives the table height on which
 /// structures stand and the area (x, y) automatic placement samples from; without it the default scene's is kept.
 /// Every field is checked: ids `plankton.tamp.scene.{parse, io, type, missing_field, unknown_field, value,
 /// duplicate_id, no_station}`; object errors are the collision module's `plankton.scene.*` with field paths.
@@ -19,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -50,6 +54,25 @@ struct Station {
   std::string id;                ///< e.g. "station_left"
   Pose plank_pose = Pose::Identity();  ///< pose of a plank's centre frame lying on the station (base frame)
 };
+
+/// How a plank rests on a station: flat (the station pose) or on its long edge (for sideways targets).
+enum class StationRest : std::uint8_t {
+  flat,     ///< thickness axis vertical: the station's own pose
+  on_edge,  ///< width axis vertical: turned +90 deg about the plank's length, raised by (width - thickness) / 2
+};
+
+/// The rest a plank with target orientation `o` gets on a station: on its edge for sideways targets, else flat.
+[[nodiscard]] constexpr StationRest station_rest_for(keva::Orientation o) noexcept {
+  return o == keva::Orientation::sideways ? StationRest::on_edge : StationRest::flat;
+}
+
+/// Pose of a plank resting on a station whose flat plank pose is `flat` (the scene file's station `pose`).
+[[nodiscard]] inline Pose station_rest_pose(const Pose& flat, StationRest rest, const keva::PlankSize& plank) noexcept {
+  if (rest == StationRest::flat) return flat;
+  Pose T = flat * rotation(Vec3::UnitX(), 1.5707963267948966);
+  T.translation() += flat.linear() * Vec3(0, 0, (plank.width - plank.thickness) / 2);
+  return T;
+}
 
 /// The table area structures are placed on.
 struct WorkSurface {
@@ -98,10 +121,12 @@ inline collision::SceneObject box_object(std::string id, double sx, double sy, d
 /// A station pad (a low box) with a plank lying on it, length along base x; returns the station.
 inline Station add_station(WorkScene& s, std::string id, double x, double y, double table_z, double yaw,
                            const keva::PlankSize& plank, double pad_h) {
-  // a narrow pedestal under the plank's middle: fingers closing around the plank clear it
+  // a narrow pedestal under the plank's middle, narrower than the plank's thickness so that fingers closing
+  // around the plank clear it whether it lies flat or stands on its edge
   Pose pad = rotation(Vec3::UnitZ(), yaw);
   pad.translation() = Vec3(x, y, table_z + pad_h / 2);
-  s.obstacles.objects.push_back({id + "_pad", collision::Geometry::box(plank.length * 0.4, plank.width * 0.5, pad_h), pad});
+  const double pad_w = std::min(plank.width * 0.5, plank.thickness * 0.8);
+  s.obstacles.objects.push_back({id + "_pad", collision::Geometry::box(plank.length * 0.4, pad_w, pad_h), pad});
   Station st;
   st.id = std::move(id);
   st.plank_pose = rotation(Vec3::UnitZ(), yaw);

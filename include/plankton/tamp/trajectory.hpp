@@ -8,7 +8,8 @@
 /// trapezoidal profile with peak rate s <= 1 and acceleration alpha = s * min_j(a_j / v_j). Joint velocities
 /// qd_j = dq_j/du * u'(t) then stay within s * v_j and joint accelerations within segments within a_j. The
 /// path starts and ends at rest; at interior waypoints the velocity direction changes (no blending), which the
-/// position-controlled robots of plankton accept at these speeds.
+/// position-controlled robots of plankton accept at these speeds. Every waypoint is a sample, so the samples'
+/// piecewise-linear interpolation is exactly the collision-checked path.
 #pragma once
 
 #include <algorithm>
@@ -86,26 +87,53 @@ struct Trajectory {
         ud = acc * r;
       }
     };
+    // u(t)^-1: the time at which the profile reaches u (interior waypoints become samples, so that linear
+    // interpolation between samples is exactly the checked polyline: no corner is cut)
+    auto time_of = [&](double u) {
+      const double ua = 0.5 * acc * ta * ta;
+      if (u <= ua) return std::sqrt(2 * u / acc);
+      if (u <= ua + peak * tc) return ta + (u - ua) / peak;
+      return T - std::sqrt(std::max(0.0, 2 * (D - u) / acc));
+    };
     std::size_t seg = 1;
-    auto sample = [&](double t, bool last) {
+    auto sample = [&](double t, std::size_t waypoint) {  // waypoint: index of the waypoint at t, or 0
       double u = 0, ud = 0;
       profile(t, u, ud);
-      if (last) {
+      if (waypoint == path.size() - 1) {
         u = D;
         ud = 0;
+      } else if (waypoint > 0) {
+        u = d[waypoint];
       }
       while (seg + 1 < path.size() && u > d[seg]) ++seg;
       const double len = d[seg] - d[seg - 1];
       const double f = len > 0 ? std::clamp((u - d[seg - 1]) / len, 0.0, 1.0) : 1.0;
-      Eigen::VectorXd q = path[seg - 1] + f * (path[seg] - path[seg - 1]);
+      Eigen::VectorXd q = waypoint > 0 ? path[waypoint] : Eigen::VectorXd(path[seg - 1] + f * (path[seg] - path[seg - 1]));
       Eigen::VectorXd qd = len > 0 ? Eigen::VectorXd((path[seg] - path[seg - 1]) / len * ud)
                                    : Eigen::VectorXd::Zero(q.size());
-      if (last) q = path.back();
       points.push_back({t0 + t, std::move(q), std::move(qd)});
     };
     const auto n = static_cast<long>(std::ceil(T / dt - 1e-9));
-    for (long k = 1; k < n; ++k) sample(static_cast<double>(k) * T / static_cast<double>(n), false);
-    sample(T, true);
+    std::size_t next_wp = 1;
+    constexpr double merge = 1e-9;  // a uniform sample this close to a waypoint's time is the waypoint
+    for (long k = 1; k <= n; ++k) {
+      const double t = k == n ? T : static_cast<double>(k) * T / static_cast<double>(n);
+      double last_t = points.back().t - t0;
+      for (; next_wp + 1 < path.size(); ++next_wp) {  // interior waypoints up to t
+        if (d[next_wp] <= d[next_wp - 1]) continue;    // repeated waypoint: nothing to add
+        const double tw = time_of(d[next_wp]);
+        if (tw > t + merge) break;
+        if (tw > last_t + merge && tw < t - merge) {
+          sample(tw, next_wp);
+          last_t = tw;
+        } else if (tw >= t - merge) {
+          break;  // coincides with the uniform sample: handled below
+        }
+      }
+      std::size_t wp = k == n ? path.size() - 1 : 0;
+      if (wp == 0 && next_wp + 1 < path.size() && std::abs(time_of(d[next_wp]) - t) <= merge) wp = next_wp++;
+      sample(t, wp);
+    }
     return duration();
   }
 };

@@ -41,6 +41,7 @@
 #include <plankton/kinematics/yumi.hpp>
 #include <plankton/tamp/result.hpp>
 #include <plankton/tamp/robots.hpp>
+#include <plankton/tamp/scene.hpp>
 
 namespace plankton::tamp {
 
@@ -355,8 +356,10 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
   for (std::size_t e = 0; e < f.events.size(); ++e) {
     if (f.events[e].type != "grasp") continue;
     int found = -1;
+    // a station holds a plank flat or on its long edge (scene.hpp, station_rest_pose)
     for (std::size_t s = 0; s < f.stations.size(); ++s)
-      if (pose_close(f.stations[s].plank_pose, f.events[e].plank_pose, vs)) found = static_cast<int>(s);
+      for (const auto rest : {StationRest::flat, StationRest::on_edge})
+        if (pose_close(station_rest_pose(f.stations[s].plank_pose, rest, f.plank), f.events[e].plank_pose, vs)) found = static_cast<int>(s);
     if (found < 0) {
       rp.problem("plank " + f.events[e].plank + " is grasped where no station holds a plank");
       continue;

@@ -6,6 +6,7 @@
 #include <plankton/keva.hpp>
 
 #include <algorithm>
+#include <sstream>
 
 #include "support.hpp"
 
@@ -68,8 +69,35 @@ TEST_CASE("keva: every library structure's abstract problem is solvable and its 
       const Analysis a = analyse(s);
       CHECK(check_order(s, a, bp.order).stable);
       for (int g : bp.gripper) CHECK((g >= 0 && g < robot.grippers));
+      // one plank in the air at a time (hands-idle): every pick is followed by its put-down before the next pick
+      std::string in_the_air;
+      for (const auto& step : bp.steps) {
+        std::istringstream is(step.substr(1));
+        std::string name, g, p;
+        is >> name >> g >> p;
+        if (name == "pick_plank") {
+          CHECK(in_the_air.empty());
+          in_the_air = p;
+        } else if (name.rfind("put_down", 0) == 0) {
+          CHECK(p == in_the_air);
+          in_the_air.clear();
+        }
+      }
     }
   }
+}
+
+TEST_CASE("keva: one_in_the_air off lets both YuMi arms hold a plank", "[keva][model]") {
+  const Structure s = make_structure("pi");
+  const Analysis a = analyse(s);
+  ModelOptions mo;
+  mo.robot = RobotSpec::yumi();
+  CHECK(make_abstract_model(s, a, mo).domain_text().find("(hands-idle)") != std::string::npos);
+  mo.one_in_the_air = false;
+  CHECK(make_abstract_model(s, a, mo).domain_text().find("hands-idle") == std::string::npos);
+  const BuildPlan bp = solve(s, mo);
+  REQUIRE(bp.status == plankton::Status::solved);
+  CHECK(bp.valid);
 }
 
 TEST_CASE("keva: the lab's structures give solvable abstract problems", "[keva][model][shared]") {

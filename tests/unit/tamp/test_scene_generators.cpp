@@ -3,6 +3,8 @@
 // moves), the trajectory time scaling and result.json parsing errors.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <plankton/tamp.hpp>
 
 #include <cmath>
@@ -36,6 +38,17 @@ TEST_CASE("default scenes: stations hold a plank on a pad, the body does not tou
       REQUIRE(s.station_index(st.id) >= 0);
     }
     REQUIRE(s.station_index("nope") == -1);
+    // a plank for a sideways target stands on its long edge on the same pad: width axis up, bottom unchanged
+    for (const auto& st : s.stations) {
+      const Pose e = station_rest_pose(st.plank_pose, StationRest::on_edge, p);
+      REQUIRE(std::abs(e.linear()(2, 1)) == Approx(1.0).margin(1e-12));
+      REQUIRE(e.translation().z() - p.width / 2 == Approx(st.plank_pose.translation().z() - p.thickness / 2).margin(1e-12));
+      REQUIRE((e.translation().head<2>() - st.plank_pose.translation().head<2>()).norm() < 1e-12);
+      REQUIRE(keva::classify(e).orientation == keva::Orientation::sideways);
+      REQUIRE(station_rest_pose(st.plank_pose, StationRest::flat, p).isApprox(st.plank_pose));
+    }
+    REQUIRE(station_rest_for(keva::Orientation::sideways) == StationRest::on_edge);
+    REQUIRE(station_rest_for(keva::Orientation::vertical) == StationRest::flat);
     REQUIRE((s.surface.min.array() <= s.surface.nominal.array()).all());
     REQUIRE((s.surface.nominal.array() <= s.surface.max.array()).all());
   }
@@ -189,10 +202,20 @@ TEST_CASE("time scaling: rest to rest, limits, small steps, strictly increasing 
     REQUIRE((tr.points[i].q - tr.points[i - 1].q).cwiseAbs().maxCoeff() <= ts.max_step);
     for (int j = 0; j < 3; ++j) REQUIRE(std::abs(tr.points[i].qd[j]) <= ts.speed_scale * v[j] + 1e-9);
   }
-  // passes through the interior waypoint
+  // every waypoint is a sample (exactly), so linear interpolation between samples is the checked polyline
   double best = 1e9;
   for (const auto& p : tr.points) best = std::min(best, (p.q - path[1]).norm());
-  REQUIRE(best < 0.05);
+  REQUIRE(best == 0.0);
+  // and every sample lies on the polyline: on segment 0 before the waypoint, on segment 1 after it
+  for (const auto& p : tr.points) {
+    double off = 1e9;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      const Eigen::VectorXd d = path[k] - path[k - 1];
+      const double u = std::clamp((p.q - path[k - 1]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      off = std::min(off, (p.q - (path[k - 1] + u * d)).norm());
+    }
+    REQUIRE(off < 1e-12);
+  }
   // a zero-length motion adds nothing
   const std::size_t n = tr.points.size();
   REQUIRE(tr.append({path.back(), path.back()}, v, a, ts) == Approx(end));
