@@ -9,7 +9,8 @@ build="${PLANKTON_BUILD_DIR:-$root/build}"
 args=(-DCMAKE_BUILD_TYPE=Release)
 for arg in "$@"; do
   case "$arg" in
-    --sanitize) args+=(-DPLANKTON_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo); build="${PLANKTON_BUILD_DIR:-$root/build-sanitize}" ;;
+    # -O1 -g1: what the ASan docs recommend (usable stacks, line numbers), and far cheaper to compile than -O2 -g
+    --sanitize) args+=(-DPLANKTON_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1"); build="${PLANKTON_BUILD_DIR:-$root/build-sanitize}" ;;
     --bench) args+=(-DPLANKTON_BUILD_BENCH=ON) ;;
     *) args+=("$arg") ;;
   esac
