@@ -56,12 +56,20 @@ if(Python3_FOUND)
   add_test(NAME "repo: module dependency rule" COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tools/check_deps.py")
 endif()
 
-# --- every public header compiles on its own (target built by .ci/run, not by ALL) ----------
+# --- public headers compile on their own (target built by .ci/run, not by ALL) ----------
+# PLANKTON_HEADER_CHECK=all: every public header (about 100 TUs, ~12 CPU-min); modules: the umbrella of each
+# module plus every header of the light modules (core, symbolic, pddl), which CI uses to stay fast.
+set(PLANKTON_HEADER_CHECK "all" CACHE STRING "plankton_header_check scope: all | modules")
+set_property(CACHE PLANKTON_HEADER_CHECK PROPERTY STRINGS all modules)
 file(GLOB_RECURSE _public_headers RELATIVE "${PROJECT_SOURCE_DIR}/include" CONFIGURE_DEPENDS
      "${PROJECT_SOURCE_DIR}/include/plankton/*.hpp")
 set(_hc_sources)
 foreach(h IN LISTS _public_headers)
   if(h MATCHES "/detail/")
+    continue()
+  endif()
+  if(PLANKTON_HEADER_CHECK STREQUAL "modules" AND NOT h MATCHES "^plankton/[a-z_]+\\.hpp$"
+     AND NOT h MATCHES "^plankton/(core|symbolic|pddl)/")
     continue()
   endif()
   if(h MATCHES "^plankton/(collision|tamp)" AND NOT PLANKTON_HAS_FCL)

@@ -21926,7 +21926,10 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
 // SPDX-License-Identifier: MIT
 /// @file tamp/structure_input.hpp
 /// What `plankton build STRUCTURE` accepts: a library name with parameters (`pi`, `tower:12`, ...) or a
-/// structure file (`.json` in keva's format, `.dae` Collada), loaded and settled by the keva module.
+/// structure file (`.json` in keva's format, `.dae` Collada), loaded and settled by the keva module. A file's
+/// structure is re-centred so that the centre of its footprint (bounding box in x, y) is the structure origin,
+/// like the library's: `--placement x,y,yaw` (or automatic placement) then puts that centre on the table, wherever
+/// the file's author modelled it (the lab's Collada files sit 0.34 m away from their origin).
 
 #include <filesystem>
 #include <string>
@@ -21934,7 +21937,15 @@ VerifyReport verify_with(R model, const ResultFile& f, const VerifySettings& vs,
 
 namespace plankton::tamp {
 
-/// Load a structure from a library spec or a file. @throws InputError `plankton.tamp.unknown_structure` when
+/// Shift a structure in x, y so that the centre of its footprint is at the origin (z is kept: the table is z = 0).
+inline void centre_footprint(keva::Structure& s) noexcept {
+  if (s.planks.empty()) return;
+  const keva::Bounds b = s.bounds();
+  const Vec3 shift(-(b.min.x() + b.max.x()) / 2, -(b.min.y() + b.max.y()) / 2, 0);
+  for (auto& p : s.planks) p.pose.translation() += shift;
+}
+
+/// Load a structure from a library spec or a file (re-centred, see centre_footprint). @throws InputError `plankton.tamp.unknown_structure` when
 /// `spec` is neither a library name nor an existing .json/.dae file, or keva's errors for malformed ones.
 [[nodiscard]] inline keva::Structure load_structure(const std::string& spec) {
   if (keva::is_library_name(spec)) return keva::make_structure(spec);
@@ -21945,6 +21956,7 @@ namespace plankton::tamp {
       ::plankton::detail::throw_input_error("plankton.tamp.unknown_structure", {spec, 0, 0, ""}, "structure file not found");
     keva::Loaded l = ext == ".json" ? keva::load_json_file(spec) : keva::load_collada_file(spec);
     if (l.structure.name.empty() || l.structure.name == "structure") l.structure.name = p.stem().string();
+    centre_footprint(l.structure);
     return l.structure;
   }
   std::string names;
