@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "support.hpp"
+
 using namespace plankton;
 using namespace plankton::tamp;
 
@@ -70,6 +72,18 @@ TEST_CASE("build bridge and spiral-tower with Fetch and verify them", "[tamp][bu
 
 TEST_CASE("build bridge with YuMi and verify it", "[tamp][build]") {
   require_built_and_verified(keva::make_structure("bridge"), yumi_setup());
+}
+
+TEST_CASE("structure files are re-centred on their footprint; the lab's Collada files build on both robots", "[tamp][build][shared]") {
+  PLANKTON_REQUIRE_SHARED("keva/dae");
+  const auto file = (plankton::test::shared_dir() / "keva/dae/keva_tower_12_structure.dae").string();
+  const keva::Structure s = load_structure(file);
+  const keva::Bounds b = s.bounds();
+  REQUIRE(b.min.x() + b.max.x() == Approx(0.0).margin(1e-12));
+  REQUIRE(b.min.y() + b.max.y() == Approx(0.0).margin(1e-12));
+  REQUIRE(b.min.z() == Approx(0.0).margin(1e-6));  // settled on the table, z untouched by the re-centring
+  require_built_and_verified(s, yumi_setup());
+  require_built_and_verified(s, fetch_setup());
 }
 
 TEST_CASE("same seed, same result", "[tamp][build]") {
