@@ -74,7 +74,7 @@ TEST_CASE("build bridge with YuMi and verify it", "[tamp][build]") {
   require_built_and_verified(keva::make_structure("bridge"), yumi_setup());
 }
 
-TEST_CASE("structure files are re-centred on their footprint; the lab's Collada files build on both robots", "[tamp][build][shared]") {
+TEST_CASE("structure files are re-centred on their footprint, and the lab's Collada files build on both robots", "[tamp][build][shared]") {
   PLANKTON_REQUIRE_SHARED("keva/dae");
   const auto file = (plankton::test::shared_dir() / "keva/dae/keva_tower_12_structure.dae").string();
   const keva::Structure s = load_structure(file);
