@@ -109,6 +109,15 @@ class FetchIk : public IkSolverBase<FetchIk, Fetch> {
     const int t0 = tn > 1 ? static_cast<int>(std::lround((std::clamp(seed[0], tlo, thi) - tlo) / tstep)) : 0;
     const int p0 = pn > 1 ? static_cast<int>(std::lround((std::clamp(seed[1], plo, phi) - plo) / pstep)) : 0;
     bool exhausted = false;
+    // One grid cell; false when the search should stop (sink full or budget exhausted).
+    auto visit = [&](int tk, int pk) noexcept {
+      ++res.stats.attempts;
+      solve_cell(target, o.torso ? *o.torso : tlo + tk * tstep, o.free_value ? *o.free_value : plo + pk * pstep,
+                 sink);
+      if (sink.full()) return false;
+      exhausted = clock.exhausted(res.stats.attempts);
+      return !exhausted;
+    };
     // The seed's own cell first: a seed that solves the target (or is close) yields the nearest solutions.
     if (!o.torso || !o.free_value) {
       ++res.stats.attempts;
@@ -119,41 +128,23 @@ class FetchIk : public IkSolverBase<FetchIk, Fetch> {
       // First solution: pan values coarse to fine (van der Corput order from the seed's), every torso value
       // (outward from the seed's) at each, so a pose whose solutions lie far from the seed is found early.
       std::vector<char> seen(static_cast<std::size_t>(pn), 0);
-      for (int k = 0; k < pn && !sink.full() && !exhausted; ++k) {
+      bool go = true;
+      for (int k = 0; k < pn && go && !sink.full(); ++k) {
         int pk = (p0 + static_cast<int>(van_der_corput(static_cast<unsigned>(k)) * pn)) % pn;
         for (int tries = 0; seen[static_cast<std::size_t>(pk)] && tries < pn; ++tries) pk = (pk + 1) % pn;
         seen[static_cast<std::size_t>(pk)] = 1;
         Outward tw{t0, tn};
         int tk = 0;
-        while (tw.next(tk)) {
-          ++res.stats.attempts;
-          solve_cell(target, tlo + tk * tstep, plo + pk * pstep, sink);
-          if (sink.full()) break;
-          if (clock.exhausted(res.stats.attempts)) {
-            exhausted = true;
-            break;
-          }
-        }
+        while (go && tw.next(tk)) go = visit(tk, pk);
       }
-      sink.finish(exhausted);
-      res.stats.seconds = clock.elapsed();
-      return res;
-    }
-    Outward tw{t0, tn};
-    int tk = 0;
-    while (!sink.full() && !exhausted && tw.next(tk)) {
-      const double t = o.torso ? *o.torso : tlo + tk * tstep;
-      Outward pw{p0, pn};
-      int pk = 0;
-      while (pw.next(pk)) {
-        const double p = o.free_value ? *o.free_value : plo + pk * pstep;
-        ++res.stats.attempts;
-        solve_cell(target, t, p, sink);
-        if (sink.full()) break;
-        if (clock.exhausted(res.stats.attempts)) {
-          exhausted = true;
-          break;
-        }
+    } else {
+      Outward tw{t0, tn};
+      int tk = 0;
+      bool go = !sink.full();
+      while (go && tw.next(tk)) {
+        Outward pw{p0, pn};
+        int pk = 0;
+        while (go && pw.next(pk)) go = visit(tk, pk);
       }
     }
     sink.finish(exhausted);
