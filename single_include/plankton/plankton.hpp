@@ -6279,6 +6279,15 @@ class FetchIk : public IkSolverBase<FetchIk, Fetch> {
     const int t0 = tn > 1 ? static_cast<int>(std::lround((std::clamp(seed[0], tlo, thi) - tlo) / tstep)) : 0;
     const int p0 = pn > 1 ? static_cast<int>(std::lround((std::clamp(seed[1], plo, phi) - plo) / pstep)) : 0;
     bool exhausted = false;
+    // One grid cell; false when the search should stop (sink full or budget exhausted).
+    auto visit = [&](int tk, int pk) noexcept {
+      ++res.stats.attempts;
+      solve_cell(target, o.torso ? *o.torso : tlo + tk * tstep, o.free_value ? *o.free_value : plo + pk * pstep,
+                 sink);
+      if (sink.full()) return false;
+      exhausted = clock.exhausted(res.stats.attempts);
+      return !exhausted;
+    };
     // The seed's own cell first: a seed that solves the target (or is close) yields the nearest solutions.
     if (!o.torso || !o.free_value) {
       ++res.stats.attempts;
@@ -6289,41 +6298,23 @@ class FetchIk : public IkSolverBase<FetchIk, Fetch> {
       // First solution: pan values coarse to fine (van der Corput order from the seed's), every torso value
       // (outward from the seed's) at each, so a pose whose solutions lie far from the seed is found early.
       std::vector<char> seen(static_cast<std::size_t>(pn), 0);
-      for (int k = 0; k < pn && !sink.full() && !exhausted; ++k) {
+      bool go = true;
+      for (int k = 0; k < pn && go && !sink.full(); ++k) {
         int pk = (p0 + static_cast<int>(van_der_corput(static_cast<unsigned>(k)) * pn)) % pn;
         for (int tries = 0; seen[static_cast<std::size_t>(pk)] && tries < pn; ++tries) pk = (pk + 1) % pn;
         seen[static_cast<std::size_t>(pk)] = 1;
         Outward tw{t0, tn};
         int tk = 0;
-        while (tw.next(tk)) {
-          ++res.stats.attempts;
-          solve_cell(target, tlo + tk * tstep, plo + pk * pstep, sink);
-          if (sink.full()) break;
-          if (clock.exhausted(res.stats.attempts)) {
-            exhausted = true;
-            break;
-          }
-        }
+        while (go && tw.next(tk)) go = visit(tk, pk);
       }
-      sink.finish(exhausted);
-      res.stats.seconds = clock.elapsed();
-      return res;
-    }
-    Outward tw{t0, tn};
-    int tk = 0;
-    while (!sink.full() && !exhausted && tw.next(tk)) {
-      const double t = o.torso ? *o.torso : tlo + tk * tstep;
-      Outward pw{p0, pn};
-      int pk = 0;
-      while (pw.next(pk)) {
-        const double p = o.free_value ? *o.free_value : plo + pk * pstep;
-        ++res.stats.attempts;
-        solve_cell(target, t, p, sink);
-        if (sink.full()) break;
-        if (clock.exhausted(res.stats.attempts)) {
-          exhausted = true;
-          break;
-        }
+    } else {
+      Outward tw{t0, tn};
+      int tk = 0;
+      bool go = !sink.full();
+      while (go && tw.next(tk)) {
+        Outward pw{p0, pn};
+        int pk = 0;
+        while (go && pw.next(pk)) go = visit(tk, pk);
       }
     }
     sink.finish(exhausted);
@@ -12907,6 +12898,7 @@ namespace plankton::collision::detail {
 
 #include <fcl/fcl.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -12987,6 +12979,20 @@ struct Geometry {
     Geometry g;
     g.kind = ShapeKind::mesh;
     g.mesh = std::move(m);
+    return g;
+  }
+  /// This shape grown by `m` on every side (m < 0 shrinks; sizes clamp at 0): box half extents + m, radii + m,
+  /// cylinder height + 2m. A grown box contains the Minkowski sum with a ball of radius m. Meshes are returned
+  /// unchanged (no offset surface is computed).
+  [[nodiscard]] Geometry inflated(double m) const {
+    Geometry g = *this;
+    switch (kind) {
+      case ShapeKind::box: g.half_extents = (half_extents.array() + m).cwiseMax(0.0); break;
+      case ShapeKind::cylinder: g.length = std::max(0.0, length + 2 * m); [[fallthrough]];
+      case ShapeKind::capsule:
+      case ShapeKind::sphere: g.radius = std::max(0.0, radius + m); break;
+      case ShapeKind::mesh: break;
+    }
     return g;
   }
 };
@@ -13246,6 +13252,7 @@ struct PairDistance {
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -13535,6 +13542,11 @@ struct CheckerSettings {
   Narrowphase narrowphase = Narrowphase::analytic;  ///< analytic swept spheres + FCL, or FCL only
   bool check_limits = true;                     ///< reject configurations outside [lower, upper]
   bool self_collision = true;                   ///< check robot self-collision
+  /// Padding of the moving links against the world (m, MoveIt's "link padding"): for robot-vs-world tests
+  /// and `clearance` their shapes grow by this much (`Geometry::inflated`), so the robot keeps this clearance
+  /// from obstacles. Self-collision, held objects and links that never move use the unpadded shapes (as
+  /// MoveIt's unpadded robot for self-collision). 0 checks the fitted shapes as they are.
+  double link_padding = 0;
   /// Drop link pairs that collide in at least `always_fraction` of `always_samples` random configurations
   /// (the MoveIt Setup Assistant's "always in collision" rule, whose default fraction is 95%): such pairs are
   /// artefacts of conservative link fits, and keeping them would make (almost) every state invalid.
@@ -13614,12 +13626,16 @@ class RobotChecker {
   using Config = typename R::Config;
 
   /// Bind `robot` (copied) and `world` (moved in; edit it through `world()`).
-  /// @throws InputError `plankton.collision.resolution` when the resolution is not finite and > 0.
+  /// @throws InputError `plankton.collision.resolution` when the resolution is not finite and > 0,
+  /// `plankton.collision.link_padding` when the padding is negative or not finite.
   explicit RobotChecker(R robot, World world = {}, CheckerSettings settings = {})
       : robot_(std::move(robot)), world_(std::move(world)), settings_(settings), ws_(robot_.make_workspace()) {
     if (!(settings_.resolution > 0) || !std::isfinite(settings_.resolution))
       plankton::detail::throw_input_error("plankton.collision.resolution", {"<RobotChecker>", 0, 0, "resolution"},
                                           "resolution must be finite and > 0");
+    if (!(settings_.link_padding >= 0) || !std::isfinite(settings_.link_padding))
+      plankton::detail::throw_input_error("plankton.collision.link_padding", {"<RobotChecker>", 0, 0, "link_padding"},
+                                          "link padding must be finite and >= 0");
     build();
   }
 
@@ -13749,7 +13765,7 @@ class RobotChecker {
     place(q);
     DistanceReport best;
     for (const auto& lb : bodies_) {
-      auto d = world_.distance(lb.body, lb.name, settings_.narrowphase);
+      auto d = world_.distance(lb.world_body(), lb.name, settings_.narrowphase);
       if (d.distance < best.distance) best = std::move(d);
     }
     for (const auto& a : attached_) {
@@ -13797,6 +13813,13 @@ class RobotChecker {
     Body body;
     std::string name;
     bool moving;
+    std::optional<Body> padded;  // the body grown by link_padding (world tests), if any
+    // body used against the world
+    [[nodiscard]] const Body& world_body() const noexcept { return padded ? *padded : body; }
+    void set_pose(const Pose& p) {
+      body.set_pose(p);
+      if (padded) padded->set_pose(p);
+    }
   };
 
   static Geometry to_geometry(const kinematics::Shape& s) {
@@ -13846,8 +13869,12 @@ class RobotChecker {
     };
     for (int l = 0; l < nl; ++l) {
       const auto& info = robot_.link(l);
-      for (const auto& sh : info.shapes)
-        bodies_.push_back({l, sh.origin, Body(to_geometry(sh)), std::string(info.name), moving[static_cast<std::size_t>(l)] != 0});
+      for (const auto& sh : info.shapes) {
+        const bool mv = moving[static_cast<std::size_t>(l)] != 0;
+        std::optional<Body> padded;
+        if (mv && settings_.link_padding > 0) padded.emplace(to_geometry(sh).inflated(settings_.link_padding));
+        bodies_.push_back({l, sh.origin, Body(to_geometry(sh)), std::string(info.name), mv, std::move(padded)});
+      }
     }
     // moving bodies first (they are re-placed every query), static ones last
     std::stable_partition(bodies_.begin(), bodies_.end(), [](const LinkBody& b) { return b.moving; });
@@ -13855,7 +13882,7 @@ class RobotChecker {
         std::count_if(bodies_.begin(), bodies_.end(), [](const LinkBody& b) { return b.moving; }));
     // place the static bodies once
     robot_.fk(tmp_, ws_);
-    for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+    for (auto& b : bodies_) b.set_pose(ws_.link_pose(b.link) * b.origin);
     aabbs_.clear();
     for (const auto& b : bodies_) aabbs_.push_back(b.body.aabb());
     witness_self_ = std::numeric_limits<std::size_t>::max();
@@ -13944,7 +13971,7 @@ class RobotChecker {
     robot_.fk(q, ws_);
     for (std::size_t k = 0; k < moving_count_; ++k) {
       auto& b = bodies_[k];
-      b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+      b.set_pose(ws_.link_pose(b.link) * b.origin);
       aabbs_[k] = b.body.aabb();
     }
     if (!attached_.empty()) {
@@ -13973,16 +14000,17 @@ class RobotChecker {
   }
   // Moving body k vs the world (hot path, no names): union early-out, last witness, then flat scan or FCL tree.
   bool moving_world_hit(std::size_t k) noexcept {
-    const Aabb& box = aabbs_[k];
+    const Aabb box = bodies_[k].padded ? aabbs_[k].inflated(settings_.link_padding) : aabbs_[k];
     if (!box.overlaps(world_union_)) return false;
+    const Body& body = bodies_[k].world_body();
     if (world_objects_.size() > World::linear_threshold) {
-      const WorldObject* o = world_.first_hit(bodies_[k].body, settings_.narrowphase, &counters_.narrowphase);
+      const WorldObject* o = world_.first_hit(body, settings_.narrowphase, &counters_.narrowphase);
       return o != nullptr;
     }
     for (std::size_t i = 0; i < world_objects_.size(); ++i) {
       if (!box.overlaps(world_boxes_[i])) continue;
       ++counters_.narrowphase;
-      if (intersect(bodies_[k].body, world_objects_[i]->body, settings_.narrowphase)) {
+      if (intersect(body, world_objects_[i]->body, settings_.narrowphase)) {
         witness_world_ = world_objects_[i];
         witness_body_ = k;
         return true;
@@ -14020,7 +14048,7 @@ class RobotChecker {
       refresh_world_cache();
       if (witness_world_ && witness_body_ < moving_count_) {
         ++counters_.narrowphase;
-        if (intersect(bodies_[witness_body_].body, witness_world_->body, settings_.narrowphase)) return false;
+        if (intersect(bodies_[witness_body_].world_body(), witness_world_->body, settings_.narrowphase)) return false;
       }
       if (settings_.self_collision && witness_self_ < self_pairs_.size()) {
         const auto [i, j] = self_pairs_[witness_self_];
@@ -14040,7 +14068,7 @@ class RobotChecker {
         if (moving_world_hit(k)) return false;
         continue;
       }
-      if (world_hit(bodies_[k].body, report ? &name : nullptr)) {
+      if (world_hit(bodies_[k].world_body(), report ? &name : nullptr)) {
         if (k >= moving_count_) static_ok = false;
         if (report) {
           *report = {Violation::world, bodies_[k].name, name, 0};
@@ -19353,7 +19381,8 @@ struct GripperSpec {
   double pad_length = 0.052;    ///< finger length in contact range, tip backwards (m)
   double clearance = 0.012;     ///< extra opening beyond the part's width when approaching (m): the fitted finger
                                 ///< primitives stand a few mm proud of the pads
-  double tip_margin = 0.001;    ///< keep the fingertips this far inside the far face (m)
+  double tip_margin = 0.0025;   ///< keep the fingertips this far inside the far face (m; above the planner's
+                                ///< obstacle margin, so tips over a support at a put-down stay clear of it)
   double palm_margin = 0.003;   ///< keep the part's near face this far in front of the palm (the pads' back end, m)
 
   /// YuMi Smart Gripper with servo fingers: TCP = gripper_*_base + 0.1142 z, fingers close along x, tips at
@@ -20298,6 +20327,11 @@ struct RefineSettings {
   double lift = 0.05;               ///< post-grasp lift (m, world z)
   double pre_put = 0.04;            ///< pre-put-down height above the target (m, world z)
   double plank_margin = 0.0005;     ///< held plank checked this much smaller per side (touching contacts)
+  /// Clearance the planner keeps between the robot and everything else (m): the checkers' moving links are
+  /// padded by it (`CheckerSettings::link_padding`), so a contact that the real geometry makes *between* two
+  /// check points (a finger grazing a plank edge) shows up at a check point. The held plank is not padded.
+  /// Must stay below the gripper's `tip_margin` (fingertips above the supports at a put-down).
+  double obstacle_margin = 0.0015;
   double resolution = 0.005;        ///< joint-space collision-check resolution (rad): finer than verify's 0.01, so
                                     ///< grazing contacts between the planner's check points are rare
   std::uint64_t motion_iterations = 4000;  ///< RRT-Connect iterations per motion query (the budget: same seed, same result)
@@ -20379,6 +20413,7 @@ class RefineWorld {
     if (it == checkers_.end()) {
       collision::CheckerSettings cs = checker_settings(setup_->groups[static_cast<std::size_t>(g)].model);
       cs.resolution = settings_.resolution;
+      cs.link_padding = settings_.obstacle_margin;
       auto c = std::make_unique<collision::RobotChecker<M>>(with_gripper(setup_->groups[static_cast<std::size_t>(g)].model, gap),
                                                             collision::World{}, cs);
       it = checkers_.emplace(key, Entry{std::move(c), {}, ~std::uint64_t{0}}).first;
@@ -20413,6 +20448,12 @@ class RefineWorld {
 /// Geometry of the plank being moved.
 [[nodiscard]] inline collision::Geometry plank_geometry(const keva::PlankSize& p, double shrink = 0) {
   return collision::Geometry::box(p.length - 2 * shrink, p.width - 2 * shrink, p.thickness - 2 * shrink);
+}
+
+/// Geometry the planner's checkers attach for a held plank: shrunk by `plank_margin` per side (touching
+/// contacts at a put-down).
+[[nodiscard]] inline collision::Geometry held_plank_geometry(const keva::PlankSize& p, const RefineSettings& s) {
+  return plank_geometry(p, s.plank_margin);
 }
 
 namespace detail {
@@ -20549,7 +20590,7 @@ template <class M>
   io.budget.seconds = s.ik_seconds;
   io.max_solutions = 16;
   io.seed = req.seed;
-  const collision::Geometry held = plank_geometry(plank, s.plank_margin);
+  const collision::Geometry held = held_plank_geometry(plank, s);
   const collision::Geometry full = plank_geometry(plank);
   IkRejections put_why;
   std::size_t put_poses_with_ik = 0, tried = 0, pick_attempts = 0, pick_poses_with_ik = 0;
@@ -20848,7 +20889,7 @@ template <class M>
       for (const auto& gr : grasps) {
         for (const Pose& S : box_symmetries()) {
           auto& c = world.checker(static_cast<int>(g), gr.opening);
-          c.attach(p.name, plank_geometry(s.size, rs.plank_margin), gr.object_T_tcp.inverse());
+          c.attach(p.name, held_plank_geometry(s.size, rs), gr.object_T_tcp.inverse());
           IkRejections why;
           if (!valid_ik(c, PlaceCandidate{gr, S}.put_tcp(target), setup.groups[g].home, 1, io, why).empty()) {
             ok = true;

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -46,6 +47,11 @@ struct CheckerSettings {
   Narrowphase narrowphase = Narrowphase::analytic;  ///< analytic swept spheres + FCL, or FCL only
   bool check_limits = true;                     ///< reject configurations outside [lower, upper]
   bool self_collision = true;                   ///< check robot self-collision
+  /// Padding of the moving links against the world (m, MoveIt's "link padding"): for robot-vs-world tests
+  /// and `clearance` their shapes grow by this much (`Geometry::inflated`), so the robot keeps this clearance
+  /// from obstacles. Self-collision, held objects and links that never move use the unpadded shapes (as
+  /// MoveIt's unpadded robot for self-collision). 0 checks the fitted shapes as they are.
+  double link_padding = 0;
   /// Drop link pairs that collide in at least `always_fraction` of `always_samples` random configurations
   /// (the MoveIt Setup Assistant's "always in collision" rule, whose default fraction is 95%): such pairs are
   /// artefacts of conservative link fits, and keeping them would make (almost) every state invalid.
@@ -125,12 +131,16 @@ class RobotChecker {
   using Config = typename R::Config;
 
   /// Bind `robot` (copied) and `world` (moved in; edit it through `world()`).
-  /// @throws InputError `plankton.collision.resolution` when the resolution is not finite and > 0.
+  /// @throws InputError `plankton.collision.resolution` when the resolution is not finite and > 0,
+  /// `plankton.collision.link_padding` when the padding is negative or not finite.
   explicit RobotChecker(R robot, World world = {}, CheckerSettings settings = {})
       : robot_(std::move(robot)), world_(std::move(world)), settings_(settings), ws_(robot_.make_workspace()) {
     if (!(settings_.resolution > 0) || !std::isfinite(settings_.resolution))
       plankton::detail::throw_input_error("plankton.collision.resolution", {"<RobotChecker>", 0, 0, "resolution"},
                                           "resolution must be finite and > 0");
+    if (!(settings_.link_padding >= 0) || !std::isfinite(settings_.link_padding))
+      plankton::detail::throw_input_error("plankton.collision.link_padding", {"<RobotChecker>", 0, 0, "link_padding"},
+                                          "link padding must be finite and >= 0");
     build();
   }
 
@@ -260,7 +270,7 @@ class RobotChecker {
     place(q);
     DistanceReport best;
     for (const auto& lb : bodies_) {
-      auto d = world_.distance(lb.body, lb.name, settings_.narrowphase);
+      auto d = world_.distance(lb.world_body(), lb.name, settings_.narrowphase);
       if (d.distance < best.distance) best = std::move(d);
     }
     for (const auto& a : attached_) {
@@ -308,6 +318,13 @@ class RobotChecker {
     Body body;
     std::string name;
     bool moving;
+    std::optional<Body> padded;  // the body grown by link_padding (world tests), if any
+    // body used against the world
+    [[nodiscard]] const Body& world_body() const noexcept { return padded ? *padded : body; }
+    void set_pose(const Pose& p) {
+      body.set_pose(p);
+      if (padded) padded->set_pose(p);
+    }
   };
 
   static Geometry to_geometry(const kinematics::Shape& s) {
@@ -357,8 +374,12 @@ class RobotChecker {
     };
     for (int l = 0; l < nl; ++l) {
       const auto& info = robot_.link(l);
-      for (const auto& sh : info.shapes)
-        bodies_.push_back({l, sh.origin, Body(to_geometry(sh)), std::string(info.name), moving[static_cast<std::size_t>(l)] != 0});
+      for (const auto& sh : info.shapes) {
+        const bool mv = moving[static_cast<std::size_t>(l)] != 0;
+        std::optional<Body> padded;
+        if (mv && settings_.link_padding > 0) padded.emplace(to_geometry(sh).inflated(settings_.link_padding));
+        bodies_.push_back({l, sh.origin, Body(to_geometry(sh)), std::string(info.name), mv, std::move(padded)});
+      }
     }
     // moving bodies first (they are re-placed every query), static ones last
     std::stable_partition(bodies_.begin(), bodies_.end(), [](const LinkBody& b) { return b.moving; });
@@ -366,7 +387,7 @@ class RobotChecker {
         std::count_if(bodies_.begin(), bodies_.end(), [](const LinkBody& b) { return b.moving; }));
     // place the static bodies once
     robot_.fk(tmp_, ws_);
-    for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+    for (auto& b : bodies_) b.set_pose(ws_.link_pose(b.link) * b.origin);
     aabbs_.clear();
     for (const auto& b : bodies_) aabbs_.push_back(b.body.aabb());
     witness_self_ = std::numeric_limits<std::size_t>::max();
@@ -455,7 +476,7 @@ class RobotChecker {
     robot_.fk(q, ws_);
     for (std::size_t k = 0; k < moving_count_; ++k) {
       auto& b = bodies_[k];
-      b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+      b.set_pose(ws_.link_pose(b.link) * b.origin);
       aabbs_[k] = b.body.aabb();
     }
     if (!attached_.empty()) {
@@ -484,16 +505,17 @@ class RobotChecker {
   }
   // Moving body k vs the world (hot path, no names): union early-out, last witness, then flat scan or FCL tree.
   bool moving_world_hit(std::size_t k) noexcept {
-    const Aabb& box = aabbs_[k];
+    const Aabb box = bodies_[k].padded ? aabbs_[k].inflated(settings_.link_padding) : aabbs_[k];
     if (!box.overlaps(world_union_)) return false;
+    const Body& body = bodies_[k].world_body();
     if (world_objects_.size() > World::linear_threshold) {
-      const WorldObject* o = world_.first_hit(bodies_[k].body, settings_.narrowphase, &counters_.narrowphase);
+      const WorldObject* o = world_.first_hit(body, settings_.narrowphase, &counters_.narrowphase);
       return o != nullptr;
     }
     for (std::size_t i = 0; i < world_objects_.size(); ++i) {
       if (!box.overlaps(world_boxes_[i])) continue;
       ++counters_.narrowphase;
-      if (intersect(bodies_[k].body, world_objects_[i]->body, settings_.narrowphase)) {
+      if (intersect(body, world_objects_[i]->body, settings_.narrowphase)) {
         witness_world_ = world_objects_[i];
         witness_body_ = k;
         return true;
@@ -531,7 +553,7 @@ class RobotChecker {
       refresh_world_cache();
       if (witness_world_ && witness_body_ < moving_count_) {
         ++counters_.narrowphase;
-        if (intersect(bodies_[witness_body_].body, witness_world_->body, settings_.narrowphase)) return false;
+        if (intersect(bodies_[witness_body_].world_body(), witness_world_->body, settings_.narrowphase)) return false;
       }
       if (settings_.self_collision && witness_self_ < self_pairs_.size()) {
         const auto [i, j] = self_pairs_[witness_self_];
@@ -551,7 +573,7 @@ class RobotChecker {
         if (moving_world_hit(k)) return false;
         continue;
       }
-      if (world_hit(bodies_[k].body, report ? &name : nullptr)) {
+      if (world_hit(bodies_[k].world_body(), report ? &name : nullptr)) {
         if (k >= moving_count_) static_ok = false;
         if (report) {
           *report = {Violation::world, bodies_[k].name, name, 0};

@@ -10,6 +10,7 @@
 
 #include <fcl/fcl.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -91,6 +92,20 @@ struct Geometry {
     Geometry g;
     g.kind = ShapeKind::mesh;
     g.mesh = std::move(m);
+    return g;
+  }
+  /// This shape grown by `m` on every side (m < 0 shrinks; sizes clamp at 0): box half extents + m, radii + m,
+  /// cylinder height + 2m. A grown box contains the Minkowski sum with a ball of radius m. Meshes are returned
+  /// unchanged (no offset surface is computed).
+  [[nodiscard]] Geometry inflated(double m) const {
+    Geometry g = *this;
+    switch (kind) {
+      case ShapeKind::box: g.half_extents = (half_extents.array() + m).cwiseMax(0.0); break;
+      case ShapeKind::cylinder: g.length = std::max(0.0, length + 2 * m); [[fallthrough]];
+      case ShapeKind::capsule:
+      case ShapeKind::sphere: g.radius = std::max(0.0, radius + m); break;
+      case ShapeKind::mesh: break;
+    }
     return g;
   }
 };

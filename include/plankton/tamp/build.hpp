@@ -141,7 +141,7 @@ template <class M>
       for (const auto& gr : grasps) {
         for (const Pose& S : box_symmetries()) {
           auto& c = world.checker(static_cast<int>(g), gr.opening);
-          c.attach(p.name, plank_geometry(s.size, rs.plank_margin), gr.object_T_tcp.inverse());
+          c.attach(p.name, held_plank_geometry(s.size, rs), gr.object_T_tcp.inverse());
           IkRejections why;
           if (!valid_ik(c, PlaceCandidate{gr, S}.put_tcp(target), setup.groups[g].home, 1, io, why).empty()) {
             ok = true;

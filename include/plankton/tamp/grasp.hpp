@@ -33,7 +33,8 @@ struct GripperSpec {
   double pad_length = 0.052;    ///< finger length in contact range, tip backwards (m)
   double clearance = 0.012;     ///< extra opening beyond the part's width when approaching (m): the fitted finger
                                 ///< primitives stand a few mm proud of the pads
-  double tip_margin = 0.001;    ///< keep the fingertips this far inside the far face (m)
+  double tip_margin = 0.0025;   ///< keep the fingertips this far inside the far face (m; above the planner's
+                                ///< obstacle margin, so tips over a support at a put-down stay clear of it)
   double palm_margin = 0.003;   ///< keep the part's near face this far in front of the palm (the pads' back end, m)
 
   /// YuMi Smart Gripper with servo fingers: TCP = gripper_*_base + 0.1142 z, fingers close along x, tips at

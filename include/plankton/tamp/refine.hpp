@@ -56,6 +56,11 @@ struct RefineSettings {
   double lift = 0.05;               ///< post-grasp lift (m, world z)
   double pre_put = 0.04;            ///< pre-put-down height above the target (m, world z)
   double plank_margin = 0.0005;     ///< held plank checked this much smaller per side (touching contacts)
+  /// Clearance the planner keeps between the robot and everything else (m): the checkers' moving links are
+  /// padded by it (`CheckerSettings::link_padding`), so a contact that the real geometry makes *between* two
+  /// check points (a finger grazing a plank edge) shows up at a check point. The held plank is not padded.
+  /// Must stay below the gripper's `tip_margin` (fingertips above the supports at a put-down).
+  double obstacle_margin = 0.0015;
   double resolution = 0.005;        ///< joint-space collision-check resolution (rad): finer than verify's 0.01, so
                                     ///< grazing contacts between the planner's check points are rare
   std::uint64_t motion_iterations = 4000;  ///< RRT-Connect iterations per motion query (the budget: same seed, same result)
@@ -137,6 +142,7 @@ class RefineWorld {
     if (it == checkers_.end()) {
       collision::CheckerSettings cs = checker_settings(setup_->groups[static_cast<std::size_t>(g)].model);
       cs.resolution = settings_.resolution;
+      cs.link_padding = settings_.obstacle_margin;
       auto c = std::make_unique<collision::RobotChecker<M>>(with_gripper(setup_->groups[static_cast<std::size_t>(g)].model, gap),
                                                             collision::World{}, cs);
       it = checkers_.emplace(key, Entry{std::move(c), {}, ~std::uint64_t{0}}).first;
@@ -171,6 +177,12 @@ class RefineWorld {
 /// Geometry of the plank being moved.
 [[nodiscard]] inline collision::Geometry plank_geometry(const keva::PlankSize& p, double shrink = 0) {
   return collision::Geometry::box(p.length - 2 * shrink, p.width - 2 * shrink, p.thickness - 2 * shrink);
+}
+
+/// Geometry the planner's checkers attach for a held plank: shrunk by `plank_margin` per side (touching
+/// contacts at a put-down).
+[[nodiscard]] inline collision::Geometry held_plank_geometry(const keva::PlankSize& p, const RefineSettings& s) {
+  return plank_geometry(p, s.plank_margin);
 }
 
 namespace detail {
@@ -307,7 +319,7 @@ template <class M>
   io.budget.seconds = s.ik_seconds;
   io.max_solutions = 16;
   io.seed = req.seed;
-  const collision::Geometry held = plank_geometry(plank, s.plank_margin);
+  const collision::Geometry held = held_plank_geometry(plank, s);
   const collision::Geometry full = plank_geometry(plank);
   IkRejections put_why;
   std::size_t put_poses_with_ik = 0, tried = 0, pick_attempts = 0, pick_poses_with_ik = 0;

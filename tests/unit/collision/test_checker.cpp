@@ -111,6 +111,60 @@ TEST_CASE("RobotChecker: a static link colliding with the world invalidates ever
   CHECK(c.is_valid(q));
 }
 
+TEST_CASE("RobotChecker: link padding keeps a clearance from the world, held objects and static links stay unpadded",
+          "[collision][checker][padding]") {
+  // the arm straight along -y at the post's height: l1..l3 capsules (r = 0.04) end at y = -1.1 - 0.04 (finger
+  // sphere: -1.1 - 0.02); a box whose face is 5 mm beyond the arm's end
+  const Chain3::Config q(-M_PI / 2, 0, 0);
+  World w;
+  w.add("wall", Geometry::box(0.2, 0.1, 0.2), translation(0, -1.14 - 0.005 - 0.05, 0.25));
+  RobotChecker<Chain3> plain(planar_arm(), w);
+  CHECK(plain.is_valid(q));
+  CheckerSettings pad;
+  pad.link_padding = 0.006;  // more than the 5 mm gap
+  RobotChecker<Chain3> padded(planar_arm(), w, pad);
+  CHECK_FALSE(padded.is_valid(q));
+  CHECK(padded.explain(q).b == "wall");
+  CHECK(padded.clearance(q).distance <= 0);
+  CHECK(plain.clearance(q).distance == Approx(0.005).margin(1e-6));
+  // self-collision uses the unpadded shapes: same pairs, same answers
+  CHECK(padded.self_pair_count() == plain.self_pair_count());
+  CHECK(padded.self_clearance(q).distance == Approx(plain.self_clearance(q).distance));
+  pad.link_padding = 0.004;  // less than the gap
+  RobotChecker<Chain3> padded4(planar_arm(), w, pad);
+  CHECK(padded4.is_valid(q));
+  // the base never moves: not padded (a crate 2 mm from it does not invalidate states)
+  pad.link_padding = 0.006;
+  RobotChecker<Chain3> base_check(planar_arm(), World{}, pad);
+  base_check.world().add("crate", Geometry::box(0.1, 0.1, 0.1), translation(0.152, 0, 0.05));
+  CHECK(base_check.is_valid(Chain3::Config(M_PI / 2, 0, 0)));
+  // a held object is checked as it is: a plank 2 mm above the table stays valid with 6 mm of link padding
+  RobotChecker<Chain3> held(planar_arm(), World{}, pad);
+  held.world().add("table", Geometry::box(0.2, 0.2, 0.1), translation(0, -1.0, 0.05));  // top at z = 0.1
+  const Pose tcp = held.tcp_pose(q);
+  held.attach("plank", Geometry::box(0.05, 0.05, 0.02), tcp.inverse() * translation(0, -1.0, 0.1 + 0.002 + 0.01));
+  CHECK(held.is_valid(q));
+  held.remove_attached("plank");
+  held.attach("plank", Geometry::box(0.05, 0.05, 0.02), tcp.inverse() * translation(0, -1.0, 0.1 - 0.002 + 0.01));
+  CHECK_FALSE(held.is_valid(q));
+  // bad padding is an input error
+  pad.link_padding = -0.001;
+  CHECK_THROWS_AS(RobotChecker<Chain3>(planar_arm(), World{}, pad), InputError);
+}
+
+TEST_CASE("Geometry::inflated grows every primitive by the margin (and shrinks with a negative one)", "[collision][geometry]") {
+  const Geometry b = Geometry::box(0.2, 0.1, 0.05).inflated(0.01);
+  CHECK(b.half_extents.isApprox(Vec3(0.11, 0.06, 0.035)));
+  CHECK(Geometry::sphere(0.1).inflated(0.01).radius == Approx(0.11));
+  const Geometry c = Geometry::capsule(0.02, 0.3).inflated(0.005);
+  CHECK(c.radius == Approx(0.025));
+  CHECK(c.length == Approx(0.3));  // cap centres stay put
+  const Geometry y = Geometry::cylinder(0.02, 0.3).inflated(0.005);
+  CHECK(y.radius == Approx(0.025));
+  CHECK(y.length == Approx(0.31));
+  CHECK(Geometry::box(0.01, 0.01, 0.01).inflated(-0.01).half_extents.isZero());  // clamped at 0
+}
+
 TEST_CASE("RobotChecker: attached plank vs table, robot and gripper, attach/detach as a plan proceeds",
           "[collision][checker][attached]") {
   World w = table_world();

@@ -57,6 +57,12 @@ TEST_CASE("build pi with Fetch and verify it", "[tamp][build]") {
   require_built_and_verified(keva::make_structure("pi"), fetch_setup());
 }
 
+TEST_CASE("Fetch pi seeds that once grazed the station plank build and verify (planner link padding)", "[tamp][build]") {
+  // seeds 11 and 12: the finger passed within a fraction of a millimetre of the waiting plank between two of the
+  // planner's check points; verify's replay found the contact. The planner's 1.5 mm link padding prevents it.
+  for (std::uint64_t seed : {11u, 12u}) require_built_and_verified(keva::make_structure("pi"), fetch_setup(), seed);
+}
+
 TEST_CASE("build tower:12 with YuMi and verify it", "[tamp][build]") {
   require_built_and_verified(keva::make_structure("tower:12"), yumi_setup());
 }
