@@ -54,6 +54,7 @@ endforeach()
 if(Python3_FOUND)
   add_test(NAME "repo: single_include in sync" COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tools/amalgamate.py" --check)
   add_test(NAME "repo: module dependency rule" COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tools/check_deps.py")
+  add_test(NAME "repo: no test name contains a semicolon" COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tools/check_test_names.py")
 endif()
 
 # --- public headers compile on their own (target built by .ci/run, not by ALL) ----------
