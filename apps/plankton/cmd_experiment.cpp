@@ -6,6 +6,7 @@
 #if defined(PLANKTON_WITH_FCL) && defined(PLANKTON_WITH_KEVA)
 
 #include <plankton/tamp/structure_input.hpp>
+#include <plankton/viewer/svg_chart.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +25,6 @@
 #include <sstream>
 
 #include "cli.hpp"
-#include "experiment_chart.hpp"
 
 namespace cmd_experiment {  // named, not anonymous: the CLI compiles as unity TUs (PLANKTON_UNITY_BUILD)
 
@@ -156,7 +156,7 @@ int run_experiment(const std::vector<std::string>& args) {
   if (names.empty()) throw cli::UsageError("plankton experiment: --structures is empty");
   for (const auto& n : names) (void)tamp::load_structure(n);  // unknown names fail here (exit 3), before any run
 
-  std::vector<Run> todo;
+  std::vector<Run> planned;
   long long k = 0;
   for (const auto& n : names)
     for (long long r = 0; r < *runs; ++r, ++k) {
@@ -167,16 +167,16 @@ int run_experiment(const std::vector<std::string>& args) {
       std::string tag = fs::path(n).stem().string();
       std::replace(tag.begin(), tag.end(), ':', '_');
       run.dir = fs::path(out_dir) / "runs" / (tag + "-s" + std::to_string(run.seed));
-      todo.push_back(run);
+      planned.push_back(run);
     }
   fs::create_directories(fs::path(out_dir) / "runs");
   const std::string exe = self_path();
   std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
   std::size_t next = 0, done = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  while (done < todo.size()) {
-    while (next < todo.size() && static_cast<long long>(running.size()) < *jobs) {
-      Run& r = todo[next];
+  while (done < planned.size()) {
+    while (next < planned.size() && static_cast<long long>(running.size()) < *jobs) {
+      Run& r = planned[next];
       fs::create_directories(r.dir);
       std::vector<std::string> a{"build", r.structure, "--robot", robot, "--seed", std::to_string(r.seed), "--timeout", timeout,
                                  "--planner", planner, "--out", r.dir.string()};
@@ -188,14 +188,14 @@ int run_experiment(const std::vector<std::string>& args) {
     if (pid < 0) break;
     auto it = running.find(pid);
     if (it == running.end()) continue;
-    Run& r = todo[it->second.first];
+    Run& r = planned[it->second.first];
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.second).count();
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     read_result(r);
     r.verified = r.exit_code == 0;
     running.erase(it);
     ++done;
-    std::fprintf(stderr, "[experiment] %zu/%zu %s seed %d: %s (%.2f s)\n", done, todo.size(), r.structure.c_str(), r.seed,
+    std::fprintf(stderr, "[experiment] %zu/%zu %s seed %d: %s (%.2f s)\n", done, planned.size(), r.structure.c_str(), r.seed,
                  r.verified ? "built + verified" : ("exit " + std::to_string(r.exit_code)).c_str(), r.total_s);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -204,14 +204,18 @@ int run_experiment(const std::vector<std::string>& args) {
   {
     std::ofstream f(fs::path(out_dir) / "runs.csv");
     f << "structure,robot,seed,planks,exit_code,success,verified,task_planning_s,refinement_s,motion_planning_s,total_s,replans,backtracks\n";
-    for (const auto& r : todo)
+    for (const auto& r : planned)
       f << r.structure << "," << robot << "," << r.seed << "," << r.planks << "," << r.exit_code << "," << (r.success ? 1 : 0) << ","
         << (r.verified ? 1 : 0) << "," << fmt(r.task_s, 4) << "," << fmt(r.refine_s, 4) << "," << fmt(r.motion_s, 4) << ","
         << fmt(r.total_s, 4) << "," << r.replans << "," << r.backtracks << "\n";
   }
   // summary.md
   bool all_ok = true;
-  std::vector<ExperimentSeries> series;
+  // thesis Figure 5.2: task planning vs refinement time of the completed runs, per structure (log axis)
+  viewer::CategoryChart chart({.title = "Planning vs refinement time per structure (" + robot + ")",
+                               .x_label = "structure (completed runs)", .y_label = "seconds", .log_y = true});
+  chart.set_color("task planning", "#1f77b4");
+  chart.set_color("refinement", "#d62728");
   {
     std::ofstream f(fs::path(out_dir) / "summary.md");
     f << "# plankton experiment (" << robot << ")\n\n"
@@ -225,7 +229,7 @@ int run_experiment(const std::vector<std::string>& args) {
       std::vector<double> tot, tp, rf;
       int ok = 0, count = 0, planks = 0;
       double replans = 0;
-      for (const auto& r : todo) {
+      for (const auto& r : planned) {
         if (r.structure != n) continue;
         ++count;
         planks = std::max(planks, r.planks);
@@ -240,15 +244,17 @@ int run_experiment(const std::vector<std::string>& args) {
       all_ok = all_ok && ok == count;
       f << "| " << n << " | " << planks << " | " << ok << "/" << count << " | " << fmt(quantile(tot, 0.5)) << " | " << fmt(quantile(tot, 0.9))
         << " | " << fmt(quantile(tp, 0.5), 3) << " | " << fmt(quantile(rf, 0.5)) << " | " << fmt(ok ? replans / ok : std::nan(""), 1) << " |\n";
-      series.push_back({n, tp, rf});
+      // a log axis needs values > 0: times below a microsecond are drawn at 1 us
+      for (double x : tp) chart.add(n, "task planning", std::max(x, 1e-6));
+      for (double x : rf) chart.add(n, "refinement", std::max(x, 1e-6));
     }
-    f << "\n" << todo.size() << " runs, " << *jobs << " in parallel, " << fmt(wall, 1) << " s wall time. Plot: times.svg.\n";
+    f << "\n" << planned.size() << " runs, " << *jobs << " in parallel, " << fmt(wall, 1) << " s wall time. Plot: times.svg.\n";
   }
   {
     std::ofstream f(fs::path(out_dir) / "times.svg");
-    f << experiment_chart_svg(series, "Planning vs refinement time per structure (" + robot + ")");
+    f << chart.svg();
   }
-  std::cout << "experiment: " << todo.size() << " runs in " << fmt(wall, 1) << " s\n";
+  std::cout << "experiment: " << planned.size() << " runs in " << fmt(wall, 1) << " s\n";
   std::ifstream sm(fs::path(out_dir) / "summary.md");
   std::cout << sm.rdbuf();
   std::cout << "wrote " << (fs::path(out_dir) / "runs.csv").string() << ", summary.md, times.svg\n";

@@ -332,6 +332,21 @@ void run(const Scenario<Checker>& sc, const Options& o) {
   print(bit);
 #if defined(PLANKTON_BENCH_OMPL)
   print(obit);
+  // paired comparison: path costs of the queries *both* BIT* implementations solved (medians over different
+  // solved sets can mislead when the solve rates differ)
+  std::vector<double> ratio;
+  int plankton_lower = 0;
+  for (std::size_t k = 0; k < bit.samples.size(); ++k) {
+    if (!bit.samples[k].solved || !obit.samples[k].solved) continue;
+    ratio.push_back(bit.samples[k].length / obit.samples[k].length);
+    plankton_lower += bit.samples[k].length <= obit.samples[k].length;
+  }
+  if (!ratio.empty()) {
+    std::sort(ratio.begin(), ratio.end());
+    std::cerr << sc.name << ": bitstar paired on " << ratio.size() << " queries solved by both: median cost ratio plankton/ompl "
+              << std::setprecision(3) << std::fixed << ratio[ratio.size() / 2] << ", plankton cost <= ompl in "
+              << plankton_lower << "\n";
+  }
 #endif
 }
 
