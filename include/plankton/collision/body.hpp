@@ -5,13 +5,16 @@
 ///
 /// Narrowphase (yes/no tests): sphere/capsule pairs ("swept spheres") use the exact segment-segment distance,
 /// swept sphere vs box the exact segment-box distance, box vs box the separating-axis test
-/// (detail/analytic.hpp); cylinders and meshes go to FCL (`fcl::collide`, libccd GJK). Distances use the
+/// (detail/analytic.hpp); a pair with a cylinder is first bounded by the cylinder's circumscribed capsule and box
+/// (either apart: no contact) and inscribed capsule and box (touching: contact) and only goes to FCL
+/// (`fcl::collide`, libccd) when the bounds do not decide; meshes go to FCL. Distances use the
 /// closed form for swept-sphere pairs and `fcl::distance` otherwise.
 /// `Narrowphase::fcl` sends every pair to FCL (the reference; tests compare both).
 #pragma once
 
 #include <fcl/fcl.h>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -41,7 +44,8 @@ class Body {
         fcl_geometry_(shared ? std::move(shared) : make_fcl_geometry(geometry_)),
         object_(std::make_unique<fcl::CollisionObjectd>(fcl_geometry_, Pose::Identity())),
         half_(local_half_extents(geometry_)),
-        swept_(geometry_.kind == ShapeKind::sphere || geometry_.kind == ShapeKind::capsule) {
+        swept_(geometry_.kind == ShapeKind::sphere || geometry_.kind == ShapeKind::capsule),
+        cylinder_(geometry_.kind == ShapeKind::cylinder) {
     set_pose(pose);
     sync();
   }
@@ -67,8 +71,8 @@ class Body {
     pose_ = T;
     fcl_dirty_ = true;
     aabb_ = world_aabb(half_, T);
-    if (swept_) {
-      const Vec3 axis = T.linear().col(2) * (geometry_.kind == ShapeKind::capsule ? geometry_.length / 2 : 0.0);
+    if (swept_ || cylinder_) {
+      const Vec3 axis = T.linear().col(2) * (geometry_.kind == ShapeKind::sphere ? 0.0 : geometry_.length / 2);
       p0_ = T.translation() - axis;
       p1_ = T.translation() + axis;
     }
@@ -102,9 +106,11 @@ class Body {
   [[nodiscard]] const std::shared_ptr<fcl::CollisionGeometryd>& fcl_geometry() const noexcept { return fcl_geometry_; }
   /// True for spheres and capsules (segment + radius).
   [[nodiscard]] bool swept_sphere() const noexcept { return swept_; }
-  /// Capsule segment start (sphere: centre).
+  /// True for cylinders (their axis segment is kept too, for the capsule bounds of `intersect`).
+  [[nodiscard]] bool cylinder() const noexcept { return cylinder_; }
+  /// Capsule segment start (sphere: centre; cylinder: centre of the bottom disc).
   [[nodiscard]] const Vec3& segment_start() const noexcept { return p0_; }
-  /// Capsule segment end (sphere: centre).
+  /// Capsule segment end (sphere: centre; cylinder: centre of the top disc).
   [[nodiscard]] const Vec3& segment_end() const noexcept { return p1_; }
   /// Swept-sphere radius.
   [[nodiscard]] double radius() const noexcept { return geometry_.radius; }
@@ -115,6 +121,7 @@ class Body {
   std::unique_ptr<fcl::CollisionObjectd> object_;
   Vec3 half_;
   bool swept_;
+  bool cylinder_;
   Pose pose_ = Pose::Identity();
   Aabb aabb_{};
   Vec3 p0_{0, 0, 0}, p1_{0, 0, 0};
@@ -126,6 +133,84 @@ namespace detail {
 [[nodiscard]] inline double swept_box_dist2(const Body& s, const Body& box) noexcept {
   const Pose inv = box.pose().inverse(Eigen::Isometry);
   return segment_box_dist2(inv * s.segment_start(), inv * s.segment_end(), box.geometry().half_extents);
+}
+/// A convex stand-in for (part of) a body in the cylinder bounds: a capsule (segment p-q, radius r) or a box.
+struct Proxy {
+  bool box = false;
+  Vec3 p{0, 0, 0}, q{0, 0, 0};
+  double r = 0;
+  const Pose* pose = nullptr;  // box: its pose (the body's, not copied)
+  Vec3 half{0, 0, 0};
+};
+/// A capsule proxy.
+[[nodiscard]] inline Proxy capsule_proxy(const Vec3& p, const Vec3& q, double r) noexcept {
+  Proxy x;
+  x.p = p;
+  x.q = q;
+  x.r = r;
+  return x;
+}
+/// A box proxy.
+[[nodiscard]] inline Proxy box_proxy(const Pose& pose, const Vec3& half) noexcept {
+  Proxy x;
+  x.box = true;
+  x.pose = &pose;
+  x.half = half;
+  return x;
+}
+/// Whether two proxies intersect (exact closed forms; touching counts).
+[[nodiscard]] inline bool proxies_meet(const Proxy& a, const Proxy& b) noexcept {
+  if (!a.box && !b.box) return segment_segment_dist2(a.p, a.q, b.p, b.q) <= (a.r + b.r) * (a.r + b.r);
+  if (a.box && b.box) return obb_overlap(*a.pose, a.half, *b.pose, b.half);
+  const Proxy& c = a.box ? b : a;
+  const Proxy& x = a.box ? a : b;
+  const Pose inv = x.pose->inverse(Eigen::Isometry);
+  return segment_box_dist2(inv * c.p, inv * c.q, x.half) <= c.r * c.r;
+}
+/// Up to two proxies of a body: itself for spheres, capsules and boxes; for a cylinder (radius r, height h)
+/// the circumscribed capsule and box (`outer`), or the inscribed capsule (if h > 2r) and box (`!outer`).
+/// Returns the count (0 for meshes).
+[[nodiscard]] inline int body_proxies(const Body& b, bool outer, std::array<Proxy, 2>& out) noexcept {
+  const Geometry& g = b.geometry();
+  switch (g.kind) {
+    case ShapeKind::sphere:
+    case ShapeKind::capsule: out[0] = capsule_proxy(b.segment_start(), b.segment_end(), g.radius); return 1;
+    case ShapeKind::box: out[0] = box_proxy(b.pose(), g.half_extents); return 1;
+    case ShapeKind::cylinder: {
+      const double r = g.radius, h = g.length;
+      if (outer) {
+        out[0] = capsule_proxy(b.segment_start(), b.segment_end(), r);
+        out[1] = box_proxy(b.pose(), Vec3(r, r, h / 2));
+        return 2;
+      }
+      int n = 0;
+      const double s = r * 0.70710678118654752;  // the square inscribed in the disc
+      out[n++] = box_proxy(b.pose(), Vec3(s, s, h / 2));
+      if (h > 2 * r) {
+        const Vec3 axis = b.segment_end() - b.segment_start();
+        out[n++] = capsule_proxy(b.segment_start() + (r / h) * axis, b.segment_end() - (r / h) * axis, r);
+      }
+      return n;
+    }
+    case ShapeKind::mesh: return 0;
+  }
+  return 0;
+}
+/// Pairs with a cylinder decided without GJK where bounds allow: apart if any circumscribed proxies are apart,
+/// in contact if any inscribed proxies touch; 1 = collide, 0 = apart, -1 = undecided (FCL answers). Exact in both
+/// decided cases (every proxy of `outer` contains its body, every inscribed one lies inside it).
+[[nodiscard]] inline int cylinder_bounds(const Body& a, const Body& b) noexcept {
+  std::array<Proxy, 2> pa, pb;
+  const int na = body_proxies(a, true, pa), nb = body_proxies(b, true, pb);
+  if (na == 0 || nb == 0) return -1;  // meshes
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nb; ++j)
+      if (!proxies_meet(pa[static_cast<std::size_t>(i)], pb[static_cast<std::size_t>(j)])) return 0;
+  const int ia = body_proxies(a, false, pa), ib = body_proxies(b, false, pb);
+  for (int i = 0; i < ia; ++i)
+    for (int j = 0; j < ib; ++j)
+      if (proxies_meet(pa[static_cast<std::size_t>(i)], pb[static_cast<std::size_t>(j)])) return 1;
+  return -1;
 }
 }  // namespace detail
 
@@ -144,6 +229,10 @@ namespace detail {
     if (b.swept_sphere()) return detail::swept_box_dist2(b, a) <= b.radius() * b.radius();
     if (b.geometry().kind == ShapeKind::box)
       return detail::obb_overlap(a.pose(), a.geometry().half_extents, b.pose(), b.geometry().half_extents);
+  }
+  if (mode == Narrowphase::analytic && (a.cylinder() || b.cylinder())) {
+    const int d = detail::cylinder_bounds(a, b);
+    if (d >= 0) return d == 1;
   }
   fcl::CollisionRequestd req;  // one contact, no contact points: a yes/no answer
   fcl::CollisionResultd res;

@@ -96,6 +96,41 @@ TEST_CASE("analytic swept-sphere narrowphase agrees with FCL on random pairs", "
   CHECK(hits > 200);  // the sample covers both outcomes
 }
 
+TEST_CASE("cylinder pairs: the capsule bounds agree with FCL and decide most pairs", "[collision][analytic][cylinder]") {
+  Rng rng(44);
+  int hits = 0, decided = 0, disagreements = 0, n = 0;
+  for (int i = 0; i < 4000; ++i) {
+    auto random_pose = [&] {
+      const Quat q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+      return pose_from_translation_quat(Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)), q);
+    };
+    auto random_geom = [&](bool cylinder) {
+      if (cylinder) return Geometry::cylinder(rng.uniform(0.02, 0.08), rng.uniform(0.02, 0.4));
+      switch (rng.below(3)) {
+        case 0: return Geometry::sphere(rng.uniform(0.02, 0.1));
+        case 1: return Geometry::capsule(rng.uniform(0.02, 0.1), rng.uniform(0.0, 0.4));
+        default: return Geometry::box(rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3));
+      }
+    };
+    const Body a(random_geom(true), random_pose()), b(random_geom(rng.bernoulli(0.4)), random_pose());
+    // the reference: FCL's distance (GJK); skip pairs too close to call for its tolerance
+    const double d = distance(a, b, Narrowphase::fcl).distance;
+    const bool ref = intersect(a, b, Narrowphase::fcl);
+    if (ref ? false : d < 1e-4) continue;
+    ++n;
+    const int bound = collision::detail::cylinder_bounds(a, b);
+    decided += bound >= 0;
+    if (bound >= 0) CHECK((bound == 1) == ref);
+    const bool ana = intersect(a, b, Narrowphase::analytic);
+    CHECK(intersect(b, a, Narrowphase::analytic) == ana);  // symmetric
+    hits += ana;
+    disagreements += ana != ref;
+  }
+  CHECK(disagreements == 0);
+  CHECK(hits > 200);               // both outcomes are covered
+  CHECK(decided > n * 3 / 4);      // the bounds settle most pairs without GJK
+}
+
 TEST_CASE("analytic swept-sphere vs box agrees with FCL on random pairs", "[collision][analytic]") {
   Rng rng(43);
   int hits = 0, compared = 0;
