@@ -46,6 +46,7 @@ struct BuildOptions {
   std::uint64_t seed = 1;                ///< same seed, same result
   std::optional<Placement> placement;    ///< fixed placement; nullopt = automatic
   int placement_samples = 40;            ///< automatic placement: candidates sampled
+  int placement_attempts = 3;            ///< automatic placement: placements tried in turn while refinement fails
   int max_replans = 12;                  ///< error-guided replans
   int max_backtracks = 8;                ///< backtracks (retries with new candidates, earlier actions)
   int retries_per_action = 2;            ///< fresh candidate streams per action before backtracking further
@@ -66,7 +67,7 @@ struct BuildEvent {
 /// One log line of refinement (replans, backtracks, failures).
 struct LogEvent {
   double at_s = 0;          ///< seconds since the build started
-  std::string kind;         ///< "plan", "refined", "failure", "fact", "replan", "backtrack", "retry"
+  std::string kind;         ///< "plan", "refined", "failure", "fact", "replan", "backtrack", "retry", "placement"
   std::string message;      ///< details
 };
 
@@ -159,29 +160,35 @@ template <class M>
   return bad;
 }
 
-/// Choose a placement: the nominal one if every plank is reachable there, else seeded samples of the work
-/// surface area (x, y, yaw), keeping the first with every put-down reachable. nullopt when none is.
+/// Choose a placement: the nominal one, then the nominal position turned by a quarter turn either way and by a
+/// half turn, then seeded samples of the work surface area (x, y, yaw), keeping those from which every put-down
+/// is reachable; returns the `skip`-th such placement (0: the first), nullopt when there are not that many
+/// among these four and `samples` samples.
 template <class M>
 [[nodiscard]] std::optional<Placement> choose_placement(const RobotSetup<M>& setup, const WorkScene& scene,
                                                         const keva::Structure& s, const RefineSettings& rs,
-                                                        std::uint64_t seed, int samples, BudgetClock& clock) {
-  Placement nominal{scene.surface.nominal.x(), scene.surface.nominal.y(), 0.0};
-  if (unreachable_planks(setup, scene, s, nominal, rs, seed) == 0) return nominal;
+                                                        std::uint64_t seed, int samples, BudgetClock& clock, int skip = 0) {
+  constexpr double pi = 3.14159265358979323846;
+  for (double yaw : {0.0, pi / 2, -pi / 2, pi}) {
+    const Placement turned{scene.surface.nominal.x(), scene.surface.nominal.y(), yaw};
+    if (unreachable_planks(setup, scene, s, turned, rs, seed) == 0 && skip-- == 0) return turned;
+    if (clock.expired_now()) return std::nullopt;
+  }
   Rng rng(seed ^ 0x91ace3e7ULL);
   for (int k = 0; k < samples && !clock.expired_now(); ++k) {
     Placement p{rng.uniform(scene.surface.min.x(), scene.surface.max.x()),
                 rng.uniform(scene.surface.min.y(), scene.surface.max.y()), rng.uniform(-3.14159265358979, 3.14159265358979)};
-    if (unreachable_planks(setup, scene, s, p, rs, seed) == 0) return p;
+    if (unreachable_planks(setup, scene, s, p, rs, seed) == 0 && skip-- == 0) return p;
   }
   return std::nullopt;
 }
 
-/// Build `structure` with robot `setup` in `scene`: task planning, refinement with backtracking and
-/// error-guided replanning, trajectory assembly. Never throws for geometric failures (see `failure`);
-/// throws `InputError` for structures the abstract model cannot express.
+namespace detail {
+
+/// One build at a fixed placement or at the `placement_skip`-th automatic one (see `build_structure`).
 template <class M>
-[[nodiscard]] BuildResult build_structure(const keva::Structure& structure, const RobotSetup<M>& setup,
-                                          const WorkScene& scene, const BuildOptions& opt) {
+[[nodiscard]] BuildResult build_once(const keva::Structure& structure, const RobotSetup<M>& setup,
+                                     const WorkScene& scene, const BuildOptions& opt, int placement_skip) {
   using Config = typename M::Config;
   BuildResult out;
   Stopwatch total;
@@ -212,8 +219,10 @@ template <class M>
       return fail("plankton.tamp.unreachable", "structure out of reach at the given placement: no arm reaches plank(s) " + list);
     }
   } else {
-    auto p = choose_placement(setup, scene, structure, opt.refine, opt.seed, opt.placement_samples, clock);
-    if (!p) return fail("plankton.tamp.unreachable", "structure out of reach: no placement on the work surface lets an arm put every plank down");
+    auto p = choose_placement(setup, scene, structure, opt.refine, opt.seed, opt.placement_samples, clock, placement_skip);
+    if (!p)
+      return fail("plankton.tamp.unreachable", placement_skip == 0 ? "structure out of reach: no placement on the work surface lets an arm put every plank down"
+                                                                   : "no further placement on the work surface lets an arm put every plank down");
     out.placement = *p;
   }
   double refine_s = refine_watch.seconds();
@@ -507,6 +516,40 @@ template <class M>
   out.stats.total_s = total.seconds();
   log("done", std::to_string(out.events.size() / 2) + " planks placed");
   return out;
+}
+
+}  // namespace detail
+
+/// Build `structure` with robot `setup` in `scene`: task planning, refinement with backtracking and
+/// error-guided replanning, trajectory assembly. With automatic placement, a refinement failure at one
+/// placement moves the structure to the next acceptable one (`placement_attempts` in all, within the same total
+/// budget; logged as "placement"). Never throws for geometric failures (see `failure`); throws `InputError` for
+/// structures the abstract model cannot express.
+template <class M>
+[[nodiscard]] BuildResult build_structure(const keva::Structure& structure, const RobotSetup<M>& setup,
+                                          const WorkScene& scene, const BuildOptions& opt) {
+  Stopwatch total;
+  BuildResult r = detail::build_once(structure, setup, scene, opt, 0);
+  for (int k = 1; k < opt.placement_attempts && !opt.placement && !r.stats.success && r.failure_id == "plankton.tamp.refinement"; ++k) {
+    BuildOptions o = opt;
+    o.timeout = opt.timeout - total.seconds();
+    if (!(o.timeout > 0)) break;
+    const std::string msg = "refinement failed at placement " + std::to_string(k) + "; trying placement " + std::to_string(k + 1);
+    if (opt.progress) opt.progress("placement: " + msg);
+    BuildResult next = detail::build_once(structure, setup, scene, o, k);
+    if (next.failure_id == "plankton.tamp.unreachable") break;  // no further placement: keep the first failure
+    std::vector<LogEvent> log = std::move(r.log);
+    log.push_back({total.seconds(), "placement", msg});
+    const double offset = total.seconds() - next.stats.total_s;
+    for (auto& e : next.log) log.push_back({e.at_s + offset, std::move(e.kind), std::move(e.message)});
+    const int replans = r.stats.replans, backtracks = r.stats.backtracks;
+    r = std::move(next);
+    r.log = std::move(log);
+    r.stats.replans += replans;
+    r.stats.backtracks += backtracks;
+  }
+  r.stats.total_s = total.seconds();
+  return r;
 }
 
 }  // namespace plankton::tamp

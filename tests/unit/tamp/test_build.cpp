@@ -6,6 +6,7 @@
 #include <plankton/keva/library.hpp>
 #include <plankton/tamp.hpp>
 
+#include <algorithm>
 #include <string>
 
 #include "support.hpp"
@@ -90,6 +91,27 @@ TEST_CASE("structure files are re-centred on their footprint, and the lab's Coll
   REQUIRE(b.min.z() == Approx(0.0).margin(1e-6));  // settled on the table, z untouched by the re-centring
   require_built_and_verified(s, yumi_setup());
   require_built_and_verified(s, fetch_setup());
+}
+
+TEST_CASE("automatic placement moves the structure when refinement fails at the first placement", "[tamp][build][shared]") {
+  PLANKTON_REQUIRE_SHARED("keva/dae");
+  // The lab's pi on Fetch, seed 1: at the nominal placement the second leg's pick approach runs into joint limits
+  // for every candidate; the next acceptable placement (turned by 90 degrees) builds. (If the first placement ever succeeds,
+  // pick another case where it does not: this test is about the retry.)
+  const keva::Structure s = load_structure((plankton::test::shared_dir() / "keva/dae/keva_pi_structure.dae").string());
+  const auto setup = fetch_setup();
+  BuildOptions once;
+  once.placement_attempts = 1;
+  const BuildResult first = build_structure(s, setup, default_scene(setup.kind, s.size), once);
+  REQUIRE_FALSE(first.stats.success);
+  REQUIRE(first.failure_id == "plankton.tamp.refinement");
+  const BuildResult r = build_structure(s, setup, default_scene(setup.kind, s.size), BuildOptions{});
+  INFO(r.failure);
+  REQUIRE(r.stats.success);
+  REQUIRE(std::any_of(r.log.begin(), r.log.end(), [](const LogEvent& e) {
+    return e.kind == "placement" && e.message.find("trying placement 2") != std::string::npos;
+  }));
+  require_built_and_verified(s, setup);
 }
 
 TEST_CASE("same seed, same result", "[tamp][build]") {
