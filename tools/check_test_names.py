@@ -11,17 +11,17 @@ import re
 import sys
 
 root = pathlib.Path(__file__).resolve().parent.parent
-pattern = re.compile(r'TEST_CASE\s*\(\s*"((?:[^"\\]|\\.)*)"(\s*"((?:[^"\\]|\\.)*)")*', re.S)
+# the name: the first argument, one or more adjacent string literals (they concatenate)
+literal = r'"((?:[^"\\]|\\.)*)"'
+pattern = re.compile(r'TEST_CASE\s*\(\s*((?:' + literal + r'\s*)+)', re.S)
+literal_re = re.compile(literal)
 bad = []
 for path in sorted((root / "tests").rglob("*.cpp")):
     if "node_modules" in path.parts:
         continue
     text = path.read_text(encoding="utf-8")
     for m in pattern.finditer(text):
-        name = m.group(0)
-        # the name is the first string literal (adjacent literals concatenate)
-        lits = re.findall(r'"((?:[^"\\]|\\.)*)"', name)
-        full = "".join(lits)
+        full = "".join(literal_re.findall(m.group(1)))
         if ";" in full:
             line = text.count("\n", 0, m.start()) + 1
             bad.append(f"{path.relative_to(root)}:{line}: test name contains ';': {full}")

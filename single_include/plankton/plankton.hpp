@@ -5962,6 +5962,7 @@ class Fetch : public SerialChain<8> {
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -5986,6 +5987,9 @@ struct IkOptions {
   std::optional<double> torso;                ///< Fetch: solve only at this torso height (m)
   int torso_samples = 0;                      ///< Fetch: torso values in the sweep; 0 = the solver's default
   int max_iterations = 80;                    ///< numeric: iterations per attempt
+  /// Analytic solvers with a numeric fallback (YuMi): random restarts after a complete free-joint sweep found
+  /// nothing. Default: the rest of the budget. A small value makes unreachable poses cheap to reject.
+  std::uint64_t fallback_attempts = std::numeric_limits<std::uint64_t>::max();
 };
 
 /// Counters of one IK call.
@@ -7501,12 +7505,14 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
         break;
       }
     }
-    // The sweep is exhausted without a solution: unlocked 7-DOF restarts for the rest of the budget.
-    while (res.solutions.empty() && !exhausted && !o.free_value) {
+    // The sweep is exhausted without a solution: unlocked 7-DOF restarts for the rest of the budget (at most
+    // `o.fallback_attempts`).
+    for (std::uint64_t fb = 0; res.solutions.empty() && !exhausted && !o.free_value; ++fb) {
       if (clock.expired_now() || res.stats.attempts >= o.budget.iterations) {
         exhausted = true;
         break;
       }
+      if (fb >= o.fallback_attempts) break;
       lm_restart(false);
     }
     sink.finish(exhausted);
@@ -13172,10 +13178,14 @@ class Body {
 };
 
 namespace detail {
-/// Squared distance between a swept sphere's segment and a box body (exact, box frame).
+/// Squared distance between segment p-q (world frame) and the box of pose `box` and half extents `half` (exact).
+[[nodiscard]] inline double segment_posed_box_dist2(const Vec3& p, const Vec3& q, const Pose& box, const Vec3& half) noexcept {
+  const Pose inv = box.inverse(Eigen::Isometry);
+  return segment_box_dist2(inv * p, inv * q, half);
+}
+/// Squared distance between a swept sphere's segment and a box body (exact).
 [[nodiscard]] inline double swept_box_dist2(const Body& s, const Body& box) noexcept {
-  const Pose inv = box.pose().inverse(Eigen::Isometry);
-  return segment_box_dist2(inv * s.segment_start(), inv * s.segment_end(), box.geometry().half_extents);
+  return segment_posed_box_dist2(s.segment_start(), s.segment_end(), box.pose(), box.geometry().half_extents);
 }
 /// A convex stand-in for (part of) a body in the cylinder bounds: a capsule (segment p-q, radius r) or a box.
 struct Proxy {
@@ -13207,8 +13217,7 @@ struct Proxy {
   if (a.box && b.box) return obb_overlap(*a.pose, a.half, *b.pose, b.half);
   const Proxy& c = a.box ? b : a;
   const Proxy& x = a.box ? a : b;
-  const Pose inv = x.pose->inverse(Eigen::Isometry);
-  return segment_box_dist2(inv * c.p, inv * c.q, x.half) <= c.r * c.r;
+  return segment_posed_box_dist2(c.p, c.q, *x.pose, x.half) <= c.r * c.r;
 }
 /// Up to two proxies of a body: itself for spheres, capsules and boxes; for a cylinder (radius r, height h)
 /// the circumscribed capsule and box (`outer`), or the inscribed capsule (if h > 2r) and box (`!outer`).
@@ -20428,6 +20437,9 @@ struct RefineSettings {
   double motion_seconds = 5.0;      ///< wall-time safety cap per motion query (s); reached only on a stalled machine
   std::uint64_t ik_iterations = 200;       ///< IK restarts per call (numeric solvers; the budget)
   double ik_seconds = 0.1;          ///< wall-time safety cap per IK call (s)
+  /// YuMi: numeric restarts after a complete j7 sweep found no solution (`IkOptions::fallback_attempts`). The
+  /// sweep finds the solutions of reachable poses; the restarts mostly burn time on unreachable candidates.
+  std::uint64_t ik_fallback_attempts = 10;
   int shortcut_iterations = 60;     ///< random shortcutting attempts per motion
   LineSettings line{};              ///< straight-line moves
 };
@@ -20677,6 +20689,7 @@ template <class M>
   kinematics::IkOptions io;
   io.budget = Budget::of_iterations(s.ik_iterations);
   io.budget.seconds = s.ik_seconds;
+  io.fallback_attempts = s.ik_fallback_attempts;
   io.max_solutions = 16;
   io.seed = req.seed;
   const collision::Geometry held = held_plank_geometry(plank, s);
@@ -20969,6 +20982,7 @@ template <class M>
   kinematics::IkOptions io;
   io.budget = Budget::of_iterations(rs.ik_iterations);
   io.budget.seconds = rs.ik_seconds;
+  io.fallback_attempts = rs.ik_fallback_attempts;
   io.max_solutions = 8;
   io.seed = seed;
   std::size_t bad = 0;
@@ -20997,35 +21011,61 @@ template <class M>
   return bad;
 }
 
-/// Choose a placement: the nominal one, then the nominal position turned by a quarter turn either way and by a
-/// half turn, then seeded samples of the work surface area (x, y, yaw), keeping those from which every put-down
-/// is reachable; returns the `skip`-th such placement (0: the first), nullopt when there are not that many
-/// among these four and `samples` samples.
+/// Acceptable automatic placements, lazily and in a fixed order: the nominal one, the nominal position turned
+/// by a quarter turn either way and by a half turn, then `samples` seeded samples of the work surface area
+/// (x, y, yaw); a placement is acceptable when every put-down is reachable (`unreachable_planks` is 0). Each
+/// `next` resumes where the previous one stopped, so a retry never re-checks earlier placements.
+template <class M>
+class PlacementSearch {
+ public:
+  /// Search for `s` in `scene` (kept by reference: they must outlive the search).
+  PlacementSearch(const RobotSetup<M>& setup, const WorkScene& scene, const keva::Structure& s, const RefineSettings& rs,
+                  std::uint64_t seed, int samples)
+      : setup_(setup), scene_(scene), s_(s), rs_(rs), seed_(seed), samples_(std::max(0, samples)), rng_(seed ^ 0x91ace3e7ULL) {}
+
+  /// The next acceptable placement; nullopt when the candidates are used up or `clock` expired.
+  [[nodiscard]] std::optional<Placement> next(BudgetClock& clock) {
+    constexpr double pi = 3.14159265358979323846;
+    constexpr double yaws[turns] = {0.0, pi / 2, -pi / 2, pi};
+    while (k_ < turns + samples_ && !clock.expired_now()) {
+      const Placement p = k_ < turns ? Placement{scene_.surface.nominal.x(), scene_.surface.nominal.y(), yaws[k_]}
+                                     : Placement{rng_.uniform(scene_.surface.min.x(), scene_.surface.max.x()),
+                                                 rng_.uniform(scene_.surface.min.y(), scene_.surface.max.y()),
+                                                 rng_.uniform(-3.14159265358979, 3.14159265358979)};
+      ++k_;
+      if (unreachable_planks(setup_, scene_, s_, p, rs_, seed_) == 0) return p;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  static constexpr int turns = 4;
+  const RobotSetup<M>& setup_;
+  const WorkScene& scene_;
+  const keva::Structure& s_;
+  RefineSettings rs_;
+  std::uint64_t seed_;
+  int samples_;
+  Rng rng_;
+  int k_ = 0;
+};
+
+/// The first acceptable placement of `PlacementSearch` (nullopt when there is none among its candidates).
 template <class M>
 [[nodiscard]] std::optional<Placement> choose_placement(const RobotSetup<M>& setup, const WorkScene& scene,
                                                         const keva::Structure& s, const RefineSettings& rs,
-                                                        std::uint64_t seed, int samples, BudgetClock& clock, int skip = 0) {
-  constexpr double pi = 3.14159265358979323846;
-  for (double yaw : {0.0, pi / 2, -pi / 2, pi}) {
-    const Placement turned{scene.surface.nominal.x(), scene.surface.nominal.y(), yaw};
-    if (unreachable_planks(setup, scene, s, turned, rs, seed) == 0 && skip-- == 0) return turned;
-    if (clock.expired_now()) return std::nullopt;
-  }
-  Rng rng(seed ^ 0x91ace3e7ULL);
-  for (int k = 0; k < samples && !clock.expired_now(); ++k) {
-    Placement p{rng.uniform(scene.surface.min.x(), scene.surface.max.x()),
-                rng.uniform(scene.surface.min.y(), scene.surface.max.y()), rng.uniform(-3.14159265358979, 3.14159265358979)};
-    if (unreachable_planks(setup, scene, s, p, rs, seed) == 0 && skip-- == 0) return p;
-  }
-  return std::nullopt;
+                                                        std::uint64_t seed, int samples, BudgetClock& clock) {
+  return PlacementSearch<M>(setup, scene, s, rs, seed, samples).next(clock);
 }
 
 namespace detail {
 
-/// One build at a fixed placement or at the `placement_skip`-th automatic one (see `build_structure`).
+/// One build at the fixed placement of `opt` or at the next placement of `search` (see `build_structure`);
+/// `retry` is false for the first attempt.
 template <class M>
 [[nodiscard]] BuildResult build_once(const keva::Structure& structure, const RobotSetup<M>& setup,
-                                     const WorkScene& scene, const BuildOptions& opt, int placement_skip) {
+                                     const WorkScene& scene, const BuildOptions& opt, PlacementSearch<M>& search,
+                                     bool retry) {
   using Config = typename M::Config;
   BuildResult out;
   Stopwatch total;
@@ -21056,9 +21096,9 @@ template <class M>
       return fail("plankton.tamp.unreachable", "structure out of reach at the given placement: no arm reaches plank(s) " + list);
     }
   } else {
-    auto p = choose_placement(setup, scene, structure, opt.refine, opt.seed, opt.placement_samples, clock, placement_skip);
+    auto p = search.next(clock);
     if (!p)
-      return fail("plankton.tamp.unreachable", placement_skip == 0 ? "structure out of reach: no placement on the work surface lets an arm put every plank down"
+      return fail("plankton.tamp.unreachable", !retry ? "structure out of reach: no placement on the work surface lets an arm put every plank down"
                                                                    : "no further placement on the work surface lets an arm put every plank down");
     out.placement = *p;
   }
@@ -21366,14 +21406,15 @@ template <class M>
 [[nodiscard]] BuildResult build_structure(const keva::Structure& structure, const RobotSetup<M>& setup,
                                           const WorkScene& scene, const BuildOptions& opt) {
   Stopwatch total;
-  BuildResult r = detail::build_once(structure, setup, scene, opt, 0);
+  PlacementSearch<M> search(setup, scene, structure, opt.refine, opt.seed, opt.placement_samples);
+  BuildResult r = detail::build_once(structure, setup, scene, opt, search, false);
   for (int k = 1; k < opt.placement_attempts && !opt.placement && !r.stats.success && r.failure_id == "plankton.tamp.refinement"; ++k) {
     BuildOptions o = opt;
     o.timeout = opt.timeout - total.seconds();
     if (!(o.timeout > 0)) break;
     const std::string msg = "refinement failed at placement " + std::to_string(k) + "; trying placement " + std::to_string(k + 1);
     if (opt.progress) opt.progress("placement: " + msg);
-    BuildResult next = detail::build_once(structure, setup, scene, o, k);
+    BuildResult next = detail::build_once(structure, setup, scene, o, search, true);
     if (next.failure_id == "plankton.tamp.unreachable") break;  // no further placement: keep the first failure
     std::vector<LogEvent> log = std::move(r.log);
     log.push_back({total.seconds(), "placement", msg});

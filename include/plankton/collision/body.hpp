@@ -129,10 +129,14 @@ class Body {
 };
 
 namespace detail {
-/// Squared distance between a swept sphere's segment and a box body (exact, box frame).
+/// Squared distance between segment p-q (world frame) and the box of pose `box` and half extents `half` (exact).
+[[nodiscard]] inline double segment_posed_box_dist2(const Vec3& p, const Vec3& q, const Pose& box, const Vec3& half) noexcept {
+  const Pose inv = box.inverse(Eigen::Isometry);
+  return segment_box_dist2(inv * p, inv * q, half);
+}
+/// Squared distance between a swept sphere's segment and a box body (exact).
 [[nodiscard]] inline double swept_box_dist2(const Body& s, const Body& box) noexcept {
-  const Pose inv = box.pose().inverse(Eigen::Isometry);
-  return segment_box_dist2(inv * s.segment_start(), inv * s.segment_end(), box.geometry().half_extents);
+  return segment_posed_box_dist2(s.segment_start(), s.segment_end(), box.pose(), box.geometry().half_extents);
 }
 /// A convex stand-in for (part of) a body in the cylinder bounds: a capsule (segment p-q, radius r) or a box.
 struct Proxy {
@@ -164,8 +168,7 @@ struct Proxy {
   if (a.box && b.box) return obb_overlap(*a.pose, a.half, *b.pose, b.half);
   const Proxy& c = a.box ? b : a;
   const Proxy& x = a.box ? a : b;
-  const Pose inv = x.pose->inverse(Eigen::Isometry);
-  return segment_box_dist2(inv * c.p, inv * c.q, x.half) <= c.r * c.r;
+  return segment_posed_box_dist2(c.p, c.q, *x.pose, x.half) <= c.r * c.r;
 }
 /// Up to two proxies of a body: itself for spheres, capsules and boxes; for a cylinder (radius r, height h)
 /// the circumscribed capsule and box (`outer`), or the inscribed capsule (if h > 2r) and box (`!outer`).

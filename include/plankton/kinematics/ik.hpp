@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -43,6 +44,9 @@ struct IkOptions {
   std::optional<double> torso;                ///< Fetch: solve only at this torso height (m)
   int torso_samples = 0;                      ///< Fetch: torso values in the sweep; 0 = the solver's default
   int max_iterations = 80;                    ///< numeric: iterations per attempt
+  /// Analytic solvers with a numeric fallback (YuMi): random restarts after a complete free-joint sweep found
+  /// nothing. Default: the rest of the budget. A small value makes unreachable poses cheap to reject.
+  std::uint64_t fallback_attempts = std::numeric_limits<std::uint64_t>::max();
 };
 
 /// Counters of one IK call.

@@ -232,12 +232,14 @@ class YumiIk : public IkSolverBase<YumiIk, YumiArm> {
         break;
       }
     }
-    // The sweep is exhausted without a solution: unlocked 7-DOF restarts for the rest of the budget.
-    while (res.solutions.empty() && !exhausted && !o.free_value) {
+    // The sweep is exhausted without a solution: unlocked 7-DOF restarts for the rest of the budget (at most
+    // `o.fallback_attempts`).
+    for (std::uint64_t fb = 0; res.solutions.empty() && !exhausted && !o.free_value; ++fb) {
       if (clock.expired_now() || res.stats.attempts >= o.budget.iterations) {
         exhausted = true;
         break;
       }
+      if (fb >= o.fallback_attempts) break;
       lm_restart(false);
     }
     sink.finish(exhausted);

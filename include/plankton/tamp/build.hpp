@@ -28,6 +28,7 @@
 #include <plankton/core/budget.hpp>
 #include <plankton/core/error.hpp>
 #include <plankton/core/pose.hpp>
+#include <plankton/core/random.hpp>
 #include <plankton/core/stopwatch.hpp>
 #include <plankton/keva/abstract_model.hpp>
 #include <plankton/keva/contacts.hpp>
@@ -132,6 +133,7 @@ template <class M>
   kinematics::IkOptions io;
   io.budget = Budget::of_iterations(rs.ik_iterations);
   io.budget.seconds = rs.ik_seconds;
+  io.fallback_attempts = rs.ik_fallback_attempts;
   io.max_solutions = 8;
   io.seed = seed;
   std::size_t bad = 0;
@@ -160,35 +162,61 @@ template <class M>
   return bad;
 }
 
-/// Choose a placement: the nominal one, then the nominal position turned by a quarter turn either way and by a
-/// half turn, then seeded samples of the work surface area (x, y, yaw), keeping those from which every put-down
-/// is reachable; returns the `skip`-th such placement (0: the first), nullopt when there are not that many
-/// among these four and `samples` samples.
+/// Acceptable automatic placements, lazily and in a fixed order: the nominal one, the nominal position turned
+/// by a quarter turn either way and by a half turn, then `samples` seeded samples of the work surface area
+/// (x, y, yaw); a placement is acceptable when every put-down is reachable (`unreachable_planks` is 0). Each
+/// `next` resumes where the previous one stopped, so a retry never re-checks earlier placements.
+template <class M>
+class PlacementSearch {
+ public:
+  /// Search for `s` in `scene` (kept by reference: they must outlive the search).
+  PlacementSearch(const RobotSetup<M>& setup, const WorkScene& scene, const keva::Structure& s, const RefineSettings& rs,
+                  std::uint64_t seed, int samples)
+      : setup_(setup), scene_(scene), s_(s), rs_(rs), seed_(seed), samples_(std::max(0, samples)), rng_(seed ^ 0x91ace3e7ULL) {}
+
+  /// The next acceptable placement; nullopt when the candidates are used up or `clock` expired.
+  [[nodiscard]] std::optional<Placement> next(BudgetClock& clock) {
+    constexpr double pi = 3.14159265358979323846;
+    constexpr double yaws[turns] = {0.0, pi / 2, -pi / 2, pi};
+    while (k_ < turns + samples_ && !clock.expired_now()) {
+      const Placement p = k_ < turns ? Placement{scene_.surface.nominal.x(), scene_.surface.nominal.y(), yaws[k_]}
+                                     : Placement{rng_.uniform(scene_.surface.min.x(), scene_.surface.max.x()),
+                                                 rng_.uniform(scene_.surface.min.y(), scene_.surface.max.y()),
+                                                 rng_.uniform(-3.14159265358979, 3.14159265358979)};
+      ++k_;
+      if (unreachable_planks(setup_, scene_, s_, p, rs_, seed_) == 0) return p;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  static constexpr int turns = 4;
+  const RobotSetup<M>& setup_;
+  const WorkScene& scene_;
+  const keva::Structure& s_;
+  RefineSettings rs_;
+  std::uint64_t seed_;
+  int samples_;
+  Rng rng_;
+  int k_ = 0;
+};
+
+/// The first acceptable placement of `PlacementSearch` (nullopt when there is none among its candidates).
 template <class M>
 [[nodiscard]] std::optional<Placement> choose_placement(const RobotSetup<M>& setup, const WorkScene& scene,
                                                         const keva::Structure& s, const RefineSettings& rs,
-                                                        std::uint64_t seed, int samples, BudgetClock& clock, int skip = 0) {
-  constexpr double pi = 3.14159265358979323846;
-  for (double yaw : {0.0, pi / 2, -pi / 2, pi}) {
-    const Placement turned{scene.surface.nominal.x(), scene.surface.nominal.y(), yaw};
-    if (unreachable_planks(setup, scene, s, turned, rs, seed) == 0 && skip-- == 0) return turned;
-    if (clock.expired_now()) return std::nullopt;
-  }
-  Rng rng(seed ^ 0x91ace3e7ULL);
-  for (int k = 0; k < samples && !clock.expired_now(); ++k) {
-    Placement p{rng.uniform(scene.surface.min.x(), scene.surface.max.x()),
-                rng.uniform(scene.surface.min.y(), scene.surface.max.y()), rng.uniform(-3.14159265358979, 3.14159265358979)};
-    if (unreachable_planks(setup, scene, s, p, rs, seed) == 0 && skip-- == 0) return p;
-  }
-  return std::nullopt;
+                                                        std::uint64_t seed, int samples, BudgetClock& clock) {
+  return PlacementSearch<M>(setup, scene, s, rs, seed, samples).next(clock);
 }
 
 namespace detail {
 
-/// One build at a fixed placement or at the `placement_skip`-th automatic one (see `build_structure`).
+/// One build at the fixed placement of `opt` or at the next placement of `search` (see `build_structure`);
+/// `retry` is false for the first attempt.
 template <class M>
 [[nodiscard]] BuildResult build_once(const keva::Structure& structure, const RobotSetup<M>& setup,
-                                     const WorkScene& scene, const BuildOptions& opt, int placement_skip) {
+                                     const WorkScene& scene, const BuildOptions& opt, PlacementSearch<M>& search,
+                                     bool retry) {
   using Config = typename M::Config;
   BuildResult out;
   Stopwatch total;
@@ -219,9 +247,9 @@ template <class M>
       return fail("plankton.tamp.unreachable", "structure out of reach at the given placement: no arm reaches plank(s) " + list);
     }
   } else {
-    auto p = choose_placement(setup, scene, structure, opt.refine, opt.seed, opt.placement_samples, clock, placement_skip);
+    auto p = search.next(clock);
     if (!p)
-      return fail("plankton.tamp.unreachable", placement_skip == 0 ? "structure out of reach: no placement on the work surface lets an arm put every plank down"
+      return fail("plankton.tamp.unreachable", !retry ? "structure out of reach: no placement on the work surface lets an arm put every plank down"
                                                                    : "no further placement on the work surface lets an arm put every plank down");
     out.placement = *p;
   }
@@ -529,14 +557,15 @@ template <class M>
 [[nodiscard]] BuildResult build_structure(const keva::Structure& structure, const RobotSetup<M>& setup,
                                           const WorkScene& scene, const BuildOptions& opt) {
   Stopwatch total;
-  BuildResult r = detail::build_once(structure, setup, scene, opt, 0);
+  PlacementSearch<M> search(setup, scene, structure, opt.refine, opt.seed, opt.placement_samples);
+  BuildResult r = detail::build_once(structure, setup, scene, opt, search, false);
   for (int k = 1; k < opt.placement_attempts && !opt.placement && !r.stats.success && r.failure_id == "plankton.tamp.refinement"; ++k) {
     BuildOptions o = opt;
     o.timeout = opt.timeout - total.seconds();
     if (!(o.timeout > 0)) break;
     const std::string msg = "refinement failed at placement " + std::to_string(k) + "; trying placement " + std::to_string(k + 1);
     if (opt.progress) opt.progress("placement: " + msg);
-    BuildResult next = detail::build_once(structure, setup, scene, o, k);
+    BuildResult next = detail::build_once(structure, setup, scene, o, search, true);
     if (next.failure_id == "plankton.tamp.unreachable") break;  // no further placement: keep the first failure
     std::vector<LogEvent> log = std::move(r.log);
     log.push_back({total.seconds(), "placement", msg});

@@ -68,6 +68,9 @@ struct RefineSettings {
   double motion_seconds = 5.0;      ///< wall-time safety cap per motion query (s); reached only on a stalled machine
   std::uint64_t ik_iterations = 200;       ///< IK restarts per call (numeric solvers; the budget)
   double ik_seconds = 0.1;          ///< wall-time safety cap per IK call (s)
+  /// YuMi: numeric restarts after a complete j7 sweep found no solution (`IkOptions::fallback_attempts`). The
+  /// sweep finds the solutions of reachable poses; the restarts mostly burn time on unreachable candidates.
+  std::uint64_t ik_fallback_attempts = 10;
   int shortcut_iterations = 60;     ///< random shortcutting attempts per motion
   LineSettings line{};              ///< straight-line moves
 };
@@ -317,6 +320,7 @@ template <class M>
   kinematics::IkOptions io;
   io.budget = Budget::of_iterations(s.ik_iterations);
   io.budget.seconds = s.ik_seconds;
+  io.fallback_attempts = s.ik_fallback_attempts;
   io.max_solutions = 16;
   io.seed = req.seed;
   const collision::Geometry held = held_plank_geometry(plank, s);

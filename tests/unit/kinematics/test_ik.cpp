@@ -237,3 +237,35 @@ TEST_CASE("YumiIk: both methods (subproblem search, previous LM sweep) solve and
     CHECK(solved >= 198);
   }
 }
+
+TEST_CASE("YumiIk: fallback_attempts caps the numeric restarts after a complete j7 sweep", "[kinematics][ik][yumi]") {
+  const YumiArm robot(Arm::left);
+  const YumiIk ik(robot);
+  Rng rng(12);
+  const auto q = robot.random_config(rng);
+  Pose far = robot.tcp(q);
+  far.translation() += Vec3(3, 0, 0);  // out of reach: the sweep finds nothing
+  IkOptions o;
+  o.budget = Budget::of_iterations(200);
+  const auto full = ik.ik_all(far, q, o);  // default: restarts for the rest of the budget
+  CHECK(full.status == Status::budget_exhausted);
+  CHECK(full.stats.attempts == 200);
+  o.fallback_attempts = 0;
+  const auto none = ik.ik_all(far, q, o);
+  CHECK(none.status == Status::failed);  // the search ended, not the budget
+  CHECK(none.stats.attempts < 100);      // the j7 sweep's cells only
+  o.fallback_attempts = 10;
+  const auto ten = ik.ik_all(far, q, o);
+  CHECK(ten.status == Status::failed);
+  CHECK(ten.stats.attempts == none.stats.attempts + 10);
+  // reachable targets are unaffected: the sweep solves them before any restart
+  for (int k = 0; k < 20; ++k) {
+    const auto qk = robot.random_config(rng);
+    o.fallback_attempts = 0;
+    const auto capped = ik.ik_all(robot.tcp(qk), q, o);
+    o.fallback_attempts = std::numeric_limits<std::uint64_t>::max();
+    const auto free = ik.ik_all(robot.tcp(qk), q, o);
+    REQUIRE(capped.solutions.size() == free.solutions.size());
+    for (std::size_t i = 0; i < capped.solutions.size(); ++i) CHECK(capped.solutions[i] == free.solutions[i]);
+  }
+}
