@@ -225,7 +225,9 @@ template <class M>
     if (opt.progress && (kind != "refined")) opt.progress(kind + ": " + msg);
     out.log.push_back({total.seconds(), std::move(kind), std::move(msg)});
   };
+  int backtracks = 0;  // over the whole attempt (also reported when it fails)
   auto fail = [&](std::string id, std::string msg) {
+    out.stats.backtracks = backtracks;
     out.failure_id = std::move(id);
     out.failure = std::move(msg);
     out.stats.total_s = total.seconds();
@@ -291,7 +293,6 @@ template <class M>
   mo.robot.grippers = static_cast<int>(setup.groups.size());
   mo.stations = static_cast<int>(scene.stations.size());
   std::uint64_t attempt_seed = opt.seed;
-  int backtracks = 0;
   auto rollback_to = [&](std::size_t k) {
     if (k >= done.size()) return;
     // restore the world items and configurations recorded before step k

@@ -105,9 +105,14 @@ TEST_CASE("automatic placement moves the structure when refinement fails at the 
   const BuildResult first = build_structure(s, setup, default_scene(setup.kind, s.size), once);
   REQUIRE_FALSE(first.stats.success);
   REQUIRE(first.failure_id == "plankton.tamp.refinement");
+  // a failed build reports the backtracks it made (the budget it used up), not 0
+  const auto backtrack_events = std::count_if(first.log.begin(), first.log.end(), [](const LogEvent& e) { return e.kind == "backtrack"; });
+  CHECK(backtrack_events == once.max_backtracks);
+  CHECK(first.stats.backtracks == backtrack_events);
   const BuildResult r = build_structure(s, setup, default_scene(setup.kind, s.size), BuildOptions{});
   INFO(r.failure);
   REQUIRE(r.stats.success);
+  CHECK(r.stats.backtracks >= first.stats.backtracks);  // summed over the placements tried
   REQUIRE(std::any_of(r.log.begin(), r.log.end(), [](const LogEvent& e) {
     return e.kind == "placement" && e.message.find("trying placement 2") != std::string::npos;
   }));
