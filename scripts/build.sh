@@ -9,8 +9,9 @@ build="${PLANKTON_BUILD_DIR:-$root/build}"
 args=(-DCMAKE_BUILD_TYPE=Release)
 for arg in "$@"; do
   case "$arg" in
-    # -O1 -g1: what the ASan docs recommend (usable stacks, line numbers), and far cheaper to compile than -O2 -g
-    --sanitize) args+=(-DPLANKTON_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1"); build="${PLANKTON_BUILD_DIR:-$root/build-sanitize}" ;;
+    # -O0 -g1: full stacks and line numbers; measured on 2 cores (2026-12-22) it halves the compile time of -O1
+    # (symbolic tests 43 s vs 83 s) while the sanitized suite still runs in 18 s (9 s at -O1)
+    --sanitize) args+=(-DPLANKTON_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O0 -g1"); build="${PLANKTON_BUILD_DIR:-$root/build-sanitize}" ;;
     --bench) args+=(-DPLANKTON_BUILD_BENCH=ON) ;;
     *) args+=("$arg") ;;
   esac

@@ -20450,6 +20450,10 @@ struct TransferFailure {
   Kind kind = Kind::none;  ///< what went wrong
   std::string blocker;     ///< obstructed: the placed plank in the way
   std::string detail;      ///< one line for the log
+  /// motion: some candidate failed in the transit motion, the one stage that starts at the request's start
+  /// configuration (what earlier actions leave behind). When false, backtracking into earlier actions can change
+  /// only which pick IK solutions come first (nearest to the start), so a repeat of the same failure ends it.
+  bool start_dependent = true;
 };
 
 /// The refined geometry of one transfer: joint paths of the acting group and the grasp used.
@@ -20855,6 +20859,7 @@ template <class M>
                                                         for (const auto& [k, n] : line_why) l += "; " + k + " x" + std::to_string(n);
                                                         return l;
                                                       }() + ")"};
+    why.start_dependent = f_transit > 0;
   }
   return std::nullopt;
 }
@@ -20876,7 +20881,9 @@ template <class M>
 ///  4. on a failure the abstract model can express, add the fact (`cannot-place g p` when no grasp reaches the
 ///     put-down, `cannot-pick g s` when the station is out of reach, `obstructs q p` when placed plank q is in
 ///     the way) and go to 1; on other failures retry the action with new seeds, then backtrack to the
-///     previous transfer (chronologically), within `BuildOptions::max_backtracks`;
+///     previous transfer (chronologically), within `BuildOptions::max_backtracks`; a step that fails a second
+///     time without a transit motion involved (`TransferFailure::start_dependent`) ends the attempt, since
+///     earlier actions leave the world the same and change only the start configuration;
 ///  5. every event is logged; the total time budget bounds everything.
 
 #include <algorithm>
@@ -21142,6 +21149,8 @@ template <class M>
   mo.robot.grippers = static_cast<int>(setup.groups.size());
   mo.stations = static_cast<int>(scene.stations.size());
   std::uint64_t attempt_seed = opt.seed;
+  // steps of the current plan whose refinement failed without a transit motion involved (cleared per plan)
+  std::vector<std::string> start_independent;
   auto rollback_to = [&](std::size_t k) {
     if (k >= done.size()) return;
     // restore the world items and configurations recorded before step k
@@ -21158,6 +21167,7 @@ template <class M>
   for (int replan = 0;; ++replan) {
     if (replan > opt.max_replans) return fail("plankton.tamp.refinement", "too many replans");
     if (clock.expired_now()) return fail("plankton.tamp.budget", "time budget exhausted");
+    start_independent.clear();
     Stopwatch tw;
     const keva::AbstractModel model = keva::make_abstract_model(structure, analysis, mo, hooks);
     symbolic::SearchOptions so;
@@ -21316,7 +21326,13 @@ template <class M>
           break;
         }
       }
-      // not expressible (or already known): backtrack to the previous transfer
+      // not expressible (or already known): backtrack to the previous transfer, unless this plank already failed
+      // the same way without a transit motion involved: then earlier actions do not change the outcome
+      if (why.kind == TransferFailure::Kind::motion && !why.start_dependent) {
+        if (std::find(start_independent.begin(), start_independent.end(), step) != start_independent.end())
+          return fail("plankton.tamp.refinement", "refinement failed at " + step + " again after backtracking, for reasons earlier actions do not change: " + why.detail);
+        start_independent.push_back(step);
+      }
       if (backtracks >= opt.max_backtracks) return fail("plankton.tamp.refinement", "refinement failed at " + step + ": " + why.detail);
       ++backtracks;
       std::size_t prev = done.size();

@@ -81,6 +81,10 @@ struct TransferFailure {
   Kind kind = Kind::none;  ///< what went wrong
   std::string blocker;     ///< obstructed: the placed plank in the way
   std::string detail;      ///< one line for the log
+  /// motion: some candidate failed in the transit motion, the one stage that starts at the request's start
+  /// configuration (what earlier actions leave behind). When false, backtracking into earlier actions can change
+  /// only which pick IK solutions come first (nearest to the start), so a repeat of the same failure ends it.
+  bool start_dependent = true;
 };
 
 /// The refined geometry of one transfer: joint paths of the acting group and the grasp used.
@@ -486,6 +490,7 @@ template <class M>
                                                         for (const auto& [k, n] : line_why) l += "; " + k + " x" + std::to_string(n);
                                                         return l;
                                                       }() + ")"};
+    why.start_dependent = f_transit > 0;
   }
   return std::nullopt;
 }

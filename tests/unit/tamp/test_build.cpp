@@ -105,9 +105,11 @@ TEST_CASE("automatic placement moves the structure when refinement fails at the 
   const BuildResult first = build_structure(s, setup, default_scene(setup.kind, s.size), once);
   REQUIRE_FALSE(first.stats.success);
   REQUIRE(first.failure_id == "plankton.tamp.refinement");
-  // a failed build reports the backtracks it made (the budget it used up), not 0
+  // the failure involves no transit motion, so it repeats after one backtrack and the attempt ends there (not
+  // after max_backtracks); a failed build reports the backtracks it made
+  CHECK(first.failure.find("again after backtracking") != std::string::npos);
   const auto backtrack_events = std::count_if(first.log.begin(), first.log.end(), [](const LogEvent& e) { return e.kind == "backtrack"; });
-  CHECK(backtrack_events == once.max_backtracks);
+  CHECK(backtrack_events == 1);
   CHECK(first.stats.backtracks == backtrack_events);
   const BuildResult r = build_structure(s, setup, default_scene(setup.kind, s.size), BuildOptions{});
   INFO(r.failure);
