@@ -20456,6 +20456,18 @@ struct TransferFailure {
   bool start_dependent = true;
 };
 
+/// IK options of refinement and of the placement check: the settings' budget, wall-time cap and fallback cap.
+[[nodiscard]] inline kinematics::IkOptions ik_options(const RefineSettings& s, std::size_t max_solutions,
+                                                      std::uint64_t seed) noexcept {
+  kinematics::IkOptions io;
+  io.budget = Budget::of_iterations(s.ik_iterations);
+  io.budget.seconds = s.ik_seconds;
+  io.fallback_attempts = s.ik_fallback_attempts;
+  io.max_solutions = max_solutions;
+  io.seed = seed;
+  return io;
+}
+
 /// The refined geometry of one transfer: joint paths of the acting group and the grasp used.
 template <class M>
 struct TransferPlan {
@@ -20690,12 +20702,7 @@ template <class M>
   const GripperSpec& spec = setup.gripper;
   const Vec3 dims(plank.length, plank.width, plank.thickness);
   ShuffledGenerator<PlaceCandidate> candidates(ordered_candidates(dims, spec, req.target, s, req.seed), req.seed, false);
-  kinematics::IkOptions io;
-  io.budget = Budget::of_iterations(s.ik_iterations);
-  io.budget.seconds = s.ik_seconds;
-  io.fallback_attempts = s.ik_fallback_attempts;
-  io.max_solutions = 16;
-  io.seed = req.seed;
+  const kinematics::IkOptions io = ik_options(s, 16, req.seed);
   const collision::Geometry held = held_plank_geometry(plank, s);
   const collision::Geometry full = plank_geometry(plank);
   IkRejections put_why;
@@ -20986,12 +20993,7 @@ template <class M>
   const Pose W = pl.pose(scene.surface.z);
   const Vec3 dims(s.size.length, s.size.width, s.size.thickness);
   const auto grasps = box_grasps(dims, setup.gripper);
-  kinematics::IkOptions io;
-  io.budget = Budget::of_iterations(rs.ik_iterations);
-  io.budget.seconds = rs.ik_seconds;
-  io.fallback_attempts = rs.ik_fallback_attempts;
-  io.max_solutions = 8;
-  io.seed = seed;
+  const kinematics::IkOptions io = ik_options(rs, 8, seed);
   std::size_t bad = 0;
   for (const auto& p : s.planks) {
     const Pose target = W * p.pose;
@@ -21326,7 +21328,7 @@ template <class M>
           break;
         }
       }
-      // not expressible (or already known): backtrack to the previous transfer, unless this plank already failed
+      // not expressible (or already known): backtrack to the previous transfer, unless this step already failed
       // the same way without a transit motion involved: then earlier actions do not change the outcome
       if (why.kind == TransferFailure::Kind::motion && !why.start_dependent) {
         if (std::find(start_independent.begin(), start_independent.end(), step) != start_independent.end())

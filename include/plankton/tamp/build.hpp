@@ -132,12 +132,7 @@ template <class M>
   const Pose W = pl.pose(scene.surface.z);
   const Vec3 dims(s.size.length, s.size.width, s.size.thickness);
   const auto grasps = box_grasps(dims, setup.gripper);
-  kinematics::IkOptions io;
-  io.budget = Budget::of_iterations(rs.ik_iterations);
-  io.budget.seconds = rs.ik_seconds;
-  io.fallback_attempts = rs.ik_fallback_attempts;
-  io.max_solutions = 8;
-  io.seed = seed;
+  const kinematics::IkOptions io = ik_options(rs, 8, seed);
   std::size_t bad = 0;
   for (const auto& p : s.planks) {
     const Pose target = W * p.pose;
@@ -472,7 +467,7 @@ template <class M>
           break;
         }
       }
-      // not expressible (or already known): backtrack to the previous transfer, unless this plank already failed
+      // not expressible (or already known): backtrack to the previous transfer, unless this step already failed
       // the same way without a transit motion involved: then earlier actions do not change the outcome
       if (why.kind == TransferFailure::Kind::motion && !why.start_dependent) {
         if (std::find(start_independent.begin(), start_independent.end(), step) != start_independent.end())

@@ -87,6 +87,18 @@ struct TransferFailure {
   bool start_dependent = true;
 };
 
+/// IK options of refinement and of the placement check: the settings' budget, wall-time cap and fallback cap.
+[[nodiscard]] inline kinematics::IkOptions ik_options(const RefineSettings& s, std::size_t max_solutions,
+                                                      std::uint64_t seed) noexcept {
+  kinematics::IkOptions io;
+  io.budget = Budget::of_iterations(s.ik_iterations);
+  io.budget.seconds = s.ik_seconds;
+  io.fallback_attempts = s.ik_fallback_attempts;
+  io.max_solutions = max_solutions;
+  io.seed = seed;
+  return io;
+}
+
 /// The refined geometry of one transfer: joint paths of the acting group and the grasp used.
 template <class M>
 struct TransferPlan {
@@ -321,12 +333,7 @@ template <class M>
   const GripperSpec& spec = setup.gripper;
   const Vec3 dims(plank.length, plank.width, plank.thickness);
   ShuffledGenerator<PlaceCandidate> candidates(ordered_candidates(dims, spec, req.target, s, req.seed), req.seed, false);
-  kinematics::IkOptions io;
-  io.budget = Budget::of_iterations(s.ik_iterations);
-  io.budget.seconds = s.ik_seconds;
-  io.fallback_attempts = s.ik_fallback_attempts;
-  io.max_solutions = 16;
-  io.seed = req.seed;
+  const kinematics::IkOptions io = ik_options(s, 16, req.seed);
   const collision::Geometry held = held_plank_geometry(plank, s);
   const collision::Geometry full = plank_geometry(plank);
   IkRejections put_why;
