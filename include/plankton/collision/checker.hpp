@@ -13,7 +13,8 @@
 ///
 /// Speed: no allocation per check (bodies, workspace and FCL objects are built once); links whose pose does
 /// not depend on the configuration (YuMi's body and the tucked arm) are placed once and their world check
-/// is cached per `World::version()`; link pairs whose relative pose is constant are never tested.
+/// is cached per `World::version()`; link pairs whose relative pose is constant are never tested; a moving
+/// body's pairs with static bodies are found through a static AABB tree over those bodies (detail/aabb_tree.hpp).
 ///
 /// **Thread safety:** a checker is mutable per query (FCL objects, workspace): use one per thread. Copying
 /// is cheap-ish (shares FCL geometries, rebuilds the world's tree).
@@ -30,6 +31,7 @@
 #include <vector>
 
 #include <plankton/collision/body.hpp>
+#include <plankton/collision/detail/aabb_tree.hpp>
 #include <plankton/collision/geometry.hpp>
 #include <plankton/collision/world.hpp>
 #include <plankton/core/error.hpp>
@@ -436,10 +438,10 @@ class RobotChecker {
       self_pairs_ = std::move(kept);
     }
     // hot-path grouping: pairs of two moving bodies are tested one by one; the pairs of a moving body with static
-    // bodies (YuMi's body and tucked arm) sit behind the union AABB of those static partners (fixed)
+    // bodies (YuMi's body and tucked arm) sit in a static AABB tree over those partners (their boxes are fixed),
+    // so a query visits only the partners near the moving body
     moving_pairs_.clear();
     groups_.clear();
-    group_pairs_.clear();
     {
       std::vector<std::vector<std::uint32_t>> partners(moving_count_);
       for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
@@ -452,16 +454,9 @@ class RobotChecker {
       }
       for (std::size_t i = 0; i < moving_count_; ++i) {
         if (partners[i].empty()) continue;
-        PairGroup g{i, aabbs_[std::max(self_pairs_[partners[i][0]].first, self_pairs_[partners[i][0]].second)],
-                    static_cast<std::uint32_t>(group_pairs_.size()), 0};
-        for (std::uint32_t p : partners[i]) {
-          const Aabb& b = aabbs_[std::max(self_pairs_[p].first, self_pairs_[p].second)];
-          g.box.lo = g.box.lo.cwiseMin(b.lo);
-          g.box.hi = g.box.hi.cwiseMax(b.hi);
-          group_pairs_.push_back(p);
-        }
-        g.end = static_cast<std::uint32_t>(group_pairs_.size());
-        groups_.push_back(g);
+        std::vector<Aabb> boxes;
+        for (std::uint32_t p : partners[i]) boxes.push_back(aabbs_[std::max(self_pairs_[p].first, self_pairs_[p].second)]);
+        groups_.push_back({i, detail::StaticAabbTree(partners[i], boxes)});
       }
     }
     // held objects ignore the gripper links and the link the TCP is fixed to
@@ -600,11 +595,15 @@ class RobotChecker {
       };
       for (std::uint32_t p : moving_pairs_)
         if (hit(p)) return false;
-      for (const PairGroup& g : groups_) {
-        if (!aabbs_[g.body].overlaps(g.box)) continue;  // far from every static partner
-        for (std::uint32_t k = g.begin; k < g.end; ++k)
-          if (hit(group_pairs_[k])) return false;
-      }
+      auto hit_overlapping = [&](std::uint32_t p) noexcept {  // AABBs known to overlap (tree query)
+        const auto [i, j] = self_pairs_[p];
+        ++counters_.narrowphase;
+        if (!intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
+        witness_self_ = p;
+        return true;
+      };
+      for (const PairGroup& g : groups_)
+        if (g.tree.any(aabbs_[g.body], hit_overlapping)) return false;
     } else if (settings_.self_collision && report) {  // report: pairs in their fixed order (deterministic names)
       for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
         const auto [i, j] = self_pairs_[p];
@@ -656,13 +655,11 @@ class RobotChecker {
   std::uint64_t static_world_version_ = std::numeric_limits<std::uint64_t>::max();
   bool static_world_ok_ = true;
   struct PairGroup {
-    std::size_t body;            // moving body
-    Aabb box;                    // union of its static partners' AABBs
-    std::uint32_t begin, end;    // range in group_pairs_
+    std::size_t body;             // moving body
+    detail::StaticAabbTree tree;  // self_pairs_ indices of its pairs with static bodies, over those bodies' AABBs
   };
   std::vector<std::uint32_t> moving_pairs_;  // self_pairs_ indices of moving-moving pairs
   std::vector<PairGroup> groups_;
-  std::vector<std::uint32_t> group_pairs_;   // self_pairs_ indices of moving-static pairs, grouped by moving body
   std::vector<Aabb> aabbs_;  // tight AABB of bodies_[k], contiguous (moving ones refreshed by place())
   std::vector<Aabb> world_boxes_;
   std::vector<const WorldObject*> world_objects_;

@@ -55,6 +55,33 @@ TEST_CASE("YuMi: the two arms collide at a constructed configuration, not at the
   CHECK(((r3.a == r.a && r3.b == r.b) || (r3.a == r.b && r3.b == r.a)));
 }
 
+TEST_CASE("YuMi and Fetch: the hot path (static-partner trees, witnesses) answers as explain() does on random states",
+          "[collision][yumi][fetch]") {
+  // explain() tests every pair in its fixed order, without the hot path's trees and witness shortcuts
+  World w;
+  w.add("work_table", Geometry::box(0.8, 1.2, 0.05), translation(0.55, 0, -0.125));
+  auto yumi = yumi_checker(Arm::left, w);
+  auto fetch = fetch_checker(w);
+  Rng rng(17);
+  int invalid_self = 0, n = 0;
+  for (int k = 0; k < 3000; ++k) {
+    YumiArm::Config q;
+    for (int i = 0; i < 7; ++i) q[i] = rng.uniform(yumi.robot().lower()[i], yumi.robot().upper()[i]);
+    const auto r = yumi.explain(q);
+    INFO(r.describe());
+    REQUIRE(yumi.is_valid(q) == r.valid());
+    invalid_self += r.violation == Violation::self;
+    kinematics::Fetch::Config f;
+    for (int i = 0; i < 8; ++i) f[i] = rng.uniform(fetch.robot().lower()[i], fetch.robot().upper()[i]);
+    const auto rf = fetch.explain(f);
+    INFO(rf.describe());
+    REQUIRE(fetch.is_valid(f) == rf.valid());
+    ++n;
+  }
+  CHECK(invalid_self > 100);  // the sample reaches self-collisions (both with the body and within the arm)
+  CHECK(n == 3000);
+}
+
 TEST_CASE("YuMi: allowed pairs are respected (robot ACM, SRDF pairs, runtime additions)", "[collision][yumi]") {
   const YumiArm y = yumi_planning_arm(Arm::left);
   auto c = yumi_checker(Arm::left, World{});
