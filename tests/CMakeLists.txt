@@ -21,6 +21,12 @@ function(plankton_test_dir dir name)
   endif()
   plankton_add_executable(NAME plankton-tests-${name} FLAVOUR test UNITY_BATCH 0
     SOURCES ${srcs} $<TARGET_OBJECTS:plankton_catch_main> LIBS Catch2::Catch2)
+  # *_standalone.cpp: a TU of its own (include order or macros that must not leak into the unity TU)
+  foreach(src IN LISTS srcs)
+    if(src MATCHES "_standalone\\.cpp$")
+      set_source_files_properties("${src}" PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
   target_include_directories(plankton-tests-${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   set_target_properties(plankton-tests-${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
   # --warn NoTests: a test name that ctest mangles (e.g. one containing ';') fails instead of passing empty

@@ -18,13 +18,29 @@
 #include <plankton/learning/image.hpp>
 #include <plankton/learning/traces.hpp>
 
-#if __has_include(<stb/stb_image_write.h>)
+// stb_image_write and a program's own copy of it: plankton compiles stb_image_write's implementation into the
+// including translation unit as static functions, except
+// - when the TU already included stb_image_write.h (its include guard is set): plankton uses that copy and the
+//   program's implementation;
+// - when STB_IMAGE_WRITE_IMPLEMENTATION is defined (the program's implementation TU): that implementation is used;
+// - when PLANKTON_NO_STB_IMAGE_WRITE_IMPLEMENTATION is defined: declarations only, the program links its own.
+// After plankton's static copy, STB_IMAGE_WRITE_IMPLEMENTATION is undefined again, so a later plain
+// #include of stb_image_write.h in the same TU only sees the guarded declarations. (A TU that includes plankton
+// first and then defines STB_IMAGE_WRITE_IMPLEMENTATION itself must define PLANKTON_NO_STB_IMAGE_WRITE_IMPLEMENTATION,
+// or include stb_image_write.h first.)
+#if defined(INCLUDE_STB_IMAGE_WRITE_H)
 #define PLANKTON_LEARNING_HAS_PNG 1
-#ifndef STB_IMAGE_WRITE_IMPLEMENTATION
+#elif __has_include(<stb/stb_image_write.h>)
+#define PLANKTON_LEARNING_HAS_PNG 1
+#if !defined(STB_IMAGE_WRITE_IMPLEMENTATION) && !defined(PLANKTON_NO_STB_IMAGE_WRITE_IMPLEMENTATION)
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
-#endif
 #include <stb/stb_image_write.h>
+#undef STB_IMAGE_WRITE_IMPLEMENTATION
+#undef STB_IMAGE_WRITE_STATIC
+#else
+#include <stb/stb_image_write.h>
+#endif
 #else
 #define PLANKTON_LEARNING_HAS_PNG 0
 #endif
