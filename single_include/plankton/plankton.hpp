@@ -7185,33 +7185,43 @@ struct Angle {
   Solutions<double, 4> s;
   const double scale = std::max({std::abs(a0), std::abs(a1), std::abs(b1), std::abs(a2), std::abs(b2)});
   if (!(scale > 0) || !std::isfinite(scale)) return s;
+  // f and its derivatives from one cos/sin pair (double-angle formulas)
   auto f = [&](double t) {
-    return a0 + a1 * std::cos(t) + b1 * std::sin(t) + a2 * std::cos(2 * t) + b2 * std::sin(2 * t);
+    const double c = std::cos(t), sn = std::sin(t);
+    return a0 + a1 * c + b1 * sn + a2 * (c * c - sn * sn) + b2 * (2 * sn * c);
   };
-  auto df = [&](double t) {
-    return -a1 * std::sin(t) + b1 * std::cos(t) - 2 * a2 * std::sin(2 * t) + 2 * b2 * std::cos(2 * t);
+  auto f_df = [&](double t) {  // (f, f')
+    const double c = std::cos(t), sn = std::sin(t), c2 = c * c - sn * sn, s2 = 2 * sn * c;
+    return std::array<double, 2>{a0 + a1 * c + b1 * sn + a2 * c2 + b2 * s2, -a1 * sn + b1 * c - 2 * a2 * s2 + 2 * b2 * c2};
   };
-  auto ddf = [&](double t) {
-    return -a1 * std::cos(t) - b1 * std::sin(t) - 4 * a2 * std::cos(2 * t) - 4 * b2 * std::sin(2 * t);
+  auto df_ddf = [&](double t) {  // (f', f'')
+    const double c = std::cos(t), sn = std::sin(t), c2 = c * c - sn * sn, s2 = 2 * sn * c;
+    return std::array<double, 2>{-a1 * sn + b1 * c - 2 * a2 * s2 + 2 * b2 * c2, -a1 * c - b1 * sn - 4 * a2 * c2 - 4 * b2 * s2};
   };
   constexpr int K = 64;
   constexpr double h = 2 * std::numbers::pi / K;
-  std::array<double, K + 1> fv{}, dv{};
-  {
-    // cos/sin of the grid by rotation recurrence (no trig calls): (c, s) = (cos ih, sin ih).
-    const double ch = std::cos(h), sh = std::sin(h);
-    double c = 1, sn = 0;
-    for (int i = 0; i < K; ++i) {
-      const double c2 = c * c - sn * sn, s2 = 2 * sn * c;
-      fv[static_cast<std::size_t>(i)] = a0 + a1 * c + b1 * sn + a2 * c2 + b2 * s2;
-      dv[static_cast<std::size_t>(i)] = -a1 * sn + b1 * c - 2 * a2 * s2 + 2 * b2 * c2;
-      const double cn = c * ch - sn * sh;
-      sn = sn * ch + c * sh;
-      c = cn;
+  // cos/sin of t and 2t on the grid t = i h, computed once (independent iterations: the loop below vectorises)
+  struct Grid {
+    std::array<double, K + 1> c, s, c2, s2;
+  };
+  static const Grid grid = [] {
+    Grid g{};
+    for (int i = 0; i <= K; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      g.c[k] = std::cos(i * h);
+      g.s[k] = std::sin(i * h);
+      g.c2[k] = std::cos(2 * i * h);
+      g.s2[k] = std::sin(2 * i * h);
     }
-    fv[K] = fv[0];
-    dv[K] = dv[0];
+    return g;
+  }();
+  std::array<double, K + 1> fv{}, dv{};
+  for (std::size_t i = 0; i < K; ++i) {
+    fv[i] = a0 + a1 * grid.c[i] + b1 * grid.s[i] + a2 * grid.c2[i] + b2 * grid.s2[i];
+    dv[i] = -a1 * grid.s[i] + b1 * grid.c[i] - 2 * a2 * grid.s2[i] + 2 * b2 * grid.c2[i];
   }
+  fv[K] = fv[0];  // the same point (t = 2 pi), bit-identical so no sign change is invented at the seam
+  dv[K] = dv[0];
   const double tol = 1e-10 * scale;
   const double m2 = std::abs(a1) + std::abs(b1) + 4 * (std::abs(a2) + std::abs(b2));  // bound on |f''|
   auto add = [&](double t) {
@@ -7221,11 +7231,11 @@ struct Angle {
       if (std::abs(std::remainder(t - s.v[static_cast<std::size_t>(j)], 2 * std::numbers::pi)) < 1e-8) return;
     s.push(t);
   };
-  // Root of g in [a, b] where g(a), g(b) differ in sign (safeguarded Newton/bisection; dg = g').
-  auto bracket = [&](auto&& g, auto&& dg, double a, double b, double ga, double gb) {
+  // Root of g in [a, b] where g(a), g(b) differ in sign (safeguarded Newton/bisection; g_dg(x) = (g, g')).
+  auto bracket = [&](auto&& g_dg, double a, double b, double ga, double gb) {
     double x = ga != gb ? a + (b - a) * ga / (ga - gb) : 0.5 * (a + b);
     for (int it = 0; it < 60; ++it) {
-      const double gx = g(x);
+      const auto [gx, d] = g_dg(x);
       if (std::abs(gx) <= 1e-15 * scale) break;
       if ((gx > 0) == (ga > 0)) {
         a = x;
@@ -7233,7 +7243,6 @@ struct Angle {
       } else {
         b = x;
       }
-      const double d = dg(x);
       double xn = d != 0 ? x - gx / d : 0.5 * (a + b);
       if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
       if (std::abs(xn - x) < 1e-15 * std::max(1.0, std::abs(x))) {
@@ -7252,7 +7261,7 @@ struct Angle {
       continue;
     }
     if (fb != 0 && (fa > 0) != (fb > 0)) {
-      add(bracket(f, df, a, b, fa, fb));
+      add(bracket(f_df, a, b, fa, fb));
       continue;
     }
     const double da = dv[static_cast<std::size_t>(i)], db = dv[static_cast<std::size_t>(i + 1)];
@@ -7260,13 +7269,13 @@ struct Angle {
     // |f - linear interpolant| <= h^2/8 max|f''| on the interval: far from zero at both ends, no root inside.
     if (std::min(std::abs(fa), std::abs(fb)) > h * h / 8 * m2) continue;
     // f keeps its sign at both ends but has an extremum inside: two close roots, a double root, or none.
-    const double xm = bracket(df, ddf, a, b, da, db);
+    const double xm = bracket(df_ddf, a, b, da, db);
     const double fm = f(xm);
     if (std::abs(fm) <= tol) {
       add(xm);
     } else if ((fm > 0) != (fa > 0)) {
-      add(bracket(f, df, a, xm, fa, fm));
-      add(bracket(f, df, xm, b, fm, fb));
+      add(bracket(f_df, a, xm, fa, fm));
+      add(bracket(f_df, xm, b, fm, fb));
     }
   }
   return s;
