@@ -21131,46 +21131,74 @@ inline int pddl_index(const std::string& obj) {
 
 }  // namespace detail
 
-/// Check that every plank's put-down has a collision-free IK solution for some arm and some grasp at
-/// placement `pl` (scene obstacles only). Returns the number of planks without one (0 = reachable).
+namespace detail {
+
+/// The planks of `s` whose put-down at placement `pl` has no collision-free IK solution for any arm and any
+/// grasp (scene obstacles only), in plank order; stops after the first one when `stop_at_first`. Candidates are
+/// tried best first (`ordered_candidates`: from above, holding high), so a reachable plank is usually settled by
+/// its first few IK calls; the set of candidates, hence the answer, does not depend on that order.
 template <class M>
-[[nodiscard]] std::size_t unreachable_planks(const RobotSetup<M>& setup, const WorkScene& scene, const keva::Structure& s,
-                                             const Placement& pl, const RefineSettings& rs, std::uint64_t seed,
-                                             std::vector<std::string>* names = nullptr) {
+[[nodiscard]] std::vector<std::string> unreachable_plank_names(const RobotSetup<M>& setup, const WorkScene& scene,
+                                                               const keva::Structure& s, const Placement& pl,
+                                                               const RefineSettings& rs, std::uint64_t seed,
+                                                               bool stop_at_first) {
   RefineWorld<M> world(setup, scene, rs);
   const Pose W = pl.pose(scene.surface.z);
   const Vec3 dims(s.size.length, s.size.width, s.size.thickness);
-  const auto grasps = box_grasps(dims, setup.gripper);
+  // the check's own grasp set: GraspSampling's defaults (3 offsets), not the refinement's denser one
+  RefineSettings check = rs;
+  check.grasp_offsets = GraspSampling{}.offsets;
+  check.grasp_offset_span = GraspSampling{}.offset_span;
   const kinematics::IkOptions io = ik_options(rs, 8, seed);
-  std::size_t bad = 0;
+  std::vector<std::string> bad;
   for (const auto& p : s.planks) {
     const Pose target = W * p.pose;
+    const std::vector<PlaceCandidate> cands = ordered_candidates(dims, setup.gripper, target, check, seed);
     bool ok = false;
     for (std::size_t g = 0; g < setup.groups.size() && !ok; ++g) {
-      for (const auto& gr : grasps) {
-        for (const Pose& S : box_symmetries()) {
-          auto& c = world.checker(static_cast<int>(g), gr.opening);
-          c.attach(p.name, held_plank_geometry(s.size, rs), gr.object_T_tcp.inverse());
-          IkRejections why;
-          if (!valid_ik(c, PlaceCandidate{gr, S}.put_tcp(target), setup.groups[g].home, 1, io, why).empty()) {
-            ok = true;
-            break;
-          }
+      for (const PlaceCandidate& cand : cands) {
+        auto& c = world.checker(static_cast<int>(g), cand.grasp.opening);
+        c.attach(p.name, held_plank_geometry(s.size, rs), cand.grasp.object_T_tcp.inverse());
+        IkRejections why;
+        if (!valid_ik(c, cand.put_tcp(target), setup.groups[g].home, 1, io, why).empty()) {
+          ok = true;
+          break;
         }
-        if (ok) break;
       }
     }
     if (!ok) {
-      ++bad;
-      if (names) names->push_back(p.name);
+      bad.push_back(p.name);
+      if (stop_at_first) break;
     }
   }
   return bad;
 }
 
+}  // namespace detail
+
+/// Check that every plank's put-down has a collision-free IK solution for some arm and some grasp at
+/// placement `pl` (scene obstacles only). Returns the number of planks without one (0 = reachable) and, if
+/// `names` is given, appends their names.
+template <class M>
+[[nodiscard]] std::size_t unreachable_planks(const RobotSetup<M>& setup, const WorkScene& scene, const keva::Structure& s,
+                                             const Placement& pl, const RefineSettings& rs, std::uint64_t seed,
+                                             std::vector<std::string>* names = nullptr) {
+  const auto bad = detail::unreachable_plank_names(setup, scene, s, pl, rs, seed, false);
+  if (names) names->insert(names->end(), bad.begin(), bad.end());
+  return bad.size();
+}
+
+/// True when every plank's put-down at placement `pl` is reachable (`unreachable_planks` is 0); stops at the
+/// first plank that is not.
+template <class M>
+[[nodiscard]] bool all_planks_reachable(const RobotSetup<M>& setup, const WorkScene& scene, const keva::Structure& s,
+                                        const Placement& pl, const RefineSettings& rs, std::uint64_t seed) {
+  return detail::unreachable_plank_names(setup, scene, s, pl, rs, seed, true).empty();
+}
+
 /// Acceptable automatic placements, lazily and in a fixed order: the nominal one, the nominal position turned
 /// by a quarter turn either way and by a half turn, then `samples` seeded samples of the work surface area
-/// (x, y, yaw); a placement is acceptable when every put-down is reachable (`unreachable_planks` is 0). Each
+/// (x, y, yaw); a placement is acceptable when every put-down is reachable (`all_planks_reachable`). Each
 /// `next` resumes where the previous one stopped, so a retry never re-checks earlier placements.
 template <class M>
 class PlacementSearch {
@@ -21190,7 +21218,7 @@ class PlacementSearch {
                                                  rng_.uniform(scene_.surface.min.y(), scene_.surface.max.y()),
                                                  rng_.uniform(-3.14159265358979, 3.14159265358979)};
       ++k_;
-      if (unreachable_planks(setup_, scene_, s_, p, rs_, seed_) == 0) return p;
+      if (all_planks_reachable(setup_, scene_, s_, p, rs_, seed_)) return p;
     }
     return std::nullopt;
   }
