@@ -21868,6 +21868,8 @@ struct ResultReader {
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -22000,6 +22002,21 @@ class Replayer {
         if (hits[p] < 0.95 * n_samples) kept.push_back(pairs_[p]);
       pairs_ = std::move(kept);
     }
+    // link-level culling for the hot loop: the pairs grouped by their two links, tested only when the links'
+    // boxes (unions of their bodies' AABBs) overlap; the ungrouped, ordered list names the pair on a collision
+    {
+      std::map<std::pair<int, int>, std::vector<std::uint32_t>> by_links;
+      for (std::size_t p = 0; p < pairs_.size(); ++p) {
+        const int a = bodies_[pairs_[p].first].link, b = bodies_[pairs_[p].second].link;
+        by_links[{std::min(a, b), std::max(a, b)}].push_back(static_cast<std::uint32_t>(p));
+      }
+      for (const auto& [links, ps] : by_links) {
+        link_pairs_.push_back({links.first, links.second, static_cast<std::uint32_t>(grouped_.size()), 0});
+        grouped_.insert(grouped_.end(), ps.begin(), ps.end());
+        link_pairs_.back().end = static_cast<std::uint32_t>(grouped_.size());
+      }
+      link_boxes_.resize(static_cast<std::size_t>(m_.link_count()));
+    }
     // ---- world -----------------------------------------------------------------------------------------
     for (const auto& o : f_.scene.objects) world_.add(o.id, o.geometry, o.pose);
     return true;
@@ -22026,10 +22043,38 @@ class Replayer {
     return -1;
   }
 
-  /// Place every body at q.
+  /// Place every body at q (and update the link boxes).
   void place(const Eigen::VectorXd& q) {
     m_.fk(config(q), ws_);
-    for (auto& b : bodies_) b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    for (auto& box : link_boxes_) box = {Vec3::Constant(inf), Vec3::Constant(-inf)};
+    for (auto& b : bodies_) {
+      b.body.set_pose(ws_.link_pose(b.link) * b.origin);
+      auto& box = link_boxes_[static_cast<std::size_t>(b.link)];
+      box.lo = box.lo.cwiseMin(b.body.aabb().lo);
+      box.hi = box.hi.cwiseMax(b.body.aabb().hi);
+    }
+  }
+
+  /// The first colliding self pair in the fixed pair order, "link_a vs link_b" (after place()); empty if none.
+  /// Every pair is tested (no culling): the reference `any_self_collision` must agree with.
+  std::string first_self_collision() const {
+    for (const auto& [i, j] : pairs_)
+      if (collision::intersect(bodies_[i].body, bodies_[j].body))
+        return std::string(m_.link(bodies_[i].link).name) + " vs " + std::string(m_.link(bodies_[j].link).name);
+    return {};
+  }
+
+  /// Whether some self pair collides (after place()): link pairs whose boxes overlap, then their body pairs.
+  bool any_self_collision() const noexcept {
+    for (const auto& lp : link_pairs_) {
+      if (!link_boxes_[static_cast<std::size_t>(lp.a)].overlaps(link_boxes_[static_cast<std::size_t>(lp.b)])) continue;
+      for (std::uint32_t k = lp.begin; k < lp.end; ++k) {
+        const auto& [i, j] = pairs_[grouped_[k]];
+        if (collision::intersect(bodies_[i].body, bodies_[j].body)) return true;
+      }
+    }
+    return false;
   }
 
   struct Held {
@@ -22044,9 +22089,7 @@ class Replayer {
     place(q);
     for (const auto& b : bodies_)
       if (const auto* hit = world_.first_hit(b.body)) return std::string(m_.link(b.link).name) + " vs " + hit->id;
-    for (const auto& [i, j] : pairs_)
-      if (collision::intersect(bodies_[i].body, bodies_[j].body))
-        return std::string(m_.link(bodies_[i].link).name) + " vs " + std::string(m_.link(bodies_[j].link).name);
+    if (any_self_collision()) return first_self_collision();
     if (held) {
       const Pose P = tcp(static_cast<std::size_t>(held->arm)) * held->tcp_T_plank;
       collision::Body hb(plank, P);
@@ -22085,6 +22128,13 @@ class Replayer {
   std::vector<ArmInfo> arms_;
   std::vector<LinkBody> bodies_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
+  struct LinkPair {
+    int a, b;                   // the two links
+    std::uint32_t begin, end;   // their pairs: grouped_[begin, end) (indices into pairs_)
+  };
+  std::vector<LinkPair> link_pairs_;
+  std::vector<std::uint32_t> grouped_;
+  std::vector<collision::Aabb> link_boxes_;  // per link: union of its bodies' AABBs (empty box when it has none)
   collision::World world_;
 };
 

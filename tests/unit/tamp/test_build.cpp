@@ -162,6 +162,35 @@ TEST_CASE("verify catches tampered results", "[tamp][verify]") {
   }
 }
 
+TEST_CASE("verify's link-level culling finds exactly the self-collisions the full pair scan finds", "[tamp][verify]") {
+  const auto s = keva::make_structure("pi");
+  const auto setup = yumi_setup();
+  const BuildResult r = build(s, setup);
+  REQUIRE(r.stats.success);
+  const ResultFile f = round_trip(r, setup, s);
+  VerifySettings vs;
+  VerifyReport rep;
+  tamp::detail::Replayer<kinematics::Yumi> rp(kinematics::Yumi{}, f, vs, rep);
+  REQUIRE(rp.run());
+  const auto& model = rp.model();
+  Rng rng(3);
+  int colliding = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const auto qm = model.random_config(rng);  // model order -> the result file's joint order
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(f.joint_names.size()));
+    for (int i = 0; i < model.num_dof(); ++i)
+      for (std::size_t c = 0; c < f.joint_names.size(); ++c)
+        if (f.joint_names[c] == model.joint_names()[static_cast<std::size_t>(i)]) q[static_cast<Eigen::Index>(c)] = qm[i];
+    rp.place(q);
+    const std::string full = rp.first_self_collision();
+    INFO(full);
+    REQUIRE(rp.any_self_collision() == !full.empty());
+    colliding += !full.empty();
+  }
+  CHECK(colliding > 100);  // random configurations of both arms collide often: the comparison is not vacuous
+  CHECK(colliding < 1900);
+}
+
 TEST_CASE("impossible inputs give clear failures", "[tamp][build]") {
   const auto s = keva::make_structure("pi");
   const auto setup = yumi_setup();
