@@ -27,6 +27,15 @@ ResultFile round_trip(const BuildResult& r, const RobotSetup<M>& setup, const ke
   return parse_result(result_json(r, setup, default_scene(setup.kind, s.size), s).dump(), "result.json");
 }
 
+/// The result file of a successful build of pi with `setup` (seed 1), read back from its JSON.
+template <class M>
+ResultFile built_pi(const RobotSetup<M>& setup) {
+  const auto s = keva::make_structure("pi");
+  const BuildResult r = build(s, setup);
+  REQUIRE(r.stats.success);
+  return round_trip(r, setup, s);
+}
+
 template <class M>
 void require_built_and_verified(const keva::Structure& s, const RobotSetup<M>& setup, std::uint64_t seed = 1) {
   BuildOptions o;
@@ -134,11 +143,7 @@ TEST_CASE("same seed, same result", "[tamp][build]") {
 }
 
 TEST_CASE("verify catches tampered results", "[tamp][verify]") {
-  const auto s = keva::make_structure("pi");
-  const auto setup = fetch_setup();
-  const BuildResult r = build(s, setup);
-  REQUIRE(r.stats.success);
-  const ResultFile good = round_trip(r, setup, s);
+  const ResultFile good = built_pi(fetch_setup());
   REQUIRE(verify_result(good).ok);
   {  // a target moved by 5 mm: the plank is no longer released at its target
     ResultFile f = good;
@@ -163,11 +168,7 @@ TEST_CASE("verify catches tampered results", "[tamp][verify]") {
 }
 
 TEST_CASE("verify's link-level culling finds exactly the self-collisions the full pair scan finds", "[tamp][verify]") {
-  const auto s = keva::make_structure("pi");
-  const auto setup = yumi_setup();
-  const BuildResult r = build(s, setup);
-  REQUIRE(r.stats.success);
-  const ResultFile f = round_trip(r, setup, s);
+  const ResultFile f = built_pi(yumi_setup());
   VerifySettings vs;
   VerifyReport rep;
   tamp::detail::Replayer<kinematics::Yumi> rp(kinematics::Yumi{}, f, vs, rep);
