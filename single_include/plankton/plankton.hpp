@@ -14329,24 +14329,16 @@ class RobotChecker {
     if (!static_world_ok_ && !report) return false;
     // self-collision
     if (settings_.self_collision && !report) {
-      auto hit = [&](std::uint32_t p) noexcept {
+      auto hit_overlapping = [&](std::uint32_t p) noexcept {  // narrowphase of a pair whose AABBs overlap
         const auto [i, j] = self_pairs_[p];
-        if (!aabbs_[i].overlaps(aabbs_[j])) return false;
         ++counters_.narrowphase;
         if (!intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
         witness_self_ = p;
         return true;
       };
       for (std::uint32_t p : moving_pairs_)
-        if (hit(p)) return false;
-      auto hit_overlapping = [&](std::uint32_t p) noexcept {  // AABBs known to overlap (tree query)
-        const auto [i, j] = self_pairs_[p];
-        ++counters_.narrowphase;
-        if (!intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
-        witness_self_ = p;
-        return true;
-      };
-      for (const PairGroup& g : groups_)
+        if (aabbs_[self_pairs_[p].first].overlaps(aabbs_[self_pairs_[p].second]) && hit_overlapping(p)) return false;
+      for (const PairGroup& g : groups_)  // the tree reports only partners whose AABB overlaps the body's
         if (g.tree.any(aabbs_[g.body], hit_overlapping)) return false;
     } else if (settings_.self_collision && report) {  // report: pairs in their fixed order (deterministic names)
       for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
@@ -21129,10 +21121,6 @@ inline int pddl_index(const std::string& obj) {
   }
 }
 
-}  // namespace detail
-
-namespace detail {
-
 /// The planks of `s` whose put-down at placement `pl` has no collision-free IK solution for any arm and any
 /// grasp (scene obstacles only), in plank order; stops after the first one when `stop_at_first`. Candidates are
 /// tried best first (`ordered_candidates`: from above, holding high), so a reachable plank is usually settled by
@@ -21150,6 +21138,7 @@ template <class M>
   check.grasp_offsets = GraspSampling{}.offsets;
   check.grasp_offset_span = GraspSampling{}.offset_span;
   const kinematics::IkOptions io = ik_options(rs, 8, seed);
+  const collision::Geometry held = held_plank_geometry(s.size, rs);
   std::vector<std::string> bad;
   for (const auto& p : s.planks) {
     const Pose target = W * p.pose;
@@ -21158,7 +21147,7 @@ template <class M>
     for (std::size_t g = 0; g < setup.groups.size() && !ok; ++g) {
       for (const PlaceCandidate& cand : cands) {
         auto& c = world.checker(static_cast<int>(g), cand.grasp.opening);
-        c.attach(p.name, held_plank_geometry(s.size, rs), cand.grasp.object_T_tcp.inverse());
+        c.attach(p.name, held, cand.grasp.object_T_tcp.inverse());
         IkRejections why;
         if (!valid_ik(c, cand.put_tcp(target), setup.groups[g].home, 1, io, why).empty()) {
           ok = true;

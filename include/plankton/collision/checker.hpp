@@ -585,24 +585,16 @@ class RobotChecker {
     if (!static_world_ok_ && !report) return false;
     // self-collision
     if (settings_.self_collision && !report) {
-      auto hit = [&](std::uint32_t p) noexcept {
+      auto hit_overlapping = [&](std::uint32_t p) noexcept {  // narrowphase of a pair whose AABBs overlap
         const auto [i, j] = self_pairs_[p];
-        if (!aabbs_[i].overlaps(aabbs_[j])) return false;
         ++counters_.narrowphase;
         if (!intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
         witness_self_ = p;
         return true;
       };
       for (std::uint32_t p : moving_pairs_)
-        if (hit(p)) return false;
-      auto hit_overlapping = [&](std::uint32_t p) noexcept {  // AABBs known to overlap (tree query)
-        const auto [i, j] = self_pairs_[p];
-        ++counters_.narrowphase;
-        if (!intersect(bodies_[i].body, bodies_[j].body, settings_.narrowphase)) return false;
-        witness_self_ = p;
-        return true;
-      };
-      for (const PairGroup& g : groups_)
+        if (aabbs_[self_pairs_[p].first].overlaps(aabbs_[self_pairs_[p].second]) && hit_overlapping(p)) return false;
+      for (const PairGroup& g : groups_)  // the tree reports only partners whose AABB overlaps the body's
         if (g.tree.any(aabbs_[g.body], hit_overlapping)) return false;
     } else if (settings_.self_collision && report) {  // report: pairs in their fixed order (deterministic names)
       for (std::size_t p = 0; p < self_pairs_.size(); ++p) {

@@ -120,10 +120,6 @@ inline int pddl_index(const std::string& obj) {
   }
 }
 
-}  // namespace detail
-
-namespace detail {
-
 /// The planks of `s` whose put-down at placement `pl` has no collision-free IK solution for any arm and any
 /// grasp (scene obstacles only), in plank order; stops after the first one when `stop_at_first`. Candidates are
 /// tried best first (`ordered_candidates`: from above, holding high), so a reachable plank is usually settled by
@@ -141,6 +137,7 @@ template <class M>
   check.grasp_offsets = GraspSampling{}.offsets;
   check.grasp_offset_span = GraspSampling{}.offset_span;
   const kinematics::IkOptions io = ik_options(rs, 8, seed);
+  const collision::Geometry held = held_plank_geometry(s.size, rs);
   std::vector<std::string> bad;
   for (const auto& p : s.planks) {
     const Pose target = W * p.pose;
@@ -149,7 +146,7 @@ template <class M>
     for (std::size_t g = 0; g < setup.groups.size() && !ok; ++g) {
       for (const PlaceCandidate& cand : cands) {
         auto& c = world.checker(static_cast<int>(g), cand.grasp.opening);
-        c.attach(p.name, held_plank_geometry(s.size, rs), cand.grasp.object_T_tcp.inverse());
+        c.attach(p.name, held, cand.grasp.object_T_tcp.inverse());
         IkRejections why;
         if (!valid_ik(c, cand.put_tcp(target), setup.groups[g].home, 1, io, why).empty()) {
           ok = true;
