@@ -229,6 +229,23 @@ if(PLANKTON_BUILD_APPS)
   endif()
 endif()
 
+# plankton_compiled: the optional compiled library (src/, include/plankton/tamp/compiled.hpp): the TAMP pipeline
+# instantiated once for YuMi, Fetch and robots from files. Our programs and tests that build or verify link it, so
+# they do not re-instantiate the pipeline per translation unit; the headers stay header-only for everyone else.
+option(PLANKTON_COMPILED_LIBRARY "Build the compiled TAMP library our programs, tests and examples link (extern templates)" ON)
+if(PLANKTON_COMPILED_LIBRARY AND PLANKTON_HAS_FCL AND PLANKTON_HAS_KEVA
+   AND (PLANKTON_BUILD_TESTS OR PLANKTON_HAS_APPS OR PLANKTON_BUILD_EXAMPLES OR PLANKTON_BUILD_BENCH))
+  plankton_make_all_target()
+  add_library(plankton_compiled STATIC src/tamp_yumi.cpp src/tamp_fetch.cpp src/tamp_file_robot.cpp)
+  target_link_libraries(plankton_compiled PUBLIC plankton_all)
+  target_compile_definitions(plankton_compiled PUBLIC PLANKTON_COMPILED_LIBRARY=1)
+  plankton_target_defaults(plankton_compiled)
+  plankton_pch_target(app _pch)  # the programs' precompiled header (Eigen, FCL, the standard library)
+  target_precompile_headers(plankton_compiled REUSE_FROM ${_pch})
+  message(STATUS "plankton: compiled TAMP library ON (PLANKTON_COMPILED_LIBRARY; -DPLANKTON_COMPILED_LIBRARY=OFF "
+                 "builds everything header-only)")
+endif()
+
 if(PLANKTON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -72,7 +72,7 @@ set(_programs plankton_cli)
 
 # plankton-tamp: build, verify, experiment, motion (FCL); `plankton build ...` runs `plankton-tamp build ...`
 if(_with_tamp)
-  plankton_add_executable(NAME plankton_tamp FLAVOUR app UNITY_BATCH 3
+  plankton_add_executable(NAME plankton_tamp FLAVOUR app UNITY_BATCH 3 COMPILED
                           SOURCES "${_dir}/main.cpp" ${_tamp_cmds} "${_dir}/cmd_structure.cpp" ${_viewer_page} LIBS CLI11::CLI11)
   set_target_properties(plankton_tamp PROPERTIES OUTPUT_NAME plankton-tamp RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
   list(APPEND _programs plankton_tamp)

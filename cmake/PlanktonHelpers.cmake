@@ -100,15 +100,19 @@ function(plankton_pch_target flavour out_var)
   set(${out_var} ${name} PARENT_SCOPE)
 endfunction()
 
-# plankton_add_executable(NAME <target> FLAVOUR app|front|test SOURCES ... [UNITY_BATCH n] [LIBS ...])
+# plankton_add_executable(NAME <target> FLAVOUR app|front|test SOURCES ... [UNITY_BATCH n] [LIBS ...] [COMPILED])
+# COMPILED: link plankton_compiled when it is built (targets that build or verify: tamp/compiled.hpp).
 # UNITY_BATCH: with PLANKTON_UNITY_BUILD, compile the sources as unity TUs of n files (0: one TU). The heavy
 # headers (Eigen, FCL, the planners) are then parsed and instantiated once per batch, not once per file.
 function(plankton_add_executable)
-  cmake_parse_arguments(A "" "NAME;FLAVOUR;UNITY_BATCH" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(A "COMPILED" "NAME;FLAVOUR;UNITY_BATCH" "SOURCES;LIBS" ${ARGN})
   plankton_pch_target(${A_FLAVOUR} pch)
   plankton_flavour_libs(${A_FLAVOUR} libs)
   add_executable(${A_NAME} ${A_SOURCES})
   target_link_libraries(${A_NAME} PRIVATE ${libs} ${A_LIBS})
+  if(A_COMPILED AND TARGET plankton_compiled)
+    target_link_libraries(${A_NAME} PRIVATE plankton_compiled)
+  endif()
   plankton_target_defaults(${A_NAME})
   target_precompile_headers(${A_NAME} REUSE_FROM ${pch})
   if(PLANKTON_UNITY_BUILD AND DEFINED A_UNITY_BATCH)

@@ -16,13 +16,19 @@ set(_needs_keva keva tamp viewer)
 set(_needs_learning learning)
 set(_needs_mujoco physics)
 set(_needs_yaml moveit)
+# Modules whose tests build or verify structures: they link plankton_compiled (tamp/compiled.hpp).
+set(_builds_structures tamp physics)
 
 function(plankton_test_dir dir name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${dir}/*.cpp")
   if(NOT srcs)
     return()
   endif()
-  plankton_add_executable(NAME plankton-tests-${name} FLAVOUR test UNITY_BATCH 0
+  set(compiled)
+  if(name IN_LIST _builds_structures)
+    set(compiled COMPILED)
+  endif()
+  plankton_add_executable(NAME plankton-tests-${name} FLAVOUR test UNITY_BATCH 0 ${compiled}
     SOURCES ${srcs} $<TARGET_OBJECTS:plankton_catch_main> LIBS Catch2::Catch2)
   # *_standalone.cpp: a TU of its own (include order or macros that must not leak into the unity TU)
   foreach(src IN LISTS srcs)

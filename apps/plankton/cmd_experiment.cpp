@@ -204,6 +204,7 @@ struct ExperimentOptions {
   std::vector<std::string> structures{"tower", "pi", "spiral-tower", "bridge"};
   long long runs = 20, jobs = 1, seed0 = 1, shard_i = 0, shard_n = 1;
   std::string robot = "yumi", timeout = "300", shard = "0/1", out_dir, planner = "rrtconnect";
+  std::string robot_config;  ///< --robot-config FILE.yaml: every build uses that robot (runs.csv robot = the file)
   tamp::TimingSettings timing;  ///< --speed-scale, --accel-scale, --control-period (passed on to every build)
   bool simulate = false;
 };
@@ -233,7 +234,11 @@ cli::Run setup_experiment(CLI::App& app) {
       ->delimiter(',')
       ->expected(1, CLI::detail::expected_max_vector_size);
   app.add_option("--runs", o->runs, "runs per structure (default 20)")->option_text("N >= 1")->check(cli::integer_in(1, 1000000));
-  cli::add_choice(app, "--robot", o->robot, {"yumi", "fetch"}, "robot (default yumi)");
+  auto* robot_opt = cli::add_choice(app, "--robot", o->robot, {"yumi", "fetch"}, "robot (default yumi)");
+  app.add_option("--robot-config", o->robot_config, "a robot from files: its configuration YAML, passed on to every build (docs/robots.md)")
+      ->option_text("FILE.yaml")
+      ->check(CLI::ExistingFile)
+      ->excludes(robot_opt);
   app.add_option("--timeout", o->timeout, "time budget per run in seconds (default 300)")->option_text("S > 0")->check(cli::above(0));
   app.add_option("--jobs", o->jobs, "runs in parallel (default 1)")->option_text("N >= 1")->check(cli::integer_in(1, 1024));
   app.add_option("--shard", o->shard, "only runs k with k mod N == I (0-based; for cluster job arrays; default 0/1)")
@@ -269,7 +274,8 @@ cli::ExitCode run_experiment(const ExperimentOptions& o) {
     return s;
   }();
   const long long shard_i = o.shard_i, shard_n = o.shard_n;
-  const std::string &robot = o.robot, &timeout = o.timeout, &shard = o.shard, &out_dir = o.out_dir, &planner = o.planner;
+  const std::string robot = o.robot_config.empty() ? o.robot : fs::path(o.robot_config).string();
+  const std::string &timeout = o.timeout, &shard = o.shard, &out_dir = o.out_dir, &planner = o.planner;
   std::vector<std::string> names;
   for (const auto& n : o.structures)
     if (!n.empty()) names.push_back(n);
@@ -306,8 +312,13 @@ cli::ExitCode run_experiment(const ExperimentOptions& o) {
     while (next < planned.size() && static_cast<long long>(running.size()) < o.jobs) {
       Run& r = planned[next];
       fs::create_directories(r.dir);
-      std::vector<std::string> a{"build", r.structure, "--robot", robot, "--seed", std::to_string(r.seed), "--timeout", timeout,
+      std::vector<std::string> a{"build", r.structure, "--seed", std::to_string(r.seed), "--timeout", timeout,
                                  "--planner", planner, "--out", r.dir.string()};
+      if (o.robot_config.empty()) {
+        a.insert(a.end(), {"--robot", robot});
+      } else {
+        a.insert(a.end(), {"--robot-config", o.robot_config});
+      }
       for (const auto& t : cmd_timing::timing_args(o.timing)) a.push_back(t);
       running[spawn(exe, a, r.dir / "log.txt")] = {next, std::chrono::steady_clock::now(), false};
       ++next;
@@ -366,7 +377,7 @@ cli::ExitCode run_experiment(const ExperimentOptions& o) {
   {
     std::ofstream f(fs::path(out_dir) / "summary.md");
     f << "# plankton experiment (" << robot << ")\n\n"
-      << "`plankton experiment --structures " << structures << " --runs " << o.runs << " --robot " << robot << " --timeout " << timeout
+      << "`plankton experiment --structures " << structures << " --runs " << o.runs << (o.robot_config.empty() ? " --robot " : " --robot-config ") << robot << " --timeout " << timeout
       << " --seed " << o.seed0 << " --planner " << planner << (shard_n > 1 ? " --shard " + shard : std::string()) << [&] {
            std::string t;
            for (const auto& a : cmd_timing::timing_args(o.timing)) t += " " + a;

@@ -20,3 +20,4 @@
 #include <plankton/tamp/verify.hpp>
 #include <plankton/tamp/file_robot.hpp>  // empty unless PLANKTON_WITH_YAML and PLANKTON_WITH_URDF
 #include <plankton/tamp/structure_input.hpp>
+#include <plankton/tamp/compiled.hpp>  // extern template declarations when plankton::compiled is linked

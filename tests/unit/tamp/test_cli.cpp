@@ -147,3 +147,25 @@ TEST_CASE("plankton experiment writes runs.csv, summary.md and times.svg", "[tam
   REQUIRE(run_command(program().string() + " experiment --structures nope --out " + out.string(), dir).code == 3);
   REQUIRE(run_command(program().string() + " experiment --structures pi --shard 2/2 --out " + out.string(), dir).code == 2);
 }
+
+TEST_CASE("plankton experiment --robot-config builds every run with the robot from files", "[tamp][cli][file_robot]") {
+  PLANKTON_REQUIRE_PROGRAM();
+  PLANKTON_REQUIRE_SHARED("robots/panda/panda.urdf");
+  const auto dir = plankton::test::scratch_dir("experiment-robot-config");
+  const auto out = dir / "exp";
+  const std::string yaml = (plankton::test::source_dir() / "examples/robots/panda.yaml").string();
+  // the Panda's pi builds but does not pass verify yet (docs/robots.md, "Limits"): the exit code says "some run failed"
+  const auto r = run_command(program().string() + " experiment --structures pi --runs 1 --robot-config " + yaml + " --out " + out.string(), dir);
+  INFO(r.out << r.err);
+  REQUIRE((r.code == 0 || r.code == 1));
+  const std::string csv = read_text(out / "runs.csv");
+  const auto line = csv.substr(csv.find('\n') + 1);
+  CHECK(line.rfind("pi," + yaml + ",1,3,", 0) == 0);
+  const nlohmann::json j = nlohmann::json::parse(read_text(out / "runs" / "pi-s1" / "result.json"));
+  CHECK(j["robot"]["name"] == "panda");
+  CHECK(j["stats"]["success"] == true);
+  CHECK(read_text(out / "summary.md").find("--robot-config " + yaml) != std::string::npos);
+  // --robot and --robot-config exclude each other; a missing file is a usage error
+  CHECK(run_command(program().string() + " experiment --structures pi --robot fetch --robot-config " + yaml + " --out " + out.string(), dir).code == 2);
+  CHECK(run_command(program().string() + " experiment --structures pi --robot-config nope.yaml --out " + out.string(), dir).code == 2);
+}
