@@ -212,6 +212,9 @@ if(PLANKTON_WITH_MUJOCO)
     message(WARNING "plankton: the physics module needs the keva module, which is disabled; 'plankton simulate' "
                     "exits with error plankton.physics.unavailable")
   endif()
+else()
+  message(STATUS "plankton: physics module OFF (PLANKTON_WITH_MUJOCO=OFF): 'plankton simulate', 'plankton structure "
+                 "simulate' and --simulate exit with error plankton.physics.unavailable")
 endif()
 
 # ---------------------------------------------------------------------------
