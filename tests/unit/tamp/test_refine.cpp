@@ -5,6 +5,9 @@
 
 #include <plankton/tamp.hpp>
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -112,4 +115,72 @@ TEST_CASE("refine_transfer: failures are classified for the abstract model", "[t
     REQUIRE_FALSE(refine_transfer(f.world, f.setup, f.plank, req, f.settings, clock, why));
     REQUIRE(why.kind == TransferFailure::Kind::budget);
   }
+}
+
+// Issue 17: in MuJoCo a carried plank that passes a placed plank closer than the planner checked pushes it (the
+// carried plank is driven rigidly): spiral-tower:24 on Fetch, seed 1, knocked p5 by 2.30 mm when the transfer was
+// checked with the held plank 0.5 mm *smaller* per side (`plank_margin`, meant for the touching contacts of a
+// put-down). The transfer motion must keep the carried plank clear of placed planks. The test plans a transfer in
+// free space, puts a placed block 0.2 mm into the carried plank's sweep (under its lowest corner in the middle of
+// the longest transfer segment), plans again with the same seed, and measures the new transfer's closest approach
+// to it at a resolution five times finer than the planner's, with the plank at its full size. A transfer checked
+// with the shrunk plank keeps the old path and overlaps by 0.2 mm.
+namespace {
+
+/// Closest approach of the full-size carried plank to `placed` along `path` (checked every `step` rad).
+template <class M>
+double carried_clearance(const M& m, const std::vector<typename M::Config>& path, const BoxGrasp& grasp,
+                         const keva::PlankSize& plank, const collision::World& placed, double step) {
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const auto n = std::max<std::int64_t>(1, motion::segment_steps(path[i], path[i + 1], step));
+    for (std::int64_t k = 0; k <= n; ++k) {
+      const auto q = (path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / static_cast<double>(n))).eval();
+      const collision::Body carried(plank_geometry(plank), held_object_pose(m.tcp(q), grasp));
+      closest = std::min(closest, placed.distance(carried, "p1").distance);
+    }
+  }
+  return closest;
+}
+
+}  // namespace
+
+TEST_CASE("refine_transfer: the carried plank keeps clear of placed planks in the transfer (issue 17)", "[tamp][refine]") {
+  Fixture free_space;
+  const Pose target = free_space.table_target(0.62, 0.0);
+  BudgetClock clock = Budget::of_seconds(30).start();
+  TransferFailure why;
+  const auto first = refine_transfer(free_space.world, free_space.setup, free_space.plank, free_space.request(target),
+                                     free_space.settings, clock, why);
+  INFO(why.detail);
+  REQUIRE(first);
+  // the lowest corner of the carried plank in the middle of the longest transfer segment
+  const auto& m = free_space.setup.groups[0].model;
+  const auto& tr = first->transfer;
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i + 1 < tr.size(); ++i)
+    if ((tr[i + 1] - tr[i]).norm() > (tr[longest + 1] - tr[longest]).norm()) longest = i;
+  const auto mid = ((tr[longest] + tr[longest + 1]) / 2).eval();
+  const Pose carried = held_object_pose(m.tcp(mid), first->grasp);
+  const keva::PlankSize& P = free_space.plank;
+  Vec3 low(0, 0, std::numeric_limits<double>::infinity());
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 corner = carried * Vec3((c & 1 ? 0.5 : -0.5) * P.length, (c & 2 ? 0.5 : -0.5) * P.width, (c & 4 ? 0.5 : -0.5) * P.thickness);
+    if (corner.z() < low.z()) low = corner;
+  }
+  // a placed block (10 mm cube: it reaches only that corner, not the fingers) whose top is 0.2 mm above it
+  const collision::Geometry obstacle = collision::Geometry::box(0.01, 0.01, 0.01);
+  const Pose obstacle_pose = translation(low.x(), low.y(), low.z() + 0.0002 - 0.005);
+  collision::World placed;
+  placed.add("p0", obstacle, obstacle_pose);
+  REQUIRE(carried_clearance(m, tr, first->grasp, P, placed, free_space.settings.resolution / 5) <= 0);
+
+  Fixture f;
+  f.world.add({"p0", obstacle, obstacle_pose, true});
+  const auto plan = refine_transfer(f.world, f.setup, f.plank, f.request(target), f.settings, clock, why);
+  REQUIRE(plan);
+  const double closest = carried_clearance(m, plan->transfer, plan->grasp, P, placed, f.settings.resolution / 5);
+  INFO("closest approach of the carried plank to the placed one: " << closest * 1e3 << " mm");
+  // the planner keeps obstacle_margin (1 mm) at its check points; between them the plank may come a little closer
+  CHECK(closest > 0.5 * f.settings.obstacle_margin);
 }
