@@ -175,10 +175,10 @@ class TrajectoryAssembler {
   [[nodiscard]] double time() const noexcept { return out_.duration(); }
   /// Whole-robot configuration at the end of what was added so far.
   [[nodiscard]] const Eigen::VectorXd& configuration() const noexcept { return q_; }
-  /// The trajectory (ends the current move).
+  /// The trajectory (ends the current move); moved out, so call it once, last.
   [[nodiscard]] Trajectory finish() {
     rest();
-    return out_;
+    return std::move(out_);
   }
 
  private:
@@ -199,7 +199,7 @@ class TrajectoryAssembler {
       if (bad && counts_) counts_->add(*bad);
       if (!bad || stuck || attempt >= ts_.max_repairs) break;  // stuck: verify reports what is left
     }
-    out_.append(tr);
+    out_.append(std::move(tr));
     q_ = m.waypoints.back();
   }
 

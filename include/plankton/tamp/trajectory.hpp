@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -69,6 +70,13 @@ struct Trajectory {
     start(m.positions.front());
     for (std::size_t j = 1; j < m.positions.size(); ++j)
       points.push_back({static_cast<double>(points.size()) * period, m.positions[j], m.velocities[j]});
+  }
+  /// Append the samples of `m`, moving them out of it.
+  void append(motion::Trajectory<Eigen::VectorXd>&& m) {
+    if (m.positions.empty()) return;
+    start(m.positions.front());
+    for (std::size_t j = 1; j < m.positions.size(); ++j)
+      points.push_back({static_cast<double>(points.size()) * period, std::move(m.positions[j]), std::move(m.velocities[j])});
   }
 };
 
