@@ -15064,9 +15064,10 @@ template <class Space, class Checker>
 ///    x = sdot^2 and u = sddot constant per stage, x_{k+1} = x_k + 2 Delta_k u_k (eq. 7). The constraints
 ///    |q'_i| sdot <= v_i and |q'_i u + q''_i x| <= a_i are imposed at both ends of each stage (their
 ///    "interpolation" discretisation). A backward pass computes the controllable sets K_k = [0, x_k^max]
-///    (Alg. 1; each one-step set is the projection of a 2-variable LP, solved here by bisection on x, since the
-///    set is an interval containing 0), then a forward pass picks the largest admissible u_k that stays
-///    controllable (Alg. 2), which is time-optimal on the grid.
+///    (Alg. 1; each one-step set is the projection of a 2-variable LP, an interval containing 0, whose upper end
+///    is computed in closed form: `max_controllable_x`; bisection on x where rounding makes that end infeasible),
+///    then a forward pass picks the largest admissible u_k that stays controllable (Alg. 2), which is
+///    time-optimal on the grid.
 /// 3. **Sampling.** The duration is rounded up to a whole number of periods by slowing down uniformly
 ///    (which can only lower velocities and accelerations); positions, velocities and accelerations are
 ///    evaluated exactly on the blended path at t = j * period. Where the path stops at an unblended corner, the
@@ -15259,6 +15260,40 @@ inline bool u_interval(const StageConstraint* cb, const StageConstraint* ce, dou
   return ulo <= uhi;
 }
 
+/// The one-step set's upper end in closed form: the largest x in [0, x_cap] for which some u satisfies the
+/// constraints [cb, ce) and 0 <= x + 2 delta u <= hi. Every constraint bounds u from below or above by a line in x,
+/// so x is feasible iff each lower line lies below each upper line; each pair with a positive slope difference
+/// caps x (Pham & Pham 2018 project the 2-variable LP; this is the same projection, exact). Returns a negative
+/// value when the feasible set does not contain 0 (the caller then keeps 0, as the bisection did).
+inline double max_controllable_x(const StageConstraint* cb, const StageConstraint* ce, double delta, double hi,
+                                 double x_cap) noexcept {
+  constexpr std::size_t max_lines = 64;
+  double lp[max_lines], lq[max_lines], up[max_lines], uq[max_lines];  // u >= lp x + lq, u <= up x + uq
+  std::size_t nl = 0, nu = 0;
+  const double inv = 1.0 / (2.0 * delta);
+  lp[nl] = -inv, lq[nl++] = 0.0;       // x_{k+1} >= 0
+  up[nu] = -inv, uq[nu++] = hi * inv;  // x_{k+1} <= hi
+  double x = x_cap;
+  for (const StageConstraint* it = cb; it != ce; ++it) {
+    const StageConstraint& c = *it;
+    if (std::abs(c.alpha) < 1e-12) {  // no u: |beta x| <= a
+      if (std::abs(c.beta) > 0.0) x = std::min(x, (c.a + 1e-12) / std::abs(c.beta));
+      continue;
+    }
+    if (nl == max_lines || nu == max_lines) return -1.0;  // more joints than the buffers: the caller bisects
+    const double slope = -c.beta / c.alpha, a = std::abs(c.a / c.alpha);
+    lp[nl] = slope, lq[nl++] = -a;
+    up[nu] = slope, uq[nu++] = a;
+  }
+  for (std::size_t i = 0; i < nl; ++i)
+    for (std::size_t j = 0; j < nu; ++j) {
+      const double d = lp[i] - up[j], rhs = uq[j] - lq[i];  // need d x <= rhs
+      if (rhs < 0.0 && d <= 0.0) return -1.0;                // 0 is not feasible
+      if (d > 0.0) x = std::min(x, rhs / d);
+    }
+  return x;
+}
+
 /// The TOPP-RA grid over the pieces: arc length per grid point, piece and local parameter per stage, and the
 /// grid points where the path must be at rest.
 struct TimeGrid {
@@ -15301,7 +15336,7 @@ inline void stage_constraints(std::span<const PathPiece> pieces, const TimeGrid&
   const Eigen::Index n = v.size();
   constexpr double inf = std::numeric_limits<double>::infinity();
   cons.all.clear();
-  cons.all.reserve(K * 4);
+  cons.all.reserve(K * 2 * static_cast<std::size_t>(v.size()));
   cons.first.assign(1, 0);
   xmax.assign(K + 1, inf);
   Eigen::VectorXd q(n), dq(n), ddq(n), dq1(n), ddq1(n);
@@ -15339,8 +15374,12 @@ inline void topp_ra_passes(const TimeGrid& g, const StageConstraints& cons, cons
     const double delta = g.s[kk + 1] - g.s[kk];
     double ulo, uhi;
     double lo_x = 0.0, hi_x = std::isinf(xmax[kk]) ? 1e12 : xmax[kk];
+    // closed form first (kept only when feasible after rounding), the bisection where it is not
+    const double exact = max_controllable_x(cons.begin(kk), cons.end(kk), delta, hi[kk + 1], hi_x) * (1.0 - 1e-12);
     if (detail::u_interval(cons.begin(kk), cons.end(kk), hi_x, delta, hi[kk + 1], ulo, uhi)) {
       lo_x = hi_x;
+    } else if (exact >= 0.0 && detail::u_interval(cons.begin(kk), cons.end(kk), exact, delta, hi[kk + 1], ulo, uhi)) {
+      lo_x = exact;
     } else {
       for (int it = 0; it < 80 && hi_x - lo_x > 1e-10 * std::max(1e-3, hi_x); ++it) {
         const double mid = 0.5 * (lo_x + hi_x);
@@ -42254,6 +42293,7 @@ template <class M>
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42315,6 +42355,13 @@ struct Trajectory {
     start(m.positions.front());
     for (std::size_t j = 1; j < m.positions.size(); ++j)
       points.push_back({static_cast<double>(points.size()) * period, m.positions[j], m.velocities[j]});
+  }
+  /// Append the samples of `m`, moving them out of it.
+  void append(motion::Trajectory<Eigen::VectorXd>&& m) {
+    if (m.positions.empty()) return;
+    start(m.positions.front());
+    for (std::size_t j = 1; j < m.positions.size(); ++j)
+      points.push_back({static_cast<double>(points.size()) * period, std::move(m.positions[j]), std::move(m.velocities[j])});
   }
 };
 
@@ -43092,10 +43139,10 @@ class TrajectoryAssembler {
   [[nodiscard]] double time() const noexcept { return out_.duration(); }
   /// Whole-robot configuration at the end of what was added so far.
   [[nodiscard]] const Eigen::VectorXd& configuration() const noexcept { return q_; }
-  /// The trajectory (ends the current move).
+  /// The trajectory (ends the current move); moved out, so call it once, last.
   [[nodiscard]] Trajectory finish() {
     rest();
-    return out_;
+    return std::move(out_);
   }
 
  private:
@@ -43116,7 +43163,7 @@ class TrajectoryAssembler {
       if (bad && counts_) counts_->add(*bad);
       if (!bad || stuck || attempt >= ts_.max_repairs) break;  // stuck: verify reports what is left
     }
-    out_.append(tr);
+    out_.append(std::move(tr));
     q_ = m.waypoints.back();
   }
 
