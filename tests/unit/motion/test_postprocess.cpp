@@ -352,24 +352,24 @@ TEST_CASE("TOPP-RA's closed-form one-step set matches bisection on the LP", "[mo
   // random stage constraints alpha u + beta x in [-a, a] (7 joints, both ends) and x_{k+1} in [0, hi]
   Rng rng(7);
   for (int trial = 0; trial < 300; ++trial) {
-    std::vector<detail::StageConstraint> cons;
+    std::vector<motion::detail::StageConstraint> cons;
     for (int i = 0; i < 14; ++i) {
       const double alpha = rng.uniform(-1.0, 1.0) * (trial % 5 == 0 && i == 3 ? 1e-14 : 1.0);  // some without u
       cons.push_back({alpha, rng.uniform(-2.0, 2.0), rng.uniform(0.1, 3.0)});
     }
     const double delta = rng.uniform(0.001, 0.01), hi = rng.uniform(0.0, 5.0), cap = rng.uniform(1.0, 20.0);
-    const double exact = detail::max_controllable_x(cons.data(), cons.data() + cons.size(), delta, hi, cap);
+    const double exact = motion::detail::max_controllable_x(cons.data(), cons.data() + cons.size(), delta, hi, cap);
     double lo = 0.0, up = cap, ulo, uhi;
-    if (detail::u_interval(cons.data(), cons.data() + cons.size(), cap, delta, hi, ulo, uhi)) {
+    if (motion::detail::u_interval(cons.data(), cons.data() + cons.size(), cap, delta, hi, ulo, uhi)) {
       lo = cap;
     } else {
       for (int it = 0; it < 200; ++it) {
         const double mid = 0.5 * (lo + up);
-        (detail::u_interval(cons.data(), cons.data() + cons.size(), mid, delta, hi, ulo, uhi) ? lo : up) = mid;
+        (motion::detail::u_interval(cons.data(), cons.data() + cons.size(), mid, delta, hi, ulo, uhi) ? lo : up) = mid;
       }
     }
     REQUIRE(exact >= 0.0);  // x = 0 with u = 0 is always feasible here
     CHECK(exact == Approx(lo).epsilon(1e-9).margin(1e-12));
-    CHECK(detail::u_interval(cons.data(), cons.data() + cons.size(), exact * (1 - 1e-12), delta, hi, ulo, uhi));
+    CHECK(motion::detail::u_interval(cons.data(), cons.data() + cons.size(), exact * (1 - 1e-12), delta, hi, ulo, uhi));
   }
 }
