@@ -256,7 +256,7 @@ void SphereChecker<N, Exact>::bind() {
         continue;
       }
       // a link that never moves: test it once here
-      const auto& f = ws1_.frames[static_cast<std::size_t>(groups[g].link)];
+      const auto& f = ws1_.frames[static_cast<std::size_t>(groups[g].frame)];
       for (int s = groups[g].first; s < groups[g].first + groups[g].count && static_hit_.empty(); ++s) {
         const auto& sp = robot_.fine()[static_cast<std::size_t>(s)];
         F1 x, y, z;

@@ -48,6 +48,8 @@ struct F1 {
 [[nodiscard]] inline bool any(bool m) noexcept { return m; }
 /// Lane bits of a mask.
 [[nodiscard]] inline std::uint32_t bits(bool m) noexcept { return m ? 1u : 0u; }
+/// Lanes of `a` not in `b`.
+[[nodiscard]] inline bool andnot(bool a, bool b) noexcept { return a && !b; }
 
 /// 8 floats in a GCC vector-extension register.
 struct F8 {
@@ -60,6 +62,8 @@ struct F8 {
     native_int m;  ///< the lanes
     friend Mask operator|(Mask a, Mask b) noexcept { return {a.m | b.m}; }
     friend Mask operator&(Mask a, Mask b) noexcept { return {a.m & b.m}; }
+    /// Lanes of `a` not in `b`.
+    friend Mask andnot(Mask a, Mask b) noexcept { return {a.m & ~b.m}; }
   };
   /// All lanes = x.
   static F8 all(float x) noexcept { return {native{} + x}; }
@@ -126,6 +130,8 @@ struct F8Scalar {
     bool m[8];  ///< the lanes
     friend Mask operator|(Mask a, Mask b) noexcept { Mask r; for (int i = 0; i < 8; ++i) r.m[i] = a.m[i] || b.m[i]; return r; }
     friend Mask operator&(Mask a, Mask b) noexcept { Mask r; for (int i = 0; i < 8; ++i) r.m[i] = a.m[i] && b.m[i]; return r; }
+    /// Lanes of `a` not in `b`.
+    friend Mask andnot(Mask a, Mask b) noexcept { Mask r; for (int i = 0; i < 8; ++i) r.m[i] = a.m[i] && !b.m[i]; return r; }
   };
 #define PLANKTON_SPHERES_LANEWISE(expr) F8Scalar r; for (int i = 0; i < 8; ++i) r.v[i] = (expr); return r
   /// All lanes = x.

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 /// @file spheres/model.hpp
 /// `SphereRobot`: an immutable sphere-approximated robot built from generated `RobotData` (robots.hpp). FK is
-/// flattened at construction into a list of per-link operations on the moving links only (fixed joints, frozen
-/// joints and constant parents folded into one constant transform per link; axis-aligned rotations applied as two
-/// column updates), in the spirit of VAMP's compiled FK (Thomason, Kingston & Kavraki, ICRA 2024). Self-collision
+/// flattened at construction into one operation per configuration joint: it computes the first link of each rigid
+/// body (fixed joints, frozen joints and constant parents folded into one constant transform; axis-aligned rotations
+/// applied as two column updates), and the spheres of the body's other links are given in that link's frame, in the
+/// spirit of VAMP's compiled FK (Thomason, Kingston & Kavraki, ICRA 2024). Self-collision
 /// pairs: links with spheres on different rigid bodies, minus SRDF disabled pairs and `RobotOptions::allowed_pairs`.
 /// @sa docs/spheres.md
 #pragma once
@@ -67,15 +68,18 @@ struct SphereNode {
 };
 
 /// Spheres of one link: a tree of bounding spheres (`root`, whose sphere is the coarse one) over the fine spheres
-/// `[first, first + count)`.
+/// `[first, first + count)`, all given in the frame of link `frame`: the link itself, or, for a link rigidly attached
+/// to a moving one, the first link of its rigid body (the child of the nearest configuration joint), so FK computes
+/// only the bodies (`SphereRobot::in_frame`).
 struct LinkSpheres {
   int link = 0;                 ///< link index
+  int frame = 0;                ///< link whose frame the spheres and nodes are given in
   int first = 0;                ///< first fine sphere
   int count = 0;                ///< number of fine spheres
   int root = 0;                 ///< root node (index into `SphereRobot::nodes()`)
   int node_first = 0;           ///< first node of this link's tree
   int node_count = 0;           ///< number of nodes
-  std::array<float, 4> coarse{};///< coarse sphere: centre (link frame), radius (= the root's sphere)
+  std::array<float, 4> coarse{};///< coarse sphere: centre (`frame`), radius (= the root's sphere)
   bool moving = false;          ///< the link's pose depends on the configuration
 };
 
@@ -105,7 +109,13 @@ class SphereRobot {
       if (data_->links[i] == n) return static_cast<int>(i);
     return -1;
   }
-  /// FK program over the moving links (tree order).
+  /// Pose of link `link` in the frame its spheres are given in (`LinkSpheres::frame`): its pose in its rigid body's
+  /// first link for a moving link, the identity for a link that never moves.
+  [[nodiscard]] Pose in_frame(int link) const noexcept {
+    const auto l = static_cast<std::size_t>(link);
+    return moving_[l] ? rel_[l] : Pose::Identity();
+  }
+  /// FK program: one step per configuration joint (tree order), computing the first link of each rigid body.
   [[nodiscard]] const std::vector<FkOp>& fk_ops() const noexcept { return ops_; }
   /// Pose of a link that does not move (rotation row-major, translation), base frame.
   [[nodiscard]] const std::array<float, 12>& static_pose(int link) const noexcept { return static_[static_cast<std::size_t>(link)]; }
@@ -177,6 +187,8 @@ class SphereRobot {
   std::vector<FkOp> ops_;
   std::vector<std::array<float, 12>> static_;
   std::vector<char> moving_;
+  std::vector<int> body_;   // per link: first link of its rigid body (-1: the base)
+  std::vector<Pose> rel_;   // per link: pose in its body's first link (moving) or in the base (static)
   std::vector<LinkSpheres> groups_;
   std::vector<std::array<float, 4>> fine_;
   std::vector<SphereNode> nodes_;
@@ -277,42 +289,25 @@ inline void SphereRobot::build_joints(const RobotOptions& opt) {
   const std::size_t nl = data_->links.size();
   static_.assign(nl, pack(Pose::Identity()));
   moving_.assign(nl, 0);
-  std::vector<Pose> fixed(nl, Pose::Identity());
+  body_.assign(nl, -1);
+  rel_.assign(nl, Pose::Identity());  // pose in the body's frame (moving links) or in the base frame (static ones)
   for (std::size_t ji = 0; ji < nj; ++ji) {
     const JointRow& j = data_->joints[ji];
     const auto p = static_cast<std::size_t>(j.parent), c = static_cast<std::size_t>(j.child);
-    const bool dyn = qindex_[ji] >= 0;
-    if (!dyn) {  // constant motion folded into the origin
-      const Pose o = origin(j) * motion(j, value_[ji]);
+    if (qindex_[ji] < 0) {  // constant motion folded into the pose relative to the parent's body
       moving_[c] = moving_[p];
-      fixed[c] = moving_[p] ? fixed[p] * o : fixed[p] * o;
-      if (!moving_[p]) static_[c] = pack(fixed[c]);
-    } else {
-      moving_[c] = 1;
-      fixed[c] = Pose::Identity();
-    }
-    if (!moving_[c]) continue;
-    // moving link: T_c = T_anchor * C * M(q); anchor = nearest moving ancestor (or the base)
-    FkOp op;
-    op.link = static_cast<int>(c);
-    int anchor = static_cast<int>(p);
-    Pose chain = dyn ? origin(j) : origin(j) * motion(j, value_[ji]);
-    if (!dyn) {
-      // a fixed link below a moving one: T_c = T_p * o (no motion); encoded as a zero-angle rotation
-      op.parent = anchor;
-      op.c = pack(chain);
-      op.motion = Motion::rotate_axis;
-      op.q = -1;
-      ops_.push_back(op);
+      body_[c] = body_[p];
+      rel_[c] = rel_[p] * origin(j) * motion(j, value_[ji]);
+      if (!moving_[p]) static_[c] = pack(rel_[c]);
       continue;
     }
-    if (!moving_[p]) {
-      op.parent = -1;
-      chain = fixed[p] * chain;
-    } else {
-      op.parent = anchor;
-    }
-    op.c = pack(chain);
+    // a configuration joint starts a rigid body: T_c = T_body(p) * C * M(q), C = rel(p) * origin
+    moving_[c] = 1;
+    body_[c] = static_cast<int>(c);
+    FkOp op;
+    op.link = static_cast<int>(c);
+    op.parent = moving_[p] ? body_[p] : -1;
+    op.c = pack(rel_[p] * origin(j));
     op.q = qindex_[ji];
     op.multiplier = static_cast<float>(mult_[ji]);
     op.offset = static_cast<float>(off_[ji]);
@@ -368,12 +363,18 @@ inline void SphereRobot::build_spheres(const RobotOptions& opt) {
   for (const SphereRow& c : data_->coarse) {
     LinkSpheres g;
     g.link = c.link;
-    g.coarse = {static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z), static_cast<float>(c.r) + pad};
     g.moving = moving_[static_cast<std::size_t>(c.link)] != 0;
+    g.frame = g.moving ? body_[static_cast<std::size_t>(c.link)] : c.link;
+    const Pose to = in_frame(c.link);
+    auto sphere = [&](const SphereRow& r) {
+      const Vec3 x = to * Vec3(r.x, r.y, r.z);
+      return std::array<float, 4>{static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z()),
+                                  static_cast<float>(r.r) + pad};
+    };
+    g.coarse = sphere(c);
     std::vector<std::array<float, 4>> own;
     for (const SphereRow& s : data_->fine)
-      if (s.link == c.link)
-        own.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.z), static_cast<float>(s.r) + pad});
+      if (s.link == c.link) own.push_back(sphere(s));
     build_tree(g, std::move(own));
     groups_.push_back(g);
   }

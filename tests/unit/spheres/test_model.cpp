@@ -3,6 +3,7 @@
 // the kinematics models, and the containment of every collision-mesh vertex (needs ../shared/robots).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -51,7 +52,11 @@ void check_fk_against_double(const SphereRobot& r, int rounds) {
     spheres::detail::forward_kinematics(r, qv.data(), ws);
     for (int l = 0; l < V::width; ++l) {
       r.link_poses(qs[static_cast<std::size_t>(l)].data(), poses);
-      for (int li = 0; li < r.link_count(); ++li) {
+      std::vector<int> framed;  // the links FK computes (rigid bodies) and the links that never move
+      for (const auto& op : r.fk_ops()) framed.push_back(op.link);
+      for (int li = 0; li < r.link_count(); ++li)
+        if (!r.moving(li)) framed.push_back(li);
+      for (const int li : framed) {
         const auto& f = ws.frames[static_cast<std::size_t>(li)];
         for (int i = 0; i < 3; ++i) {
           const float t = reinterpret_cast<const float*>(&f.t[i])[l];
@@ -100,6 +105,31 @@ TEST_CASE("spheres: the Fetch sphere model's FK equals kinematics::Fetch on ever
     }
   }
   CHECK(compared > 50 * 15);
+}
+
+TEST_CASE("spheres: a link's spheres are given in its rigid body's frame, which FK computes", "[spheres][model]") {
+  for (const auto* d : {&spheres::fetch_data(), &spheres::panda_data(), &spheres::yumi_data()}) {
+    const SphereRobot r(*d);
+    INFO(r.name());
+    std::vector<int> computed;
+    for (const auto& op : r.fk_ops()) computed.push_back(op.link);
+    CHECK(static_cast<int>(r.fk_ops().size()) == r.dof());  // one FK step per configuration joint, none for fixed links
+    std::mt19937_64 g(13);
+    std::vector<Pose> poses;
+    for (int n = 0; n < 20; ++n) {
+      const auto q = random_q(r, g);
+      r.link_poses(q.data(), poses);
+      for (const auto& gr : r.groups()) {
+        if (!gr.moving) {
+          REQUIRE(gr.frame == gr.link);
+          continue;
+        }
+        REQUIRE(std::find(computed.begin(), computed.end(), gr.frame) != computed.end());
+        const Pose via = poses[static_cast<std::size_t>(gr.frame)] * r.in_frame(gr.link);
+        REQUIRE((via.matrix() - poses[static_cast<std::size_t>(gr.link)].matrix()).cwiseAbs().maxCoeff() < 1e-12);
+      }
+    }
+  }
 }
 
 TEST_CASE("spheres: models have coarse spheres that hold their fine spheres, and self pairs", "[spheres][model]") {
@@ -238,8 +268,9 @@ void check_vertices_inside(const SphereRobot& r, const std::string& urdf, const 
       for (const auto& gr : r.groups())
         if (gr.link == li) g = &gr;
       REQUIRE(g != nullptr);
+      const Pose to_frame = r.in_frame(li) * origin;  // the spheres are given in the frame of the link's rigid body
       for (const Vec3& v0 : mesh_vertices(fn)) {
-        const Vec3 v = origin * v0;
+        const Vec3 v = to_frame * v0;
         bool in = false;
         for (int s = g->first; s < g->first + g->count && !in; ++s) {
           const auto& f = r.fine()[static_cast<std::size_t>(s)];

@@ -52,7 +52,8 @@ struct Workspace {
   }
 };
 
-/// FK of every moving link for the configurations in `q` (one lane vector per joint).
+/// FK of the first link of every rigid body (`SphereRobot::fk_ops`) for the configurations in `q` (one lane vector
+/// per joint); other links have no frame here (their spheres are given in their body's frame).
 template <class V>
 inline void forward_kinematics(const SphereRobot& m, const V* q, Workspace<V>& ws) noexcept {
   for (const FkOp& op : m.fk_ops()) {
@@ -179,12 +180,21 @@ inline void place_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f
 /// Depth of the explicit stacks of the tree descents (a node has at most 8 children; trees are a few levels deep).
 inline constexpr int descent_stack = 512;
 
-/// Lanes where group `g` touches obstacle `o`: descent of the link's sphere tree from the root (the coarse sphere)
-/// through the nodes that touch `o` to the fine spheres of the leaves.
+/// Whether a descent that found `col` among the lanes `want` can stop: `stop_any` and some lane collides, or every
+/// wanted lane collides.
+template <class M>
+inline bool settled(M col, M want, bool stop_any) noexcept {
+  return stop_any ? any(col) : !any(andnot(want, col));
+}
+
+/// Lanes of `want` where group `g` touches obstacle `o`: descent of the link's sphere tree from the root (the coarse
+/// sphere) through the nodes that touch `o` in a wanted lane not yet known to collide, to the fine spheres of the
+/// leaves; it stops once `settled` (a lane already found colliding is never tested again).
 template <class V>
-inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws, std::size_t g, const Obstacle& o) noexcept {
+inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws, std::size_t g, const Obstacle& o,
+                                          typename V::Mask want, bool stop_any) noexcept {
   const LinkSpheres& gr = m.groups()[g];
-  const Frame<V>& f = ws.frames[static_cast<std::size_t>(gr.link)];
+  const Frame<V>& f = ws.frames[static_cast<std::size_t>(gr.frame)];
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   int stack[descent_stack];
   int top = 0;
@@ -193,7 +203,8 @@ inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws
     const auto k = static_cast<std::size_t>(stack[--top]);
     const SphereNode& n = m.nodes()[k];
     place_node(m, ws, f, k);
-    if (!any(touches(o, ws.nx[k], ws.ny[k], ws.nz[k], V::all(n.s[3])))) continue;
+    const auto live = andnot(want, col);
+    if (!any(touches(o, ws.nx[k], ws.ny[k], ws.nz[k], V::all(n.s[3])) & live)) continue;
     if (!n.leaf) {
       for (int c = n.first + n.count; c-- > n.first;) stack[top++] = c;
       continue;
@@ -201,17 +212,18 @@ inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws
     place_leaf(m, ws, f, k);
     for (int s = n.first; s < n.first + n.count; ++s) {
       const auto i = static_cast<std::size_t>(s);
-      col = col | touches(o, ws.x[i], ws.y[i], ws.z[i], V::all(m.fine()[i][3]));
+      col = col | (touches(o, ws.x[i], ws.y[i], ws.z[i], V::all(m.fine()[i][3])) & live);
     }
+    if (settled(col, want, stop_any)) return col;
   }
   return col;
 }
 
-/// Lanes where the fine spheres of leaves `ka` (frame `fa`) and `kb` (frame `fb`) touch (each fine sphere of `ka`
-/// is tested against `kb`'s sphere first).
+/// Lanes of `live` where the fine spheres of leaves `ka` (frame `fa`) and `kb` (frame `fb`) touch (each fine sphere
+/// of `ka` is tested against `kb`'s sphere first).
 template <class V>
 inline typename V::Mask leaf_vs_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& fa, std::size_t ka,
-                                     const Frame<V>& fb, std::size_t kb) noexcept {
+                                     const Frame<V>& fb, std::size_t kb, typename V::Mask live) noexcept {
   place_leaf(m, ws, fa, ka);
   place_leaf(m, ws, fb, kb);
   const SphereNode &na = m.nodes()[ka], &nb = m.nodes()[kb];
@@ -220,22 +232,25 @@ inline typename V::Mask leaf_vs_leaf(const SphereRobot& m, Workspace<V>& ws, con
   for (int s = na.first; s < na.first + na.count; ++s) {
     const auto p = static_cast<std::size_t>(s);
     const V rp = V::all(m.fine()[p][3]);
-    if (!any(touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.nx[kb], ws.ny[kb], ws.nz[kb], rk))) continue;
+    if (!any(touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.nx[kb], ws.ny[kb], ws.nz[kb], rk) & live)) continue;
     for (int t = nb.first; t < nb.first + nb.count; ++t) {
       const auto q = static_cast<std::size_t>(t);
       col = col | touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.x[q], ws.y[q], ws.z[q], V::all(m.fine()[q][3]));
     }
+    col = col & live;
   }
   return col;
 }
 
-/// Lanes where groups `a` and `b` touch: simultaneous descent of both sphere trees (the larger node of a touching
-/// pair is split; pairs of leaves compare fine spheres).
+/// Lanes of `want` where groups `a` and `b` touch: simultaneous descent of both sphere trees (the larger node of a
+/// pair touching in a wanted lane not yet known to collide is split; pairs of leaves compare fine spheres); it stops
+/// once `settled`.
 template <class V>
-inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, std::size_t a, std::size_t b) noexcept {
+inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, std::size_t a, std::size_t b,
+                                       typename V::Mask want, bool stop_any) noexcept {
   const LinkSpheres &ga = m.groups()[a], &gb = m.groups()[b];
-  const Frame<V>& fa = ws.frames[static_cast<std::size_t>(ga.link)];
-  const Frame<V>& fb = ws.frames[static_cast<std::size_t>(gb.link)];
+  const Frame<V>& fa = ws.frames[static_cast<std::size_t>(ga.frame)];
+  const Frame<V>& fb = ws.frames[static_cast<std::size_t>(gb.frame)];
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   std::pair<int, int> stack[descent_stack];
   int top = 0;
@@ -246,10 +261,12 @@ inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, s
     const SphereNode &na = m.nodes()[ka], &nb = m.nodes()[kb];
     place_node(m, ws, fa, ka);
     place_node(m, ws, fb, kb);
-    if (!any(touches(ws.nx[ka], ws.ny[ka], ws.nz[ka], V::all(na.s[3]), ws.nx[kb], ws.ny[kb], ws.nz[kb], V::all(nb.s[3]))))
+    const auto live = andnot(want, col);
+    if (!any(touches(ws.nx[ka], ws.ny[ka], ws.nz[ka], V::all(na.s[3]), ws.nx[kb], ws.ny[kb], ws.nz[kb], V::all(nb.s[3])) & live))
       continue;
     if (na.leaf && nb.leaf) {
-      col = col | leaf_vs_leaf(m, ws, fa, ka, fb, kb);
+      col = col | leaf_vs_leaf(m, ws, fa, ka, fb, kb, live);
+      if (settled(col, want, stop_any)) return col;
       continue;
     }
     if (nb.leaf || (!na.leaf && na.s[3] >= nb.s[3]))
@@ -271,6 +288,7 @@ inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle
   ++ws.stamp;
   const auto& groups = m.groups();
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
+  const typename V::Mask all_lanes = V::all(0.0f) <= V::all(0.0f);
   const std::uint32_t full = (1u << V::width) - 1u;
   auto done = [&](int g, int other, int o) {
     if (hit && hit->group < 0 && any(col)) *hit = Hit{g, other, o};
@@ -279,12 +297,12 @@ inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle
   for (std::size_t gi = groups.size(); gi-- > 0;) {  // distal links first: they meet obstacles most often
     if (!groups[gi].moving) continue;
     for (int oi : near[gi]) {
-      col = col | group_vs_obstacle(m, ws, gi, obs[static_cast<std::size_t>(oi)]);
+      col = col | group_vs_obstacle(m, ws, gi, obs[static_cast<std::size_t>(oi)], andnot(all_lanes, col), stop_any);
       if (done(static_cast<int>(gi), -1, oi)) return col;
     }
   }
   for (const auto& [a, b] : m.self_pairs()) {
-    col = col | group_vs_group(m, ws, static_cast<std::size_t>(a), static_cast<std::size_t>(b));
+    col = col | group_vs_group(m, ws, static_cast<std::size_t>(a), static_cast<std::size_t>(b), andnot(all_lanes, col), stop_any);
     if (done(a, b, -1)) return col;
   }
   return col;
