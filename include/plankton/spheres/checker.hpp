@@ -196,7 +196,7 @@ class SphereChecker {
     }
     return true;
   }
-  bool sphere_hit(const State& q) noexcept {
+  bool sphere_hit(const State& q) {
     if (static_collision()) return true;
     F1 qv[64];
     for (int j = 0; j < q.size(); ++j) qv[j] = F1::all(static_cast<float>(q(j)));

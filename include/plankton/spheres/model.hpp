@@ -81,6 +81,16 @@ struct LinkSpheres {
   int node_count = 0;           ///< number of nodes
   std::array<float, 4> coarse{};///< coarse sphere: centre (`frame`), radius (= the root's sphere)
   bool moving = false;          ///< the link's pose depends on the configuration
+  int body = 0;                 ///< rigid body (index into `SphereRobot::bodies()`)
+};
+
+/// The links with spheres of one rigid body (they share `frame`): a sphere holding their coarse spheres, for an
+/// early exit before the per-link tests.
+struct BodySpheres {
+  int frame = 0;                ///< link whose frame `s` and the groups' spheres are given in
+  std::array<float, 4> s{};     ///< centre (`frame`), radius: holds every coarse sphere of `groups`
+  std::vector<int> groups;      ///< its groups (indices into `SphereRobot::groups()`), ascending
+  bool moving = false;          ///< the body moves with the configuration
 };
 
 /// An immutable sphere robot: kinematic tree, FK program, spheres, self-collision pairs, limits.
@@ -123,6 +133,8 @@ class SphereRobot {
   [[nodiscard]] bool moving(int link) const noexcept { return moving_[static_cast<std::size_t>(link)] != 0; }
   /// Links with spheres.
   [[nodiscard]] const std::vector<LinkSpheres>& groups() const noexcept { return groups_; }
+  /// Rigid bodies with spheres (distal bodies last, like their groups).
+  [[nodiscard]] const std::vector<BodySpheres>& bodies() const noexcept { return bodies_; }
   /// Fine spheres (link frame, padded): x, y, z, r, index-aligned.
   [[nodiscard]] const std::vector<std::array<float, 4>>& fine() const noexcept { return fine_; }
   /// Sphere-tree nodes (link frame), grouped by link (`LinkSpheres::node_first`).
@@ -177,6 +189,7 @@ class SphereRobot {
   void build_joints(const RobotOptions& opt);
   void build_spheres(const RobotOptions& opt);
   void build_tree(LinkSpheres& g, std::vector<std::array<float, 4>> own);
+  void build_bodies();
 
   const RobotData* data_;
   std::vector<std::string> qnames_;
@@ -190,6 +203,7 @@ class SphereRobot {
   std::vector<int> body_;   // per link: first link of its rigid body (-1: the base)
   std::vector<Pose> rel_;   // per link: pose in its body's first link (moving) or in the base (static)
   std::vector<LinkSpheres> groups_;
+  std::vector<BodySpheres> bodies_;
   std::vector<std::array<float, 4>> fine_;
   std::vector<SphereNode> nodes_;
   std::vector<std::pair<int, int>> pairs_;
@@ -358,6 +372,22 @@ inline void SphereRobot::build_tree(LinkSpheres& g, std::vector<std::array<float
   g.node_count = static_cast<int>(nodes_.size()) - g.node_first;
 }
 
+// Groups that share a frame form a body; its sphere holds their coarse spheres (static links: one body each).
+inline void SphereRobot::build_bodies() {
+  for (std::size_t i = 0; i < groups_.size(); ++i) {
+    LinkSpheres& g = groups_[i];
+    auto b = std::find_if(bodies_.begin(), bodies_.end(), [&](const BodySpheres& x) { return g.moving && x.moving && x.frame == g.frame; });
+    if (b == bodies_.end()) b = bodies_.insert(bodies_.end(), BodySpheres{g.frame, {}, {}, g.moving});
+    b->groups.push_back(static_cast<int>(i));
+    g.body = static_cast<int>(b - bodies_.begin());
+  }
+  for (BodySpheres& b : bodies_) {
+    std::vector<std::array<float, 4>> roots;
+    for (int gi : b.groups) roots.push_back(groups_[static_cast<std::size_t>(gi)].coarse);
+    b.s = roots.size() == 1 ? roots.front() : detail::bound_spheres(roots);
+  }
+}
+
 inline void SphereRobot::build_spheres(const RobotOptions& opt) {
   const float pad = static_cast<float>(opt.padding);
   for (const SphereRow& c : data_->coarse) {
@@ -378,6 +408,7 @@ inline void SphereRobot::build_spheres(const RobotOptions& opt) {
     build_tree(g, std::move(own));
     groups_.push_back(g);
   }
+  build_bodies();
   // rigid body of a link: nearest ancestor-or-self whose joint is a configuration joint (-1: the base)
   std::vector<int> body(data_->links.size(), -1);
   for (std::size_t ji = 0; ji < data_->joints.size(); ++ji) {

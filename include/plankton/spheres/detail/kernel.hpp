@@ -37,6 +37,9 @@ struct Workspace {
   std::vector<V> nx, ny, nz;             ///< tree-node centres
   std::vector<std::uint32_t> placed;     ///< per node: stamp of the last placement of its centre
   std::vector<std::uint32_t> leaf_placed;///< per node: stamp of the last placement of its fine spheres (leaves)
+  std::vector<std::uint32_t> body_stamp; ///< per (body, obstacle): stamp of the last body-sphere test
+  std::vector<typename V::Mask> body_hit;///< per (body, obstacle): its lanes (valid when the stamp is current)
+  std::size_t obstacles = 0;             ///< obstacle count `body_stamp` is laid out for
   std::uint32_t stamp = 0;               ///< current evaluation
 
   /// Sized for `m`; frames of the links that do not move are set once.
@@ -180,6 +183,30 @@ inline void place_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f
 /// Depth of the explicit stacks of the tree descents (a node has at most 8 children; trees are a few levels deep).
 inline constexpr int descent_stack = 512;
 
+/// Lanes whose sphere (x, y, z, r) touches the bounding sphere of obstacle `o` (a cheap test before the exact one).
+template <class V>
+inline typename V::Mask near_bound(const Obstacle& o, V x, V y, V z, V r) noexcept {
+  return touches(x, y, z, r, V::all(o.c[0]), V::all(o.c[1]), V::all(o.c[2]), V::all(o.bound));
+}
+
+/// Lanes where the sphere of body `b` touches obstacle `oi` (bounding sphere first, then the exact test), once per
+/// evaluation and (body, obstacle).
+template <class V>
+inline typename V::Mask body_touches(const SphereRobot& m, Workspace<V>& ws, std::size_t b, const Obstacle& o,
+                                     std::size_t oi) {
+  const std::size_t k = b * ws.obstacles + oi;
+  if (ws.body_stamp[k] == ws.stamp) return ws.body_hit[k];
+  ws.body_stamp[k] = ws.stamp;
+  const BodySpheres& body = m.bodies()[b];
+  V x, y, z;
+  place(ws.frames[static_cast<std::size_t>(body.frame)], body.s.data(), x, y, z);
+  const V r = V::all(body.s[3]);
+  auto hit = near_bound(o, x, y, z, r);
+  if (any(hit)) hit = hit & touches(o, x, y, z, r);
+  ws.body_hit[k] = hit;
+  return hit;
+}
+
 /// Whether a descent that found `col` among the lanes `want` can stop: `stop_any` and some lane collides, or every
 /// wanted lane collides.
 template <class M>
@@ -204,7 +231,9 @@ inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws
     const SphereNode& n = m.nodes()[k];
     place_node(m, ws, f, k);
     const auto live = andnot(want, col);
-    if (!any(touches(o, ws.nx[k], ws.ny[k], ws.nz[k], V::all(n.s[3])) & live)) continue;
+    const V r = V::all(n.s[3]);
+    if (k == static_cast<std::size_t>(gr.root) && !any(near_bound(o, ws.nx[k], ws.ny[k], ws.nz[k], r) & live)) continue;
+    if (!any(touches(o, ws.nx[k], ws.ny[k], ws.nz[k], r) & live)) continue;
     if (!n.leaf) {
       for (int c = n.first + n.count; c-- > n.first;) stack[top++] = c;
       continue;
@@ -277,15 +306,22 @@ inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, s
   return col;
 }
 
-/// Collision mask of the configurations in `q`: robot vs the obstacles `near[g]` of each moving group, then the
-/// self pairs; sphere-tree descents down to the fine spheres. `stop_any`: return at the first colliding lane
-/// (motion checks); otherwise stop when every lane collides. `hit` (optional) gets the first colliding pair.
+/// Collision mask of the configurations in `q`: robot vs the obstacles `near[g]` of each moving group (after the
+/// test of the group's body sphere when the body has several groups), then the self pairs; sphere-tree descents
+/// down to the fine spheres. `stop_any`: return at the first colliding lane (motion checks); otherwise stop when
+/// every lane collides. `hit` (optional) gets the first colliding pair.
 template <class V>
 inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle>& obs,
                                 const std::vector<std::vector<int>>& near, const V* q, Workspace<V>& ws,
-                                bool stop_any, Hit* hit) noexcept {
+                                bool stop_any, Hit* hit) {
   forward_kinematics(m, q, ws);
   ++ws.stamp;
+  const std::size_t cache = m.bodies().size() * obs.size();
+  if (ws.obstacles != obs.size() || ws.body_stamp.size() != cache) {
+    ws.obstacles = obs.size();
+    ws.body_stamp.assign(cache, 0);
+    ws.body_hit.resize(cache);
+  }
   const auto& groups = m.groups();
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   const typename V::Mask all_lanes = V::all(0.0f) <= V::all(0.0f);
@@ -296,8 +332,13 @@ inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle
   };
   for (std::size_t gi = groups.size(); gi-- > 0;) {  // distal links first: they meet obstacles most often
     if (!groups[gi].moving) continue;
+    const auto b = static_cast<std::size_t>(groups[gi].body);
+    const bool several = m.bodies()[b].groups.size() > 1;
     for (int oi : near[gi]) {
-      col = col | group_vs_obstacle(m, ws, gi, obs[static_cast<std::size_t>(oi)], andnot(all_lanes, col), stop_any);
+      const auto o = static_cast<std::size_t>(oi);
+      const auto live = andnot(all_lanes, col);
+      if (several && !any(body_touches(m, ws, b, obs[o], o) & live)) continue;
+      col = col | group_vs_obstacle(m, ws, gi, obs[o], live, stop_any);
       if (done(static_cast<int>(gi), -1, oi)) return col;
     }
   }
