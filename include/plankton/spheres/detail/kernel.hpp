@@ -163,7 +163,7 @@ inline typename V::Mask touches(V x0, V y0, V z0, V r0, V x1, V y1, V z1, V r1) 
 /// Place the centre of tree node `k` of a link with frame `f` (once per evaluation).
 template <class V>
 inline void place_node(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f, std::size_t k) noexcept {
-  if (ws.placed[k] == ws.stamp) return;
+  if (ws.placed[k] >= ws.stamp) return;  // placed in this evaluation, or for good (`placed_for_good`)
   ws.placed[k] = ws.stamp;
   place(f, m.nodes()[k].s.data(), ws.nx[k], ws.ny[k], ws.nz[k]);
 }
@@ -171,12 +171,40 @@ inline void place_node(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f
 /// Place the fine spheres of leaf node `k` of a link with frame `f` (once per evaluation).
 template <class V>
 inline void place_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f, std::size_t k) noexcept {
-  if (ws.leaf_placed[k] == ws.stamp) return;
+  if (ws.leaf_placed[k] >= ws.stamp) return;
   ws.leaf_placed[k] = ws.stamp;
   const SphereNode& n = m.nodes()[k];
   for (int s = n.first; s < n.first + n.count; ++s) {
     const auto i = static_cast<std::size_t>(s);
     place(f, m.fine()[i].data(), ws.x[i], ws.y[i], ws.z[i]);
+  }
+}
+
+/// Stamp of the spheres of links that never move: placed once, valid in every evaluation.
+inline constexpr std::uint32_t placed_for_good = 0xffffffffu;
+
+/// Start an evaluation: a new stamp. On the first evaluation and when the stamps wrap around, every stamp is reset
+/// and the spheres of the links that never move are placed for good.
+template <class V>
+inline void next_evaluation(const SphereRobot& m, Workspace<V>& ws) noexcept {
+  if (ws.stamp != 0 && ws.stamp + 1 != placed_for_good) {
+    ++ws.stamp;
+    return;
+  }
+  std::fill(ws.placed.begin(), ws.placed.end(), 0u);
+  std::fill(ws.leaf_placed.begin(), ws.leaf_placed.end(), 0u);
+  std::fill(ws.body_stamp.begin(), ws.body_stamp.end(), 0u);
+  ws.stamp = 1;
+  for (const LinkSpheres& g : m.groups()) {
+    if (g.moving) continue;
+    const Frame<V>& f = ws.frames[static_cast<std::size_t>(g.frame)];
+    for (int n = g.node_first; n < g.node_first + g.node_count; ++n) {
+      const auto k = static_cast<std::size_t>(n);
+      place_node(m, ws, f, k);
+      if (m.nodes()[k].leaf) place_leaf(m, ws, f, k);
+      ws.placed[k] = placed_for_good;
+      if (m.nodes()[k].leaf) ws.leaf_placed[k] = placed_for_good;
+    }
   }
 }
 
@@ -283,25 +311,35 @@ inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, s
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   std::pair<int, int> stack[descent_stack];
   int top = 0;
+  place_node(m, ws, fa, static_cast<std::size_t>(ga.root));
+  place_node(m, ws, fb, static_cast<std::size_t>(gb.root));
+  auto touching = [&](std::size_t ka, std::size_t kb, typename V::Mask live) {
+    return any(touches(ws.nx[ka], ws.ny[ka], ws.nz[ka], V::all(m.nodes()[ka].s[3]), ws.nx[kb], ws.ny[kb], ws.nz[kb],
+                       V::all(m.nodes()[kb].s[3])) & live);
+  };
+  if (!touching(static_cast<std::size_t>(ga.root), static_cast<std::size_t>(gb.root), want)) return col;
   stack[top++] = {ga.root, gb.root};
-  while (top > 0) {
+  while (top > 0) {  // every pair on the stack touched when it was pushed
     const auto [ia, ib] = stack[--top];
     const auto ka = static_cast<std::size_t>(ia), kb = static_cast<std::size_t>(ib);
     const SphereNode &na = m.nodes()[ka], &nb = m.nodes()[kb];
-    place_node(m, ws, fa, ka);
-    place_node(m, ws, fb, kb);
     const auto live = andnot(want, col);
-    if (!any(touches(ws.nx[ka], ws.ny[ka], ws.nz[ka], V::all(na.s[3]), ws.nx[kb], ws.ny[kb], ws.nz[kb], V::all(nb.s[3])) & live))
-      continue;
     if (na.leaf && nb.leaf) {
       col = col | leaf_vs_leaf(m, ws, fa, ka, fb, kb, live);
       if (settled(col, want, stop_any)) return col;
       continue;
     }
-    if (nb.leaf || (!na.leaf && na.s[3] >= nb.s[3]))
-      for (int c = na.first + na.count; c-- > na.first;) stack[top++] = {c, ib};
-    else
-      for (int c = nb.first + nb.count; c-- > nb.first;) stack[top++] = {ia, c};
+    if (nb.leaf || (!na.leaf && na.s[3] >= nb.s[3])) {
+      for (int c = na.first + na.count; c-- > na.first;) {
+        place_node(m, ws, fa, static_cast<std::size_t>(c));
+        if (touching(static_cast<std::size_t>(c), kb, live)) stack[top++] = {c, ib};
+      }
+    } else {
+      for (int c = nb.first + nb.count; c-- > nb.first;) {
+        place_node(m, ws, fb, static_cast<std::size_t>(c));
+        if (touching(ka, static_cast<std::size_t>(c), live)) stack[top++] = {ia, c};
+      }
+    }
   }
   return col;
 }
@@ -315,13 +353,13 @@ inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle
                                 const std::vector<std::vector<int>>& near, const V* q, Workspace<V>& ws,
                                 bool stop_any, Hit* hit) {
   forward_kinematics(m, q, ws);
-  ++ws.stamp;
   const std::size_t cache = m.bodies().size() * obs.size();
   if (ws.obstacles != obs.size() || ws.body_stamp.size() != cache) {
     ws.obstacles = obs.size();
     ws.body_stamp.assign(cache, 0);
     ws.body_hit.resize(cache);
   }
+  next_evaluation(m, ws);
   const auto& groups = m.groups();
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   const typename V::Mask all_lanes = V::all(0.0f) <= V::all(0.0f);
