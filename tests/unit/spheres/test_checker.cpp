@@ -146,6 +146,92 @@ TEST_CASE("spheres: SIMD, scalar-fallback and single-state kernels give the same
   (void)compare_kernels(SphereRobot(spheres::yumi_data()), env, g, 100);
 }
 
+namespace {
+/// Brute force in double over every fine sphere: 1 when some moving link's sphere (radius scaled by `k`) touches an
+/// obstacle or two spheres of a self pair touch, else 0.
+bool brute_force_collides(const SphereRobot& r, const Environment& env, const Eigen::VectorXd& q, double k) {
+  std::vector<Pose> poses;
+  r.link_poses(q.data(), poses);
+  auto world = [&](const LinkSpheres& g, int s) {
+    const auto& f = r.fine()[static_cast<std::size_t>(s)];
+    return Vec3(poses[static_cast<std::size_t>(g.frame)] * Vec3(f[0], f[1], f[2]));
+  };
+  for (const auto& g : r.groups()) {
+    if (!g.moving) continue;
+    for (int s = g.first; s < g.first + g.count; ++s)
+      for (const auto& o : env.obstacles())
+        if (distance(o, world(g, s)) <= k * r.fine()[static_cast<std::size_t>(s)][3]) return true;
+  }
+  for (const auto& [a, b] : r.self_pairs()) {
+    const auto &ga = r.groups()[static_cast<std::size_t>(a)], &gb = r.groups()[static_cast<std::size_t>(b)];
+    for (int s = ga.first; s < ga.first + ga.count; ++s) {
+      const Vec3 x = world(ga, s);
+      for (int t = gb.first; t < gb.first + gb.count; ++t)
+        if ((x - world(gb, t)).norm() <= k * (r.fine()[static_cast<std::size_t>(s)][3] + r.fine()[static_cast<std::size_t>(t)][3]))
+          return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
+TEST_CASE("spheres: the tree descents (body spheres, lane masks, static links) equal brute force over every fine sphere",
+          "[spheres][checker]") {
+  std::mt19937_64 g(9);
+  Environment env;
+  env.add_box("table", Pose(Eigen::Translation3d(0.5, 0, 0.2)), Vec3(0.4, 0.8, 0.05));
+  env.add_cylinder("post", Pose(Eigen::Translation3d(0.3, 0.4, 0.5)), 0.05, 0.6);
+  env.add_capsule("bar", Pose(Eigen::Translation3d(-0.3, -0.4, 0.9)), 0.04, 0.5);
+  for (const auto* d : {&spheres::panda_data(), &spheres::fetch_data()}) {
+    const SphereRobot r(*d);
+    INFO(r.name());
+    std::vector<std::vector<int>> near(r.groups().size());
+    for (auto& n : near)
+      for (std::size_t o = 0; o < env.size(); ++o) n.push_back(static_cast<int>(o));
+    spheres::detail::Workspace<F1> w1(r);
+    int colliding = 0;
+    const int states = r.name() == "fetch" ? 12 : 60;
+    for (int k = 0; k < states; ++k) {
+      const Eigen::VectorXd q = random_state<Eigen::Dynamic>(r, g);
+      F1 q1[16];
+      for (int j = 0; j < r.dof(); ++j) q1[j] = F1::all(static_cast<float>(q(j)));
+      const bool c = spheres::detail::collide(r, env.obstacles(), near, q1, w1, false, nullptr);
+      if (brute_force_collides(r, env, q, 1 - 1e-4)) REQUIRE(c);   // a clear hit is found
+      if (!brute_force_collides(r, env, q, 1 + 1e-4)) REQUIRE_FALSE(c);  // a clear miss is free
+      colliding += c ? 1 : 0;
+    }
+    INFO(colliding << " of " << states << " colliding");
+    CHECK(colliding > 0);
+    CHECK(colliding < states);
+  }
+}
+
+TEST_CASE("spheres: the workspace stamps wrap around without stale sphere positions", "[spheres][checker]") {
+  std::mt19937_64 g(4);
+  const SphereRobot r(spheres::fetch_data());
+  const Environment env = random_environment(g, 6);
+  std::vector<std::vector<int>> near(r.groups().size());
+  for (auto& n : near)
+    for (std::size_t o = 0; o < env.size(); ++o) n.push_back(static_cast<int>(o));
+  spheres::detail::Workspace<F1> wrapping(r);
+  F1 q0[16];
+  for (int j = 0; j < r.dof(); ++j) q0[j] = F1::all(0.0f);
+  (void)spheres::detail::collide(r, env.obstacles(), near, q0, wrapping, false, nullptr);
+  wrapping.stamp = spheres::detail::placed_for_good - 4;  // the next evaluations cross the wrap-around
+  int differ = 0;
+  for (int k = 0; k < 12; ++k) {
+    const auto q = random_state<Eigen::Dynamic>(r, g);
+    F1 q1[16];
+    for (int j = 0; j < r.dof(); ++j) q1[j] = F1::all(static_cast<float>(q(j)));
+    spheres::detail::Workspace<F1> fresh(r);
+    const bool a = spheres::detail::collide(r, env.obstacles(), near, q1, wrapping, false, nullptr);
+    const bool b = spheres::detail::collide(r, env.obstacles(), near, q1, fresh, false, nullptr);
+    differ += a != b ? 1 : 0;
+  }
+  CHECK(differ == 0);
+  CHECK(wrapping.stamp < 100);  // it did wrap
+}
+
 TEST_CASE("spheres: a raked motion check equals checking every state of the segment", "[spheres][checker]") {
   std::mt19937_64 g(3);
   const SphereRobot r(spheres::panda_data());

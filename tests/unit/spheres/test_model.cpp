@@ -151,6 +151,29 @@ TEST_CASE("spheres: models have coarse spheres that hold their fine spheres, and
   CHECK(y.dof() == 14);
 }
 
+TEST_CASE("spheres: each body sphere holds the coarse spheres of its links, which share its frame", "[spheres][model]") {
+  for (const auto* d : {&spheres::fetch_data(), &spheres::panda_data(), &spheres::yumi_data()}) {
+    const SphereRobot r(*d);
+    INFO(r.name());
+    std::size_t grouped = 0;
+    for (std::size_t b = 0; b < r.bodies().size(); ++b) {
+      const auto& body = r.bodies()[b];
+      REQUIRE_FALSE(body.groups.empty());
+      for (int gi : body.groups) {
+        const auto& g = r.groups()[static_cast<std::size_t>(gi)];
+        REQUIRE(g.body == static_cast<int>(b));
+        REQUIRE(g.frame == body.frame);
+        REQUIRE(g.moving == body.moving);
+        const auto& c = g.coarse;
+        REQUIRE(std::hypot(c[0] - body.s[0], c[1] - body.s[1], c[2] - body.s[2]) + c[3] <= body.s[3] + 1e-6);
+        ++grouped;
+      }
+    }
+    CHECK(grouped == r.groups().size());
+    CHECK(r.bodies().size() < r.groups().size());  // some links share a body
+  }
+}
+
 namespace {
 
 // The fine spheres below node `k`; checks that `k` holds each of them and has 1-8 children.
