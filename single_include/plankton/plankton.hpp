@@ -15615,6 +15615,7 @@ template <class Checker, class State>
 /// The batched kernels, written once over a lane type (`F1`, `F8`, `F8Scalar`): FK of the moving links, sphere
 /// placement, sphere-vs-obstacle tests and the collision scan (sphere-tree descents from the coarse spheres down).
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -15777,6 +15778,8 @@ struct F1 {
 [[nodiscard]] inline bool any(bool m) noexcept { return m; }
 /// Lane bits of a mask.
 [[nodiscard]] inline std::uint32_t bits(bool m) noexcept { return m ? 1u : 0u; }
+/// Lanes of `a` not in `b`.
+[[nodiscard]] inline bool andnot(bool a, bool b) noexcept { return a && !b; }
 
 /// 8 floats in a GCC vector-extension register.
 struct F8 {
@@ -15789,6 +15792,8 @@ struct F8 {
     native_int m;  ///< the lanes
     friend Mask operator|(Mask a, Mask b) noexcept { return {a.m | b.m}; }
     friend Mask operator&(Mask a, Mask b) noexcept { return {a.m & b.m}; }
+    /// Lanes of `a` not in `b`.
+    friend Mask andnot(Mask a, Mask b) noexcept { return {a.m & ~b.m}; }
   };
   /// All lanes = x.
   static F8 all(float x) noexcept { return {native{} + x}; }
@@ -15855,6 +15860,8 @@ struct F8Scalar {
     bool m[8];  ///< the lanes
     friend Mask operator|(Mask a, Mask b) noexcept { Mask r; for (int i = 0; i < 8; ++i) r.m[i] = a.m[i] || b.m[i]; return r; }
     friend Mask operator&(Mask a, Mask b) noexcept { Mask r; for (int i = 0; i < 8; ++i) r.m[i] = a.m[i] && b.m[i]; return r; }
+    /// Lanes of `a` not in `b`.
+    friend Mask andnot(Mask a, Mask b) noexcept { Mask r; for (int i = 0; i < 8; ++i) r.m[i] = a.m[i] && !b.m[i]; return r; }
   };
 #define PLANKTON_SPHERES_LANEWISE(expr) F8Scalar r; for (int i = 0; i < 8; ++i) r.v[i] = (expr); return r
   /// All lanes = x.
@@ -15925,9 +15932,10 @@ inline void sincos(V x, V& s, V& c) noexcept {
 // SPDX-License-Identifier: MIT
 /// @file spheres/model.hpp
 /// `SphereRobot`: an immutable sphere-approximated robot built from generated `RobotData` (robots.hpp). FK is
-/// flattened at construction into a list of per-link operations on the moving links only (fixed joints, frozen
-/// joints and constant parents folded into one constant transform per link; axis-aligned rotations applied as two
-/// column updates), in the spirit of VAMP's compiled FK (Thomason, Kingston & Kavraki, ICRA 2024). Self-collision
+/// flattened at construction into one operation per configuration joint: it computes the first link of each rigid
+/// body (fixed joints, frozen joints and constant parents folded into one constant transform; axis-aligned rotations
+/// applied as two column updates), and the spheres of the body's other links are given in that link's frame, in the
+/// spirit of VAMP's compiled FK (Thomason, Kingston & Kavraki, ICRA 2024). Self-collision
 /// pairs: links with spheres on different rigid bodies, minus SRDF disabled pairs and `RobotOptions::allowed_pairs`.
 /// @sa docs/spheres.md
 
@@ -16045,27 +16053,40 @@ struct FkOp {
   float offset = 0;             ///< mimic offset
 };
 
-/// A node of a link's sphere tree: a sphere (link frame) holding every fine sphere below it, and its children
-/// `[first, first + count)`: at most 8 nodes (contiguous in `SphereRobot::nodes()`), or, for a leaf, at most 8 fine
-/// spheres (contiguous in `SphereRobot::fine()`).
+/// A node of a link's sphere tree: a sphere (in the group's `LinkSpheres::frame`) holding every fine sphere below it,
+/// and its children `[first, first + count)`: at most 8 nodes (contiguous in `SphereRobot::nodes()`), or, for a leaf,
+/// at most 8 fine spheres (contiguous in `SphereRobot::fine()`).
 struct SphereNode {
-  std::array<float, 4> s{};  ///< centre (link frame), radius
+  std::array<float, 4> s{};  ///< centre (the group's frame), radius
   int first = 0;             ///< first child node, or first fine sphere (leaf)
   int count = 0;             ///< number of children
   bool leaf = false;         ///< the children are fine spheres
 };
 
 /// Spheres of one link: a tree of bounding spheres (`root`, whose sphere is the coarse one) over the fine spheres
-/// `[first, first + count)`.
+/// `[first, first + count)`, all given in the frame of link `frame`: the link itself, or, for a link rigidly attached
+/// to a moving one, the first link of its rigid body (the child of the nearest configuration joint), so FK computes
+/// only the bodies (`SphereRobot::in_frame`).
 struct LinkSpheres {
   int link = 0;                 ///< link index
+  int frame = 0;                ///< link whose frame the spheres and nodes are given in
   int first = 0;                ///< first fine sphere
   int count = 0;                ///< number of fine spheres
   int root = 0;                 ///< root node (index into `SphereRobot::nodes()`)
   int node_first = 0;           ///< first node of this link's tree
   int node_count = 0;           ///< number of nodes
-  std::array<float, 4> coarse{};///< coarse sphere: centre (link frame), radius (= the root's sphere)
+  std::array<float, 4> coarse{};///< coarse sphere: centre (`frame`), radius (= the root's sphere)
   bool moving = false;          ///< the link's pose depends on the configuration
+  int body = 0;                 ///< rigid body (index into `SphereRobot::bodies()`)
+};
+
+/// The links with spheres of one rigid body (they share `frame`): a sphere holding their coarse spheres, for an
+/// early exit before the per-link tests.
+struct BodySpheres {
+  int frame = 0;                ///< link whose frame `s` and the groups' spheres are given in
+  std::array<float, 4> s{};     ///< centre (`frame`), radius: holds every coarse sphere of `groups`
+  std::vector<int> groups;      ///< its groups (indices into `SphereRobot::groups()`), ascending
+  bool moving = false;          ///< the body moves with the configuration
 };
 
 /// An immutable sphere robot: kinematic tree, FK program, spheres, self-collision pairs, limits.
@@ -16094,7 +16115,13 @@ class SphereRobot {
       if (data_->links[i] == n) return static_cast<int>(i);
     return -1;
   }
-  /// FK program over the moving links (tree order).
+  /// Pose of link `link` in the frame its spheres are given in (`LinkSpheres::frame`): its pose in its rigid body's
+  /// first link for a moving link, the identity for a link that never moves.
+  [[nodiscard]] Pose in_frame(int link) const noexcept {
+    const auto l = static_cast<std::size_t>(link);
+    return moving_[l] ? rel_[l] : Pose::Identity();
+  }
+  /// FK program: one step per configuration joint (tree order), computing the first link of each rigid body.
   [[nodiscard]] const std::vector<FkOp>& fk_ops() const noexcept { return ops_; }
   /// Pose of a link that does not move (rotation row-major, translation), base frame.
   [[nodiscard]] const std::array<float, 12>& static_pose(int link) const noexcept { return static_[static_cast<std::size_t>(link)]; }
@@ -16102,9 +16129,11 @@ class SphereRobot {
   [[nodiscard]] bool moving(int link) const noexcept { return moving_[static_cast<std::size_t>(link)] != 0; }
   /// Links with spheres.
   [[nodiscard]] const std::vector<LinkSpheres>& groups() const noexcept { return groups_; }
-  /// Fine spheres (link frame, padded): x, y, z, r, index-aligned.
+  /// Rigid bodies with spheres (distal bodies last, like their groups).
+  [[nodiscard]] const std::vector<BodySpheres>& bodies() const noexcept { return bodies_; }
+  /// Fine spheres (in their group's `LinkSpheres::frame`, padded): x, y, z, r, index-aligned.
   [[nodiscard]] const std::vector<std::array<float, 4>>& fine() const noexcept { return fine_; }
-  /// Sphere-tree nodes (link frame), grouped by link (`LinkSpheres::node_first`).
+  /// Sphere-tree nodes (the group's frame), grouped by link (`LinkSpheres::node_first`).
   [[nodiscard]] const std::vector<SphereNode>& nodes() const noexcept { return nodes_; }
   /// Self-collision pairs (indices into `groups()`).
   [[nodiscard]] const std::vector<std::pair<int, int>>& self_pairs() const noexcept { return pairs_; }
@@ -16156,6 +16185,7 @@ class SphereRobot {
   void build_joints(const RobotOptions& opt);
   void build_spheres(const RobotOptions& opt);
   void build_tree(LinkSpheres& g, std::vector<std::array<float, 4>> own);
+  void build_bodies();
 
   const RobotData* data_;
   std::vector<std::string> qnames_;
@@ -16166,7 +16196,10 @@ class SphereRobot {
   std::vector<FkOp> ops_;
   std::vector<std::array<float, 12>> static_;
   std::vector<char> moving_;
+  std::vector<int> body_;   // per link: first link of its rigid body (-1: the base)
+  std::vector<Pose> rel_;   // per link: pose in its body's first link (moving) or in the base (static)
   std::vector<LinkSpheres> groups_;
+  std::vector<BodySpheres> bodies_;
   std::vector<std::array<float, 4>> fine_;
   std::vector<SphereNode> nodes_;
   std::vector<std::pair<int, int>> pairs_;
@@ -16266,42 +16299,25 @@ inline void SphereRobot::build_joints(const RobotOptions& opt) {
   const std::size_t nl = data_->links.size();
   static_.assign(nl, pack(Pose::Identity()));
   moving_.assign(nl, 0);
-  std::vector<Pose> fixed(nl, Pose::Identity());
+  body_.assign(nl, -1);
+  rel_.assign(nl, Pose::Identity());  // pose in the body's frame (moving links) or in the base frame (static ones)
   for (std::size_t ji = 0; ji < nj; ++ji) {
     const JointRow& j = data_->joints[ji];
     const auto p = static_cast<std::size_t>(j.parent), c = static_cast<std::size_t>(j.child);
-    const bool dyn = qindex_[ji] >= 0;
-    if (!dyn) {  // constant motion folded into the origin
-      const Pose o = origin(j) * motion(j, value_[ji]);
+    if (qindex_[ji] < 0) {  // constant motion folded into the pose relative to the parent's body
       moving_[c] = moving_[p];
-      fixed[c] = moving_[p] ? fixed[p] * o : fixed[p] * o;
-      if (!moving_[p]) static_[c] = pack(fixed[c]);
-    } else {
-      moving_[c] = 1;
-      fixed[c] = Pose::Identity();
-    }
-    if (!moving_[c]) continue;
-    // moving link: T_c = T_anchor * C * M(q); anchor = nearest moving ancestor (or the base)
-    FkOp op;
-    op.link = static_cast<int>(c);
-    int anchor = static_cast<int>(p);
-    Pose chain = dyn ? origin(j) : origin(j) * motion(j, value_[ji]);
-    if (!dyn) {
-      // a fixed link below a moving one: T_c = T_p * o (no motion); encoded as a zero-angle rotation
-      op.parent = anchor;
-      op.c = pack(chain);
-      op.motion = Motion::rotate_axis;
-      op.q = -1;
-      ops_.push_back(op);
+      body_[c] = body_[p];
+      rel_[c] = rel_[p] * origin(j) * motion(j, value_[ji]);
+      if (!moving_[p]) static_[c] = pack(rel_[c]);
       continue;
     }
-    if (!moving_[p]) {
-      op.parent = -1;
-      chain = fixed[p] * chain;
-    } else {
-      op.parent = anchor;
-    }
-    op.c = pack(chain);
+    // a configuration joint starts a rigid body: T_c = T_body(p) * C * M(q), C = rel(p) * origin
+    moving_[c] = 1;
+    body_[c] = static_cast<int>(c);
+    FkOp op;
+    op.link = static_cast<int>(c);
+    op.parent = moving_[p] ? body_[p] : -1;
+    op.c = pack(rel_[p] * origin(j));
     op.q = qindex_[ji];
     op.multiplier = static_cast<float>(mult_[ji]);
     op.offset = static_cast<float>(off_[ji]);
@@ -16352,20 +16368,44 @@ inline void SphereRobot::build_tree(LinkSpheres& g, std::vector<std::array<float
   g.node_count = static_cast<int>(nodes_.size()) - g.node_first;
 }
 
+// Groups that share a frame form a body; its sphere holds their coarse spheres (static links: one body each).
+inline void SphereRobot::build_bodies() {
+  for (std::size_t i = 0; i < groups_.size(); ++i) {
+    LinkSpheres& g = groups_[i];
+    auto b = std::find_if(bodies_.begin(), bodies_.end(),
+                          [&](const BodySpheres& x) { return g.moving && x.moving && x.frame == g.frame; });
+    if (b == bodies_.end()) b = bodies_.insert(bodies_.end(), BodySpheres{g.frame, {}, {}, g.moving});
+    b->groups.push_back(static_cast<int>(i));
+    g.body = static_cast<int>(b - bodies_.begin());
+  }
+  for (BodySpheres& b : bodies_) {
+    std::vector<std::array<float, 4>> roots;
+    for (int gi : b.groups) roots.push_back(groups_[static_cast<std::size_t>(gi)].coarse);
+    b.s = roots.size() == 1 ? roots.front() : detail::bound_spheres(roots);
+  }
+}
+
 inline void SphereRobot::build_spheres(const RobotOptions& opt) {
   const float pad = static_cast<float>(opt.padding);
   for (const SphereRow& c : data_->coarse) {
     LinkSpheres g;
     g.link = c.link;
-    g.coarse = {static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z), static_cast<float>(c.r) + pad};
     g.moving = moving_[static_cast<std::size_t>(c.link)] != 0;
+    g.frame = g.moving ? body_[static_cast<std::size_t>(c.link)] : c.link;
+    const Pose to = in_frame(c.link);
+    auto sphere = [&](const SphereRow& r) {
+      const Vec3 x = to * Vec3(r.x, r.y, r.z);
+      return std::array<float, 4>{static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z()),
+                                  static_cast<float>(r.r) + pad};
+    };
+    g.coarse = sphere(c);
     std::vector<std::array<float, 4>> own;
     for (const SphereRow& s : data_->fine)
-      if (s.link == c.link)
-        own.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.z), static_cast<float>(s.r) + pad});
+      if (s.link == c.link) own.push_back(sphere(s));
     build_tree(g, std::move(own));
     groups_.push_back(g);
   }
+  build_bodies();
   // rigid body of a link: nearest ancestor-or-self whose joint is a configuration joint (-1: the base)
   std::vector<int> body(data_->links.size(), -1);
   for (std::size_t ji = 0; ji < data_->joints.size(); ++ji) {
@@ -16412,7 +16452,7 @@ struct Hit {
   int obstacle = -1;  ///< obstacle index, or -1
 };
 
-/// Per-lane-type scratch: link frames and sphere centres (tree nodes and fine spheres), placed lazily per
+/// Per-lane-type scratch: body frames and sphere centres (tree nodes and fine spheres), placed lazily per
 /// evaluation (a stamp per node says whether its centre and, for a leaf, its fine spheres are placed).
 template <class V>
 struct Workspace {
@@ -16421,6 +16461,9 @@ struct Workspace {
   std::vector<V> nx, ny, nz;             ///< tree-node centres
   std::vector<std::uint32_t> placed;     ///< per node: stamp of the last placement of its centre
   std::vector<std::uint32_t> leaf_placed;///< per node: stamp of the last placement of its fine spheres (leaves)
+  std::vector<std::uint32_t> body_stamp; ///< per (body, obstacle): stamp of the last body-sphere test
+  std::vector<typename V::Mask> body_hit;///< per (body, obstacle): its lanes (valid when the stamp is current)
+  std::size_t obstacles = 0;             ///< obstacle count `body_stamp` is laid out for
   std::uint32_t stamp = 0;               ///< current evaluation
 
   /// Sized for `m`; frames of the links that do not move are set once.
@@ -16436,7 +16479,8 @@ struct Workspace {
   }
 };
 
-/// FK of every moving link for the configurations in `q` (one lane vector per joint).
+/// FK of the first link of every rigid body (`SphereRobot::fk_ops`) for the configurations in `q` (one lane vector
+/// per joint); other links have no frame here (their spheres are given in their body's frame).
 template <class V>
 inline void forward_kinematics(const SphereRobot& m, const V* q, Workspace<V>& ws) noexcept {
   for (const FkOp& op : m.fk_ops()) {
@@ -16543,7 +16587,7 @@ inline typename V::Mask touches(V x0, V y0, V z0, V r0, V x1, V y1, V z1, V r1) 
 /// Place the centre of tree node `k` of a link with frame `f` (once per evaluation).
 template <class V>
 inline void place_node(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f, std::size_t k) noexcept {
-  if (ws.placed[k] == ws.stamp) return;
+  if (ws.placed[k] >= ws.stamp) return;  // placed in this evaluation, or for good (`placed_for_good`)
   ws.placed[k] = ws.stamp;
   place(f, m.nodes()[k].s.data(), ws.nx[k], ws.ny[k], ws.nz[k]);
 }
@@ -16551,7 +16595,7 @@ inline void place_node(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f
 /// Place the fine spheres of leaf node `k` of a link with frame `f` (once per evaluation).
 template <class V>
 inline void place_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f, std::size_t k) noexcept {
-  if (ws.leaf_placed[k] == ws.stamp) return;
+  if (ws.leaf_placed[k] >= ws.stamp) return;
   ws.leaf_placed[k] = ws.stamp;
   const SphereNode& n = m.nodes()[k];
   for (int s = n.first; s < n.first + n.count; ++s) {
@@ -16560,15 +16604,76 @@ inline void place_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f
   }
 }
 
+/// Stamp of the spheres of links that never move: placed once, valid in every evaluation.
+inline constexpr std::uint32_t placed_for_good = 0xffffffffu;
+
+/// Start an evaluation: a new stamp. On the first evaluation and when the stamps wrap around, every stamp is reset
+/// and the spheres of the links that never move are placed for good.
+template <class V>
+inline void next_evaluation(const SphereRobot& m, Workspace<V>& ws) noexcept {
+  if (ws.stamp != 0 && ws.stamp + 1 != placed_for_good) {
+    ++ws.stamp;
+    return;
+  }
+  std::fill(ws.placed.begin(), ws.placed.end(), 0u);
+  std::fill(ws.leaf_placed.begin(), ws.leaf_placed.end(), 0u);
+  std::fill(ws.body_stamp.begin(), ws.body_stamp.end(), 0u);
+  ws.stamp = 1;
+  for (const LinkSpheres& g : m.groups()) {
+    if (g.moving) continue;
+    const Frame<V>& f = ws.frames[static_cast<std::size_t>(g.frame)];
+    for (int n = g.node_first; n < g.node_first + g.node_count; ++n) {
+      const auto k = static_cast<std::size_t>(n);
+      place_node(m, ws, f, k);
+      if (m.nodes()[k].leaf) place_leaf(m, ws, f, k);
+      ws.placed[k] = placed_for_good;
+      if (m.nodes()[k].leaf) ws.leaf_placed[k] = placed_for_good;
+    }
+  }
+}
+
 /// Depth of the explicit stacks of the tree descents (a node has at most 8 children; trees are a few levels deep).
 inline constexpr int descent_stack = 512;
 
-/// Lanes where group `g` touches obstacle `o`: descent of the link's sphere tree from the root (the coarse sphere)
-/// through the nodes that touch `o` to the fine spheres of the leaves.
+/// Lanes whose sphere (x, y, z, r) touches the bounding sphere of obstacle `o` (a cheap test before the exact one).
 template <class V>
-inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws, std::size_t g, const Obstacle& o) noexcept {
+inline typename V::Mask near_bound(const Obstacle& o, V x, V y, V z, V r) noexcept {
+  return touches(x, y, z, r, V::all(o.c[0]), V::all(o.c[1]), V::all(o.c[2]), V::all(o.bound));
+}
+
+/// Lanes where the sphere of body `b` touches obstacle `oi` (bounding sphere first, then the exact test), once per
+/// evaluation and (body, obstacle).
+template <class V>
+inline typename V::Mask body_touches(const SphereRobot& m, Workspace<V>& ws, std::size_t b, const Obstacle& o,
+                                     std::size_t oi) {
+  const std::size_t k = b * ws.obstacles + oi;
+  if (ws.body_stamp[k] == ws.stamp) return ws.body_hit[k];
+  ws.body_stamp[k] = ws.stamp;
+  const BodySpheres& body = m.bodies()[b];
+  V x, y, z;
+  place(ws.frames[static_cast<std::size_t>(body.frame)], body.s.data(), x, y, z);
+  const V r = V::all(body.s[3]);
+  auto hit = near_bound(o, x, y, z, r);
+  if (any(hit)) hit = hit & touches(o, x, y, z, r);
+  ws.body_hit[k] = hit;
+  return hit;
+}
+
+/// Whether a descent that found `col` among the lanes `want` can stop: `stop_any` and some lane collides, or every
+/// wanted lane collides.
+template <class M>
+inline bool settled(M col, M want, bool stop_any) noexcept {
+  return stop_any ? any(col) : !any(andnot(want, col));
+}
+
+/// Lanes of `want` where group `g` touches obstacle `o`: descent of the link's sphere tree from the root (the coarse
+/// sphere) through the nodes that touch `o` in a wanted lane not yet known to collide, to the fine spheres of the
+/// leaves; it stops once `settled` (a lane already found colliding is never tested again).
+template <class V>
+inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws, std::size_t g, const Obstacle& o,
+                                          typename V::Mask want, bool stop_any) noexcept {
   const LinkSpheres& gr = m.groups()[g];
-  const Frame<V>& f = ws.frames[static_cast<std::size_t>(gr.link)];
+  const Frame<V>& f = ws.frames[static_cast<std::size_t>(gr.frame)];
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   int stack[descent_stack];
   int top = 0;
@@ -16577,7 +16682,10 @@ inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws
     const auto k = static_cast<std::size_t>(stack[--top]);
     const SphereNode& n = m.nodes()[k];
     place_node(m, ws, f, k);
-    if (!any(touches(o, ws.nx[k], ws.ny[k], ws.nz[k], V::all(n.s[3])))) continue;
+    const auto live = andnot(want, col);
+    const V r = V::all(n.s[3]);
+    if (k == static_cast<std::size_t>(gr.root) && !any(near_bound(o, ws.nx[k], ws.ny[k], ws.nz[k], r) & live)) continue;
+    if (!any(touches(o, ws.nx[k], ws.ny[k], ws.nz[k], r) & live)) continue;
     if (!n.leaf) {
       for (int c = n.first + n.count; c-- > n.first;) stack[top++] = c;
       continue;
@@ -16585,17 +16693,18 @@ inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws
     place_leaf(m, ws, f, k);
     for (int s = n.first; s < n.first + n.count; ++s) {
       const auto i = static_cast<std::size_t>(s);
-      col = col | touches(o, ws.x[i], ws.y[i], ws.z[i], V::all(m.fine()[i][3]));
+      col = col | (touches(o, ws.x[i], ws.y[i], ws.z[i], V::all(m.fine()[i][3])) & live);
     }
+    if (settled(col, want, stop_any)) return col;
   }
   return col;
 }
 
-/// Lanes where the fine spheres of leaves `ka` (frame `fa`) and `kb` (frame `fb`) touch (each fine sphere of `ka`
-/// is tested against `kb`'s sphere first).
+/// Lanes of `live` where the fine spheres of leaves `ka` (frame `fa`) and `kb` (frame `fb`) touch (each fine sphere
+/// of `ka` is tested against `kb`'s sphere first).
 template <class V>
 inline typename V::Mask leaf_vs_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& fa, std::size_t ka,
-                                     const Frame<V>& fb, std::size_t kb) noexcept {
+                                     const Frame<V>& fb, std::size_t kb, typename V::Mask live) noexcept {
   place_leaf(m, ws, fa, ka);
   place_leaf(m, ws, fb, kb);
   const SphereNode &na = m.nodes()[ka], &nb = m.nodes()[kb];
@@ -16604,57 +16713,80 @@ inline typename V::Mask leaf_vs_leaf(const SphereRobot& m, Workspace<V>& ws, con
   for (int s = na.first; s < na.first + na.count; ++s) {
     const auto p = static_cast<std::size_t>(s);
     const V rp = V::all(m.fine()[p][3]);
-    if (!any(touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.nx[kb], ws.ny[kb], ws.nz[kb], rk))) continue;
+    if (!any(touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.nx[kb], ws.ny[kb], ws.nz[kb], rk) & live)) continue;
     for (int t = nb.first; t < nb.first + nb.count; ++t) {
       const auto q = static_cast<std::size_t>(t);
       col = col | touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.x[q], ws.y[q], ws.z[q], V::all(m.fine()[q][3]));
     }
+    col = col & live;
   }
   return col;
 }
 
-/// Lanes where groups `a` and `b` touch: simultaneous descent of both sphere trees (the larger node of a touching
-/// pair is split; pairs of leaves compare fine spheres).
+/// Lanes of `want` where groups `a` and `b` touch: simultaneous descent of both sphere trees (the larger node of a
+/// pair touching in a wanted lane not yet known to collide is split; pairs of leaves compare fine spheres); it stops
+/// once `settled`.
 template <class V>
-inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, std::size_t a, std::size_t b) noexcept {
+inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, std::size_t a, std::size_t b,
+                                       typename V::Mask want, bool stop_any) noexcept {
   const LinkSpheres &ga = m.groups()[a], &gb = m.groups()[b];
-  const Frame<V>& fa = ws.frames[static_cast<std::size_t>(ga.link)];
-  const Frame<V>& fb = ws.frames[static_cast<std::size_t>(gb.link)];
+  const Frame<V>& fa = ws.frames[static_cast<std::size_t>(ga.frame)];
+  const Frame<V>& fb = ws.frames[static_cast<std::size_t>(gb.frame)];
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   std::pair<int, int> stack[descent_stack];
   int top = 0;
+  place_node(m, ws, fa, static_cast<std::size_t>(ga.root));
+  place_node(m, ws, fb, static_cast<std::size_t>(gb.root));
+  auto touching = [&](std::size_t ka, std::size_t kb, typename V::Mask live) {
+    return any(touches(ws.nx[ka], ws.ny[ka], ws.nz[ka], V::all(m.nodes()[ka].s[3]), ws.nx[kb], ws.ny[kb], ws.nz[kb],
+                       V::all(m.nodes()[kb].s[3])) & live);
+  };
+  if (!touching(static_cast<std::size_t>(ga.root), static_cast<std::size_t>(gb.root), want)) return col;
   stack[top++] = {ga.root, gb.root};
-  while (top > 0) {
+  while (top > 0) {  // every pair on the stack touched when it was pushed
     const auto [ia, ib] = stack[--top];
     const auto ka = static_cast<std::size_t>(ia), kb = static_cast<std::size_t>(ib);
     const SphereNode &na = m.nodes()[ka], &nb = m.nodes()[kb];
-    place_node(m, ws, fa, ka);
-    place_node(m, ws, fb, kb);
-    if (!any(touches(ws.nx[ka], ws.ny[ka], ws.nz[ka], V::all(na.s[3]), ws.nx[kb], ws.ny[kb], ws.nz[kb], V::all(nb.s[3]))))
-      continue;
+    const auto live = andnot(want, col);
     if (na.leaf && nb.leaf) {
-      col = col | leaf_vs_leaf(m, ws, fa, ka, fb, kb);
+      col = col | leaf_vs_leaf(m, ws, fa, ka, fb, kb, live);
+      if (settled(col, want, stop_any)) return col;
       continue;
     }
-    if (nb.leaf || (!na.leaf && na.s[3] >= nb.s[3]))
-      for (int c = na.first + na.count; c-- > na.first;) stack[top++] = {c, ib};
-    else
-      for (int c = nb.first + nb.count; c-- > nb.first;) stack[top++] = {ia, c};
+    if (nb.leaf || (!na.leaf && na.s[3] >= nb.s[3])) {
+      for (int c = na.first + na.count; c-- > na.first;) {
+        place_node(m, ws, fa, static_cast<std::size_t>(c));
+        if (touching(static_cast<std::size_t>(c), kb, live)) stack[top++] = {c, ib};
+      }
+    } else {
+      for (int c = nb.first + nb.count; c-- > nb.first;) {
+        place_node(m, ws, fb, static_cast<std::size_t>(c));
+        if (touching(ka, static_cast<std::size_t>(c), live)) stack[top++] = {ia, c};
+      }
+    }
   }
   return col;
 }
 
-/// Collision mask of the configurations in `q`: robot vs the obstacles `near[g]` of each moving group, then the
-/// self pairs; sphere-tree descents down to the fine spheres. `stop_any`: return at the first colliding lane
-/// (motion checks); otherwise stop when every lane collides. `hit` (optional) gets the first colliding pair.
+/// Collision mask of the configurations in `q`: robot vs the obstacles `near[g]` of each moving group (after the
+/// test of the group's body sphere when the body has several groups), then the self pairs; sphere-tree descents
+/// down to the fine spheres. `stop_any`: return at the first colliding lane (motion checks); otherwise stop when
+/// every lane collides. `hit` (optional) gets the first colliding pair.
 template <class V>
 inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle>& obs,
                                 const std::vector<std::vector<int>>& near, const V* q, Workspace<V>& ws,
-                                bool stop_any, Hit* hit) noexcept {
+                                bool stop_any, Hit* hit) {
   forward_kinematics(m, q, ws);
-  ++ws.stamp;
+  const std::size_t cache = m.bodies().size() * obs.size();
+  if (ws.obstacles != obs.size() || ws.body_stamp.size() != cache) {
+    ws.obstacles = obs.size();
+    ws.body_stamp.assign(cache, 0);
+    ws.body_hit.resize(cache);
+  }
+  next_evaluation(m, ws);
   const auto& groups = m.groups();
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
+  const typename V::Mask all_lanes = V::all(0.0f) <= V::all(0.0f);
   const std::uint32_t full = (1u << V::width) - 1u;
   auto done = [&](int g, int other, int o) {
     if (hit && hit->group < 0 && any(col)) *hit = Hit{g, other, o};
@@ -16662,13 +16794,19 @@ inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle
   };
   for (std::size_t gi = groups.size(); gi-- > 0;) {  // distal links first: they meet obstacles most often
     if (!groups[gi].moving) continue;
+    const auto b = static_cast<std::size_t>(groups[gi].body);
+    const bool several = m.bodies()[b].groups.size() > 1;
     for (int oi : near[gi]) {
-      col = col | group_vs_obstacle(m, ws, gi, obs[static_cast<std::size_t>(oi)]);
+      const auto o = static_cast<std::size_t>(oi);
+      const auto live = andnot(all_lanes, col);
+      if (several && !any(body_touches(m, ws, b, obs[o], o) & live)) continue;
+      col = col | group_vs_obstacle(m, ws, gi, obs[o], live, stop_any);
       if (done(static_cast<int>(gi), -1, oi)) return col;
     }
   }
   for (const auto& [a, b] : m.self_pairs()) {
-    col = col | group_vs_group(m, ws, static_cast<std::size_t>(a), static_cast<std::size_t>(b));
+    const auto ga = static_cast<std::size_t>(a), gb = static_cast<std::size_t>(b);
+    col = col | group_vs_group(m, ws, ga, gb, andnot(all_lanes, col), stop_any);
     if (done(a, b, -1)) return col;
   }
   return col;
@@ -16839,7 +16977,7 @@ class SphereChecker {
     }
     return true;
   }
-  bool sphere_hit(const State& q) noexcept {
+  bool sphere_hit(const State& q) {
     if (static_collision()) return true;
     F1 qv[64];
     for (int j = 0; j < q.size(); ++j) qv[j] = F1::all(static_cast<float>(q(j)));
@@ -16899,7 +17037,7 @@ void SphereChecker<N, Exact>::bind() {
         continue;
       }
       // a link that never moves: test it once here
-      const auto& f = ws1_.frames[static_cast<std::size_t>(groups[g].link)];
+      const auto& f = ws1_.frames[static_cast<std::size_t>(groups[g].frame)];
       for (int s = groups[g].first; s < groups[g].first + groups[g].count && static_hit_.empty(); ++s) {
         const auto& sp = robot_.fine()[static_cast<std::size_t>(s)];
         F1 x, y, z;

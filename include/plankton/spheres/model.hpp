@@ -57,11 +57,11 @@ struct FkOp {
   float offset = 0;             ///< mimic offset
 };
 
-/// A node of a link's sphere tree: a sphere (link frame) holding every fine sphere below it, and its children
-/// `[first, first + count)`: at most 8 nodes (contiguous in `SphereRobot::nodes()`), or, for a leaf, at most 8 fine
-/// spheres (contiguous in `SphereRobot::fine()`).
+/// A node of a link's sphere tree: a sphere (in the group's `LinkSpheres::frame`) holding every fine sphere below it,
+/// and its children `[first, first + count)`: at most 8 nodes (contiguous in `SphereRobot::nodes()`), or, for a leaf,
+/// at most 8 fine spheres (contiguous in `SphereRobot::fine()`).
 struct SphereNode {
-  std::array<float, 4> s{};  ///< centre (link frame), radius
+  std::array<float, 4> s{};  ///< centre (the group's frame), radius
   int first = 0;             ///< first child node, or first fine sphere (leaf)
   int count = 0;             ///< number of children
   bool leaf = false;         ///< the children are fine spheres
@@ -135,9 +135,9 @@ class SphereRobot {
   [[nodiscard]] const std::vector<LinkSpheres>& groups() const noexcept { return groups_; }
   /// Rigid bodies with spheres (distal bodies last, like their groups).
   [[nodiscard]] const std::vector<BodySpheres>& bodies() const noexcept { return bodies_; }
-  /// Fine spheres (link frame, padded): x, y, z, r, index-aligned.
+  /// Fine spheres (in their group's `LinkSpheres::frame`, padded): x, y, z, r, index-aligned.
   [[nodiscard]] const std::vector<std::array<float, 4>>& fine() const noexcept { return fine_; }
-  /// Sphere-tree nodes (link frame), grouped by link (`LinkSpheres::node_first`).
+  /// Sphere-tree nodes (the group's frame), grouped by link (`LinkSpheres::node_first`).
   [[nodiscard]] const std::vector<SphereNode>& nodes() const noexcept { return nodes_; }
   /// Self-collision pairs (indices into `groups()`).
   [[nodiscard]] const std::vector<std::pair<int, int>>& self_pairs() const noexcept { return pairs_; }
@@ -376,7 +376,8 @@ inline void SphereRobot::build_tree(LinkSpheres& g, std::vector<std::array<float
 inline void SphereRobot::build_bodies() {
   for (std::size_t i = 0; i < groups_.size(); ++i) {
     LinkSpheres& g = groups_[i];
-    auto b = std::find_if(bodies_.begin(), bodies_.end(), [&](const BodySpheres& x) { return g.moving && x.moving && x.frame == g.frame; });
+    auto b = std::find_if(bodies_.begin(), bodies_.end(),
+                          [&](const BodySpheres& x) { return g.moving && x.moving && x.frame == g.frame; });
     if (b == bodies_.end()) b = bodies_.insert(bodies_.end(), BodySpheres{g.frame, {}, {}, g.moving});
     b->groups.push_back(static_cast<int>(i));
     g.body = static_cast<int>(b - bodies_.begin());

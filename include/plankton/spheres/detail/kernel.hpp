@@ -4,6 +4,7 @@
 /// placement, sphere-vs-obstacle tests and the collision scan (sphere-tree descents from the coarse spheres down).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -28,7 +29,7 @@ struct Hit {
   int obstacle = -1;  ///< obstacle index, or -1
 };
 
-/// Per-lane-type scratch: link frames and sphere centres (tree nodes and fine spheres), placed lazily per
+/// Per-lane-type scratch: body frames and sphere centres (tree nodes and fine spheres), placed lazily per
 /// evaluation (a stamp per node says whether its centre and, for a leaf, its fine spheres are placed).
 template <class V>
 struct Workspace {
@@ -381,7 +382,8 @@ inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle
     }
   }
   for (const auto& [a, b] : m.self_pairs()) {
-    col = col | group_vs_group(m, ws, static_cast<std::size_t>(a), static_cast<std::size_t>(b), andnot(all_lanes, col), stop_any);
+    const auto ga = static_cast<std::size_t>(a), gb = static_cast<std::size_t>(b);
+    col = col | group_vs_group(m, ws, ga, gb, andnot(all_lanes, col), stop_any);
     if (done(a, b, -1)) return col;
   }
   return col;
