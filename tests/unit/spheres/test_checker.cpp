@@ -166,9 +166,10 @@ bool brute_force_collides(const SphereRobot& r, const Environment& env, const Ei
     const auto &ga = r.groups()[static_cast<std::size_t>(a)], &gb = r.groups()[static_cast<std::size_t>(b)];
     for (int s = ga.first; s < ga.first + ga.count; ++s) {
       const Vec3 x = world(ga, s);
-      for (int t = gb.first; t < gb.first + gb.count; ++t)
+      for (int t = gb.first; t < gb.first + gb.count; ++t) {
         const double rr = r.fine()[static_cast<std::size_t>(s)][3] + r.fine()[static_cast<std::size_t>(t)][3];
         if ((x - world(gb, t)).norm() <= k * rr) return true;
+      }
     }
   }
   return false;
