@@ -59,8 +59,8 @@ cli::Run setup_plan(CLI::App& app) {
                               {{"portfolio", SearchKind::portfolio}, {"lama", SearchKind::lama}, {"ff", SearchKind::ff},
                                {"ehc", SearchKind::ehc}, {"gbfs", SearchKind::gbfs}, {"wastar", SearchKind::wastar},
                                {"astar", SearchKind::astar}},
-                              "portfolio (default: capped enforced hill-climbing, then LAMA interleaved with greedy\n"
-                              "search on h_FF), lama (landmarks + h_FF, lazy greedy search), ff (enforced\n"
+                              "portfolio (default: ff and lama on two threads, the one needing fewer heuristic\n"
+                              "evaluations wins: the same plan on any machine), lama (landmarks + h_FF, lazy greedy search), ff (enforced\n"
                               "hill-climbing, then greedy best-first search), ehc, gbfs (dual queue with preferred\n"
                               "operators), wastar, astar")
       ->each([o](const std::string& s) {

@@ -53,6 +53,7 @@ struct Config {
   double weight = 5;
   bool anytime = false;
   std::uint64_t ehc_cap = SearchOptions{}.ehc_max_expansions;  // portfolio-ehcN: the EHC cap N instead
+  bool parallel = true;  // portfolio-seq*: the sequential portfolio (capped EHC, then LAMA interleaved with h_FF)
 };
 
 const std::vector<Config> all_configs = {
@@ -64,6 +65,8 @@ const std::vector<Config> all_configs = {
     {"portfolio", SearchKind::portfolio, HeuristicKind::ff},
     {"portfolio-ehc0", SearchKind::portfolio, HeuristicKind::ff, 5, false, 0},
     {"portfolio-ehc500", SearchKind::portfolio, HeuristicKind::ff, 5, false, 500},
+    {"portfolio-seq", SearchKind::portfolio, HeuristicKind::ff, 5, false, SearchOptions{}.ehc_max_expansions, false},
+    {"portfolio-seq-ehc0", SearchKind::portfolio, HeuristicKind::ff, 5, false, 0, false},
 };
 
 std::string config_list() {
@@ -160,6 +163,7 @@ void run_child(const Pair& p, const Config& c, bool full, double timeout, bool g
     o.weight = c.weight;
     o.anytime = c.anytime;
     o.ehc_max_expansions = c.ehc_cap;
+    o.parallel_portfolio = c.parallel;
     o.budget = Budget::of_seconds(std::max(0.0, timeout - ground_s));
     const auto r = plan(loaded.task, o);
     const bool solved = r.status == Status::solved && validate(loaded.task, r.plan).valid;

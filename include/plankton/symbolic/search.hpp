@@ -11,11 +11,15 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <array>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <queue>
 #include <string_view>
+#include <system_error>
+#include <thread>
 #include <unordered_set>
 #include <vector>
 
@@ -25,6 +29,7 @@
 #include <plankton/symbolic/heuristic.hpp>
 #include <plankton/symbolic/lama.hpp>
 #include <plankton/symbolic/lmcut.hpp>
+#include <plankton/symbolic/race.hpp>
 #include <plankton/symbolic/search_result.hpp>
 #include <plankton/symbolic/state_registry.hpp>
 #include <plankton/symbolic/task.hpp>
@@ -66,6 +71,9 @@ struct SearchOptions {
   /// FF strategy: expansions allowed to EHC before switching to best-first search (FF itself has no limit).
   std::uint64_t ehc_max_expansions = 2000;
   Budget budget{};                               ///< time / expansion / cancellation budget
+  /// portfolio: FF's strategy and LAMA race on two threads, the winner chosen by evaluation counts (`race.hpp`);
+  /// false: the sequential portfolio (capped EHC, then LAMA interleaved with a lazy greedy search on h_FF)
+  bool parallel_portfolio = true;
   /// lama, portfolio: LAMA's restarting weighted A* after the first plan, until the budget ends (`lama.hpp`)
   bool anytime = false;
   std::function<void(const SearchResult&)> on_plan;  ///< anytime: called with every better plan
@@ -301,7 +309,7 @@ inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bo
       task.applicable(s, app);
       for (ActionId a : app) {
         if (use_pref && !std::binary_search(it.pref.begin(), it.pref.end(), a)) continue;
-        if (clock.expired_now()) break;  // per generated state: one evaluation can be slow on big tasks
+        if (clock.expired_now() || lane_beaten()) break;  // per generated state: one evaluation can be slow
         task.apply_into(a, s, t);
         ++st.generated;
         const auto [id, fresh] = reg.insert(t);
@@ -326,7 +334,8 @@ inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bo
       }
     }
     if (!improved) {
-      r.status = clock.expired_now() ? budget_status(clock) : Status::failed;  // EHC is incomplete: no proof
+      // EHC is incomplete: no proof
+      r.status = clock.expired_now() || lane_beaten() ? budget_status(clock) : Status::failed;
       st.registered = reg.size();
       return r;
     }
@@ -396,13 +405,80 @@ inline SearchResult relaxed_search(const Task& task, const SearchOptions& opt, B
   return r;
 }
 
-/// The default portfolio: enforced hill-climbing with helpful actions, capped at `ehc_max_expansions`
-/// expansions (FF's first phase, fast where it works), then LAMA's search interleaved with a lazy greedy search on
-/// h_FF alone (`LamaOptions::interleave_ff`). With `anytime`: LAMA's anytime mode.
+/// One lane of the raced portfolio, to its end (or until beaten, `race.hpp`): lane 0 FF's strategy (capped EHC,
+/// then lazy GBFS with preferred operators), lane 1 LAMA. A plan or a proof ends the lane.
+inline SearchResult race_lane(const Task& task, const SearchOptions& opt, const Budget& budget, EvaluationRace& race,
+                              int lane) {
+  RaceLane me{&race, lane, 0};
+  const RaceLaneScope scope(me);
+  BudgetClock clock = budget.start();
+  const Stopwatch total;
+  SearchResult r;
+  if (lane == 0) {
+    SearchOptions f = opt;
+    f.search = SearchKind::ff;
+    f.heuristic = HeuristicKind::ff;
+    f.preferred_operators = true;
+    r = relaxed_search(task, f, clock, total);
+  } else {
+    r = lama(task, lama_options(opt), clock);
+  }
+  if (r.status == Status::solved || r.status == Status::unsolvable) race.finish(lane, me.evaluated);
+  return r;
+}
+
+/// The default portfolio: FF's strategy and LAMA on two threads, each until it ends or the other has ended with
+/// fewer heuristic evaluations; the lane ending with fewer wins (FF's on ties), so the plan does not depend on
+/// the scheduling (`race.hpp`). If no second thread can be started, the lanes run one after the other (the
+/// same winner, the time of both). The statistics are the winner's.
+inline SearchResult raced_portfolio(const Task& task, const SearchOptions& opt) {
+  EvaluationRace race;
+  std::array<SearchResult, 2> out;
+  std::exception_ptr failure;
+  const Stopwatch total;
+  std::thread second;
+  try {
+    second = std::thread([&] {
+      try {
+        out[1] = race_lane(task, opt, opt.budget, race, 1);
+      } catch (...) {
+        failure = std::current_exception();
+        race.finish(1, 0);  // stops lane 0 at once; rethrown below
+      }
+    });
+  } catch (const std::system_error&) {
+  }
+  if (second.joinable()) {
+    try {
+      out[0] = race_lane(task, opt, opt.budget, race, 0);
+    } catch (...) {
+      race.finish(0, 0);  // stops lane 1 at once
+      second.join();
+      throw;
+    }
+    second.join();
+  } else {
+    out[0] = race_lane(task, opt, opt.budget, race, 0);
+    Budget rest = opt.budget;
+    rest.seconds -= total.seconds();
+    out[1] = race_lane(task, opt, rest, race, 1);
+  }
+  if (failure) std::rethrow_exception(failure);
+  const int w = race.winner();
+  if (w >= 0) return std::move(out[std::size_t(w)]);
+  SearchResult r = std::move(out[0]);  // neither ended: out of budget or cancelled
+  if (out[1].status == Status::cancelled) r.status = Status::cancelled;
+  return r;
+}
+
+/// The sequential portfolio (`parallel_portfolio = false`): enforced hill-climbing with helpful actions, capped at
+/// `ehc_max_expansions` expansions (FF's first phase, fast where it works), then LAMA's search interleaved with a
+/// lazy greedy search on h_FF alone (`LamaOptions::interleave_ff`). With `anytime`: LAMA's anytime mode.
 inline SearchResult portfolio(const Task& task, const SearchOptions& opt, BudgetClock& clock, const Stopwatch& total) {
   LamaOptions lo = lama_options(opt);
   lo.interleave_ff = true;
   if (opt.anytime) return lama(task, lo, clock);
+  if (opt.parallel_portfolio) return raced_portfolio(task, opt);
   Heuristic heur(task, HeuristicKind::ff);
   SearchResult r = enforced_hill_climbing(task, heur, true, opt.ehc_max_expansions, clock);
   r.stats.ehc_s = total.seconds();

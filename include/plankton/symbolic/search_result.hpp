@@ -11,6 +11,7 @@
 #include <plankton/core/status.hpp>
 #include <plankton/core/stopwatch.hpp>
 #include <plankton/symbolic/heuristic.hpp>
+#include <plankton/symbolic/race.hpp>
 #include <plankton/symbolic/state_registry.hpp>
 #include <plankton/symbolic/task.hpp>
 
@@ -81,9 +82,10 @@ struct SearchSpace {
   }
 };
 
-/// Iteration limit or time limit reached (the clock is read every call: an evaluation costs far more).
+/// Iteration limit or time limit reached, or the calling thread's race lane lost (`race.hpp`); the clock is read
+/// every call: an evaluation costs far more.
 inline bool out_of_budget(BudgetClock& clock, std::uint64_t expanded) noexcept {
-  return clock.exhausted(expanded) || clock.expired_now();
+  return clock.exhausted(expanded) || clock.expired_now() || lane_beaten();
 }
 
 inline Status budget_status(const BudgetClock& clock) noexcept {
@@ -97,6 +99,7 @@ inline double timed_eval(H& h, const State& s, std::vector<ActionId>* pref, Sear
   const double v = h.evaluate(s, pref);
   st.heuristic_s += w.seconds();
   ++st.evaluated;
+  count_lane_evaluation();
   if (v == infinite_h) ++st.dead_ends;
   return v;
 }

@@ -75,3 +75,51 @@ TEST_CASE("LAMA anytime: every reported plan is cheaper than the one before, the
   CHECK(improved > 3);
   CHECK(optimal > 10);
 }
+
+TEST_CASE("EvaluationRace: the lane that ends with fewer evaluations wins, lane 0 on ties", "[symbolic][portfolio]") {
+  EvaluationRace race;
+  CHECK(race.winner() == -1);
+  CHECK_FALSE(race.beaten(0, 100));
+  CHECK_FALSE(race.beaten(1, 100));
+  race.finish(1, 50);
+  CHECK_FALSE(race.beaten(0, 50));  // lane 0 wins a tie: it may still end at 50
+  CHECK(race.beaten(0, 51));
+  CHECK(race.winner() == 1);
+  race.finish(0, 50);
+  CHECK(race.winner() == 0);
+  CHECK(race.beaten(1, 50));
+  EvaluationRace late;
+  late.finish(0, 80);
+  late.finish(1, 79);
+  CHECK(late.winner() == 1);
+}
+
+TEST_CASE("The raced portfolio returns the plan of the lane ending with fewer evaluations, FF's on ties",
+          "[symbolic][portfolio]") {
+  Rng rng(11);
+  std::vector<Task> tasks;
+  for (int n : {5, 9, 13}) tasks.push_back(test::blocksworld(n, test::random_towers(n, rng), test::random_towers(n, rng)));
+  tasks.push_back(test::gripper(10));
+  for (std::uint64_t seed = 300; seed < 340; ++seed) {
+    Rng r(seed);
+    tasks.push_back(test::random_task(r, 10, 30, seed % 2 == 0));
+  }
+  int ff_won = 0, lama_won = 0;
+  for (const Task& t : tasks) {
+    INFO(t.problem_name);
+    SearchOptions f, l, p;
+    f.search = SearchKind::ff;
+    l.search = SearchKind::lama;
+    const auto rf = plan(t, f), rl = plan(t, l), rp = plan(t, p), again = plan(t, p);
+    const bool ff_wins = rf.stats.evaluated <= rl.stats.evaluated;
+    const SearchResult& expected = ff_wins ? rf : rl;
+    (ff_wins ? ff_won : lama_won) += 1;
+    CHECK(rp.status == expected.status);
+    CHECK(rp.plan == expected.plan);
+    CHECK(rp.stats.evaluated == expected.stats.evaluated);
+    CHECK(again.plan == rp.plan);
+    if (rp.status == Status::solved) CHECK(validate(t, rp.plan).valid);
+  }
+  CHECK(ff_won > 0);
+  CHECK(lama_won > 0);
+}
