@@ -16,6 +16,7 @@
 #include <plankton/symbolic/landmark_count.hpp>
 #include <plankton/symbolic/lmcut.hpp>
 #include <plankton/symbolic/open_list.hpp>
+#include <plankton/symbolic/race.hpp>
 #include <plankton/symbolic/search_result.hpp>
 #include <plankton/symbolic/lazy_search.hpp>
 #include <plankton/symbolic/lama.hpp>

@@ -2599,6 +2599,96 @@ class OpenList {
 };
 
 }  // namespace plankton::symbolic
+// #include <plankton/symbolic/race.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/race.hpp
+/// A deterministic race between two searches running on their own threads (the default portfolio's lanes).
+///
+/// The work of a lane is its number of heuristic evaluations (`detail::timed_eval` counts them for the lane of
+/// its thread), not its wall time: a lane that ends (with a plan or a proof) after W evaluations publishes W,
+/// and the other lane stops as soon as its own count passes W (lane 0 also wins a tie). The winner is the lane
+/// that ends with the smaller count, so the result depends only on the two searches' deterministic trajectories,
+/// never on the thread scheduling: the same input gives the same plan on one core or two. The loser only
+/// decides how long the wait is. Evaluations of h_FF dominate both lanes' time, so wall time is close to the
+/// faster lane's (sequential interleaving of the same searches would cost up to twice as much).
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <limits>
+
+namespace plankton::symbolic {
+
+/// Two lanes and the evaluation counts at which each ended (shared by both threads).
+class EvaluationRace {
+ public:
+  static constexpr std::uint64_t running = std::numeric_limits<std::uint64_t>::max();  ///< lane not ended
+
+  /// Lane `lane` (0 or 1) ended after `work` evaluations.
+  void finish(int lane, std::uint64_t work) noexcept { done_[std::size_t(lane)].store(work, std::memory_order_release); }
+  /// The count at which `lane` ended (`running` if it has not).
+  [[nodiscard]] std::uint64_t ended_at(int lane) const noexcept {
+    return done_[std::size_t(lane)].load(std::memory_order_acquire);
+  }
+  /// True when `lane`, not ended after `work` evaluations, can no longer win: the other lane ended with fewer
+  /// (lane 0 wins ties, so lane 1 is beaten by an equal count too).
+  [[nodiscard]] bool beaten(int lane, std::uint64_t work) const noexcept {
+    const std::uint64_t other = ended_at(1 - lane);
+    return other != running && (other < work || (lane == 1 && other == work));
+  }
+  /// The winner once both lanes have stopped: the smaller count at its end, lane 0 on ties; -1 if none ended.
+  [[nodiscard]] int winner() const noexcept {
+    const std::uint64_t a = ended_at(0), b = ended_at(1);
+    if (a == running && b == running) return -1;
+    return a <= b ? 0 : 1;
+  }
+
+ private:
+  std::array<std::atomic<std::uint64_t>, 2> done_{running, running};
+};
+
+namespace detail {
+
+/// The lane a thread's searches belong to: its live evaluation count and its race (`RaceLaneScope` sets it).
+struct RaceLane {
+  EvaluationRace* race = nullptr;  ///< the race (nullptr: not racing)
+  int lane = 0;                    ///< 0 or 1
+  std::uint64_t evaluated = 0;     ///< evaluations of every search this thread ran in the lane so far
+};
+
+/// The calling thread's lane (nullptr outside a race).
+inline RaceLane*& current_lane() noexcept {
+  static thread_local RaceLane* lane = nullptr;
+  return lane;
+}
+
+/// Count one evaluation for the calling thread's lane.
+inline void count_lane_evaluation() noexcept {
+  if (RaceLane* l = current_lane()) ++l->evaluated;
+}
+
+/// True when the calling thread's lane has lost its race (its searches stop as if out of budget).
+[[nodiscard]] inline bool lane_beaten() noexcept {
+  const RaceLane* l = current_lane();
+  return l && l->race->beaten(l->lane, l->evaluated);
+}
+
+/// Makes `lane` the calling thread's lane for the scope's lifetime.
+class RaceLaneScope {
+ public:
+  /// Enter `lane`.
+  explicit RaceLaneScope(RaceLane& lane) noexcept : previous_(current_lane()) { current_lane() = &lane; }
+  ~RaceLaneScope() { current_lane() = previous_; }
+  RaceLaneScope(const RaceLaneScope&) = delete;
+  RaceLaneScope& operator=(const RaceLaneScope&) = delete;
+
+ private:
+  RaceLane* previous_;
+};
+
+}  // namespace detail
+
+}  // namespace plankton::symbolic
 // #include <plankton/symbolic/search_result.hpp>
 // SPDX-License-Identifier: MIT
 /// @file symbolic/search_result.hpp
@@ -2676,9 +2766,10 @@ struct SearchSpace {
   }
 };
 
-/// Iteration limit or time limit reached (the clock is read every call: an evaluation costs far more).
+/// Iteration limit or time limit reached, or the calling thread's race lane lost (`race.hpp`); the clock is read
+/// every call: an evaluation costs far more.
 inline bool out_of_budget(BudgetClock& clock, std::uint64_t expanded) noexcept {
-  return clock.exhausted(expanded) || clock.expired_now();
+  return clock.exhausted(expanded) || clock.expired_now() || lane_beaten();
 }
 
 inline Status budget_status(const BudgetClock& clock) noexcept {
@@ -2692,6 +2783,7 @@ inline double timed_eval(H& h, const State& s, std::vector<ActionId>* pref, Sear
   const double v = h.evaluate(s, pref);
   st.heuristic_s += w.seconds();
   ++st.evaluated;
+  count_lane_evaluation();
   if (v == infinite_h) ++st.dead_ends;
   return v;
 }
@@ -3128,11 +3220,15 @@ inline SearchResult interleaved(const LamaEngine& engine, LazyOptions lo, Budget
 
 #include <algorithm>
 #include <cstdint>
+#include <array>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <queue>
 #include <string_view>
+#include <system_error>
+#include <thread>
 #include <unordered_set>
 #include <vector>
 
@@ -3174,6 +3270,9 @@ struct SearchOptions {
   /// FF strategy: expansions allowed to EHC before switching to best-first search (FF itself has no limit).
   std::uint64_t ehc_max_expansions = 2000;
   Budget budget{};                               ///< time / expansion / cancellation budget
+  /// portfolio: FF's strategy and LAMA race on two threads, the winner chosen by evaluation counts (`race.hpp`);
+  /// false: the sequential portfolio (capped EHC, then LAMA interleaved with a lazy greedy search on h_FF)
+  bool parallel_portfolio = true;
   /// lama, portfolio: LAMA's restarting weighted A* after the first plan, until the budget ends (`lama.hpp`)
   bool anytime = false;
   std::function<void(const SearchResult&)> on_plan;  ///< anytime: called with every better plan
@@ -3409,7 +3508,7 @@ inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bo
       task.applicable(s, app);
       for (ActionId a : app) {
         if (use_pref && !std::binary_search(it.pref.begin(), it.pref.end(), a)) continue;
-        if (clock.expired_now()) break;  // per generated state: one evaluation can be slow on big tasks
+        if (clock.expired_now() || lane_beaten()) break;  // per generated state: one evaluation can be slow
         task.apply_into(a, s, t);
         ++st.generated;
         const auto [id, fresh] = reg.insert(t);
@@ -3434,7 +3533,8 @@ inline SearchResult enforced_hill_climbing(const Task& task, Heuristic& heur, bo
       }
     }
     if (!improved) {
-      r.status = clock.expired_now() ? budget_status(clock) : Status::failed;  // EHC is incomplete: no proof
+      // EHC is incomplete: no proof
+      r.status = clock.expired_now() || lane_beaten() ? budget_status(clock) : Status::failed;
       st.registered = reg.size();
       return r;
     }
@@ -3504,13 +3604,80 @@ inline SearchResult relaxed_search(const Task& task, const SearchOptions& opt, B
   return r;
 }
 
-/// The default portfolio: enforced hill-climbing with helpful actions, capped at `ehc_max_expansions`
-/// expansions (FF's first phase, fast where it works), then LAMA's search interleaved with a lazy greedy search on
-/// h_FF alone (`LamaOptions::interleave_ff`). With `anytime`: LAMA's anytime mode.
+/// One lane of the raced portfolio, to its end (or until beaten, `race.hpp`): lane 0 FF's strategy (capped EHC,
+/// then lazy GBFS with preferred operators), lane 1 LAMA. A plan or a proof ends the lane.
+inline SearchResult race_lane(const Task& task, const SearchOptions& opt, const Budget& budget, EvaluationRace& race,
+                              int lane) {
+  RaceLane me{&race, lane, 0};
+  const RaceLaneScope scope(me);
+  BudgetClock clock = budget.start();
+  const Stopwatch total;
+  SearchResult r;
+  if (lane == 0) {
+    SearchOptions f = opt;
+    f.search = SearchKind::ff;
+    f.heuristic = HeuristicKind::ff;
+    f.preferred_operators = true;
+    r = relaxed_search(task, f, clock, total);
+  } else {
+    r = lama(task, lama_options(opt), clock);
+  }
+  if (r.status == Status::solved || r.status == Status::unsolvable) race.finish(lane, me.evaluated);
+  return r;
+}
+
+/// The default portfolio: FF's strategy and LAMA on two threads, each until it ends or the other has ended with
+/// fewer heuristic evaluations; the lane ending with fewer wins (FF's on ties), so the plan does not depend on
+/// the scheduling (`race.hpp`). If no second thread can be started, the lanes run one after the other (the
+/// same winner, the time of both). The statistics are the winner's.
+inline SearchResult raced_portfolio(const Task& task, const SearchOptions& opt) {
+  EvaluationRace race;
+  std::array<SearchResult, 2> out;
+  std::exception_ptr failure;
+  const Stopwatch total;
+  std::thread second;
+  try {
+    second = std::thread([&] {
+      try {
+        out[1] = race_lane(task, opt, opt.budget, race, 1);
+      } catch (...) {
+        failure = std::current_exception();
+        race.finish(1, 0);  // stops lane 0 at once; rethrown below
+      }
+    });
+  } catch (const std::system_error&) {
+  }
+  if (second.joinable()) {
+    try {
+      out[0] = race_lane(task, opt, opt.budget, race, 0);
+    } catch (...) {
+      race.finish(0, 0);  // stops lane 1 at once
+      second.join();
+      throw;
+    }
+    second.join();
+  } else {
+    out[0] = race_lane(task, opt, opt.budget, race, 0);
+    Budget rest = opt.budget;
+    rest.seconds -= total.seconds();
+    out[1] = race_lane(task, opt, rest, race, 1);
+  }
+  if (failure) std::rethrow_exception(failure);
+  const int w = race.winner();
+  if (w >= 0) return std::move(out[std::size_t(w)]);
+  SearchResult r = std::move(out[0]);  // neither ended: out of budget or cancelled
+  if (out[1].status == Status::cancelled) r.status = Status::cancelled;
+  return r;
+}
+
+/// The sequential portfolio (`parallel_portfolio = false`): enforced hill-climbing with helpful actions, capped at
+/// `ehc_max_expansions` expansions (FF's first phase, fast where it works), then LAMA's search interleaved with a
+/// lazy greedy search on h_FF alone (`LamaOptions::interleave_ff`). With `anytime`: LAMA's anytime mode.
 inline SearchResult portfolio(const Task& task, const SearchOptions& opt, BudgetClock& clock, const Stopwatch& total) {
   LamaOptions lo = lama_options(opt);
   lo.interleave_ff = true;
   if (opt.anytime) return lama(task, lo, clock);
+  if (opt.parallel_portfolio) return raced_portfolio(task, opt);
   Heuristic heur(task, HeuristicKind::ff);
   SearchResult r = enforced_hill_climbing(task, heur, true, opt.ehc_max_expansions, clock);
   r.stats.ehc_s = total.seconds();
