@@ -1883,6 +1883,108 @@ inline void rewrite_effects(Action& act, const NoneMap& nm) {
 #include <map>
 #include <vector>
 
+// #include <plankton/symbolic/race.hpp>
+// SPDX-License-Identifier: MIT
+/// @file symbolic/race.hpp
+/// A deterministic race between two searches running on their own threads (the default portfolio's lanes).
+///
+/// The work of a lane is its number of heuristic evaluations (`detail::timed_eval` counts them for the lane of
+/// its thread) plus the relaxed explorations of landmark generation (`detail::charge_lane_work`; one costs about
+/// as much as an h_FF evaluation), not its wall time: a lane that ends (with a plan or a proof) after W evaluations publishes W,
+/// and the other lane stops as soon as its own count passes W (lane 0 also wins a tie). The winner is the lane
+/// that ends with the smaller count, so the result depends only on the two searches' deterministic trajectories,
+/// never on the thread scheduling: the same input gives the same plan on one core or two. The loser only
+/// decides how long the wait is. Evaluations of h_FF dominate both lanes' time, so wall time is close to the
+/// faster lane's (sequential interleaving of the same searches would cost up to twice as much).
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <limits>
+
+namespace plankton::symbolic {
+
+/// Two lanes and the evaluation counts at which each ended (shared by both threads).
+class EvaluationRace {
+ public:
+  static constexpr std::uint64_t running = std::numeric_limits<std::uint64_t>::max();  ///< lane not ended
+
+  /// Lane `lane` (0 or 1) ended after `work` evaluations.
+  void finish(int lane, std::uint64_t work) noexcept { done_[std::size_t(lane)].store(work, std::memory_order_release); }
+  /// The count at which `lane` ended (`running` if it has not).
+  [[nodiscard]] std::uint64_t ended_at(int lane) const noexcept {
+    return done_[std::size_t(lane)].load(std::memory_order_acquire);
+  }
+  /// True when `lane`, not ended after `work` evaluations, can no longer win: the other lane ended with fewer
+  /// (lane 0 wins ties, so lane 1 is beaten by an equal count too).
+  [[nodiscard]] bool beaten(int lane, std::uint64_t work) const noexcept {
+    const std::uint64_t other = ended_at(1 - lane);
+    return other != running && (other < work || (lane == 1 && other == work));
+  }
+  /// The winner once both lanes have stopped: the smaller count at its end, lane 0 on ties; -1 if none ended.
+  [[nodiscard]] int winner() const noexcept {
+    const std::uint64_t a = ended_at(0), b = ended_at(1);
+    if (a == running && b == running) return -1;
+    return a <= b ? 0 : 1;
+  }
+
+ private:
+  std::array<std::atomic<std::uint64_t>, 2> done_{running, running};
+};
+
+namespace detail {
+
+/// The lane a thread's searches belong to: its live evaluation count and its race (`RaceLaneScope` sets it).
+struct RaceLane {
+  EvaluationRace* race = nullptr;  ///< the race (nullptr: not racing)
+  int lane = 0;                    ///< 0 or 1
+  std::uint64_t evaluated = 0;     ///< evaluations of every search this thread ran in the lane so far
+};
+
+/// The calling thread's lane (nullptr outside a race).
+inline RaceLane*& current_lane() noexcept {
+  static thread_local RaceLane* lane = nullptr;
+  return lane;
+}
+
+/// Count one evaluation for the calling thread's lane.
+inline void count_lane_evaluation() noexcept {
+  if (RaceLane* l = current_lane()) ++l->evaluated;
+}
+
+/// True when the calling thread's lane has lost its race (its searches stop as if out of budget).
+[[nodiscard]] inline bool lane_beaten() noexcept {
+  const RaceLane* l = current_lane();
+  return l && l->race->beaten(l->lane, l->evaluated);
+}
+
+/// Thrown by `charge_lane_work` when the lane has lost; caught by the portfolio's lane (never escapes it).
+struct LaneBeaten {};
+
+/// Count one unit of work that is not a heuristic evaluation but costs about as much (a relaxed exploration of
+/// the landmark generation) and stop the lane's set-up if it has lost: LAMA's set-up comes before its first
+/// evaluation, so without this a LAMA lane beaten by a quick FF plan would still generate all its landmarks.
+inline void charge_lane_work() {
+  count_lane_evaluation();
+  if (lane_beaten()) throw LaneBeaten{};
+}
+
+/// Makes `lane` the calling thread's lane for the scope's lifetime.
+class RaceLaneScope {
+ public:
+  /// Enter `lane`.
+  explicit RaceLaneScope(RaceLane& lane) noexcept : previous_(current_lane()) { current_lane() = &lane; }
+  ~RaceLaneScope() { current_lane() = previous_; }
+  RaceLaneScope(const RaceLaneScope&) = delete;
+  RaceLaneScope& operator=(const RaceLaneScope&) = delete;
+
+ private:
+  RaceLane* previous_;
+};
+
+}  // namespace detail
+
+}  // namespace plankton::symbolic
 
 namespace plankton::symbolic {
 
@@ -2012,6 +2114,7 @@ class RhwGenerator {
 
   /// Facts reachable in the relaxation without the operators adding any fact of `facts` (into `reached_`).
   void restricted_reachability(const std::vector<AtomId>& facts) {
+    detail::charge_lane_work();  // one unit of a racing lane's work; stops a lane that has lost (`race.hpp`)
     std::fill(reached_.begin(), reached_.end(), 0);
     std::vector<char> banned(rt_.num_ops(), 0);
     for (AtomId f : facts)
@@ -2597,96 +2700,6 @@ class OpenList {
   std::vector<std::deque<T>> buckets_;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap_;
 };
-
-}  // namespace plankton::symbolic
-// #include <plankton/symbolic/race.hpp>
-// SPDX-License-Identifier: MIT
-/// @file symbolic/race.hpp
-/// A deterministic race between two searches running on their own threads (the default portfolio's lanes).
-///
-/// The work of a lane is its number of heuristic evaluations (`detail::timed_eval` counts them for the lane of
-/// its thread), not its wall time: a lane that ends (with a plan or a proof) after W evaluations publishes W,
-/// and the other lane stops as soon as its own count passes W (lane 0 also wins a tie). The winner is the lane
-/// that ends with the smaller count, so the result depends only on the two searches' deterministic trajectories,
-/// never on the thread scheduling: the same input gives the same plan on one core or two. The loser only
-/// decides how long the wait is. Evaluations of h_FF dominate both lanes' time, so wall time is close to the
-/// faster lane's (sequential interleaving of the same searches would cost up to twice as much).
-
-#include <array>
-#include <atomic>
-#include <cstdint>
-#include <limits>
-
-namespace plankton::symbolic {
-
-/// Two lanes and the evaluation counts at which each ended (shared by both threads).
-class EvaluationRace {
- public:
-  static constexpr std::uint64_t running = std::numeric_limits<std::uint64_t>::max();  ///< lane not ended
-
-  /// Lane `lane` (0 or 1) ended after `work` evaluations.
-  void finish(int lane, std::uint64_t work) noexcept { done_[std::size_t(lane)].store(work, std::memory_order_release); }
-  /// The count at which `lane` ended (`running` if it has not).
-  [[nodiscard]] std::uint64_t ended_at(int lane) const noexcept {
-    return done_[std::size_t(lane)].load(std::memory_order_acquire);
-  }
-  /// True when `lane`, not ended after `work` evaluations, can no longer win: the other lane ended with fewer
-  /// (lane 0 wins ties, so lane 1 is beaten by an equal count too).
-  [[nodiscard]] bool beaten(int lane, std::uint64_t work) const noexcept {
-    const std::uint64_t other = ended_at(1 - lane);
-    return other != running && (other < work || (lane == 1 && other == work));
-  }
-  /// The winner once both lanes have stopped: the smaller count at its end, lane 0 on ties; -1 if none ended.
-  [[nodiscard]] int winner() const noexcept {
-    const std::uint64_t a = ended_at(0), b = ended_at(1);
-    if (a == running && b == running) return -1;
-    return a <= b ? 0 : 1;
-  }
-
- private:
-  std::array<std::atomic<std::uint64_t>, 2> done_{running, running};
-};
-
-namespace detail {
-
-/// The lane a thread's searches belong to: its live evaluation count and its race (`RaceLaneScope` sets it).
-struct RaceLane {
-  EvaluationRace* race = nullptr;  ///< the race (nullptr: not racing)
-  int lane = 0;                    ///< 0 or 1
-  std::uint64_t evaluated = 0;     ///< evaluations of every search this thread ran in the lane so far
-};
-
-/// The calling thread's lane (nullptr outside a race).
-inline RaceLane*& current_lane() noexcept {
-  static thread_local RaceLane* lane = nullptr;
-  return lane;
-}
-
-/// Count one evaluation for the calling thread's lane.
-inline void count_lane_evaluation() noexcept {
-  if (RaceLane* l = current_lane()) ++l->evaluated;
-}
-
-/// True when the calling thread's lane has lost its race (its searches stop as if out of budget).
-[[nodiscard]] inline bool lane_beaten() noexcept {
-  const RaceLane* l = current_lane();
-  return l && l->race->beaten(l->lane, l->evaluated);
-}
-
-/// Makes `lane` the calling thread's lane for the scope's lifetime.
-class RaceLaneScope {
- public:
-  /// Enter `lane`.
-  explicit RaceLaneScope(RaceLane& lane) noexcept : previous_(current_lane()) { current_lane() = &lane; }
-  ~RaceLaneScope() { current_lane() = previous_; }
-  RaceLaneScope(const RaceLaneScope&) = delete;
-  RaceLaneScope& operator=(const RaceLaneScope&) = delete;
-
- private:
-  RaceLane* previous_;
-};
-
-}  // namespace detail
 
 }  // namespace plankton::symbolic
 // #include <plankton/symbolic/search_result.hpp>
@@ -3613,21 +3626,26 @@ inline SearchResult race_lane(const Task& task, const SearchOptions& opt, const 
   BudgetClock clock = budget.start();
   const Stopwatch total;
   SearchResult r;
-  if (lane == 0) {
-    SearchOptions f = opt;
-    f.search = SearchKind::ff;
-    f.heuristic = HeuristicKind::ff;
-    f.preferred_operators = true;
-    r = relaxed_search(task, f, clock, total);
-  } else {
-    r = lama(task, lama_options(opt), clock);
+  try {
+    if (lane == 0) {
+      SearchOptions f = opt;
+      f.search = SearchKind::ff;
+      f.heuristic = HeuristicKind::ff;
+      f.preferred_operators = true;
+      r = relaxed_search(task, f, clock, total);
+    } else {
+      r = lama(task, lama_options(opt), clock);
+    }
+  } catch (const LaneBeaten&) {  // beaten during LAMA's landmark generation
+    r = SearchResult{};
+    r.status = Status::budget_exhausted;
   }
   if (r.status == Status::solved || r.status == Status::unsolvable) race.finish(lane, me.evaluated);
   return r;
 }
 
 /// The default portfolio: FF's strategy and LAMA on two threads, each until it ends or the other has ended with
-/// fewer heuristic evaluations; the lane ending with fewer wins (FF's on ties), so the plan does not depend on
+/// less work (heuristic evaluations, plus LAMA's landmark explorations); the lane ending with fewer wins (FF's on ties), so the plan does not depend on
 /// the scheduling (`race.hpp`). If no second thread can be started, the lanes run one after the other (the
 /// same winner, the time of both). The statistics are the winner's.
 inline SearchResult raced_portfolio(const Task& task, const SearchOptions& opt) {

@@ -30,6 +30,7 @@
 
 #include <plankton/symbolic/heuristic.hpp>
 #include <plankton/symbolic/mutex.hpp>
+#include <plankton/symbolic/race.hpp>
 #include <plankton/symbolic/task.hpp>
 
 namespace plankton::symbolic {
@@ -160,6 +161,7 @@ class RhwGenerator {
 
   /// Facts reachable in the relaxation without the operators adding any fact of `facts` (into `reached_`).
   void restricted_reachability(const std::vector<AtomId>& facts) {
+    detail::charge_lane_work();  // one unit of a racing lane's work; stops a lane that has lost (`race.hpp`)
     std::fill(reached_.begin(), reached_.end(), 0);
     std::vector<char> banned(rt_.num_ops(), 0);
     for (AtomId f : facts)

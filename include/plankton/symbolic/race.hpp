@@ -3,7 +3,8 @@
 /// A deterministic race between two searches running on their own threads (the default portfolio's lanes).
 ///
 /// The work of a lane is its number of heuristic evaluations (`detail::timed_eval` counts them for the lane of
-/// its thread), not its wall time: a lane that ends (with a plan or a proof) after W evaluations publishes W,
+/// its thread) plus the relaxed explorations of landmark generation (`detail::charge_lane_work`; one costs about
+/// as much as an h_FF evaluation), not its wall time: a lane that ends (with a plan or a proof) after W evaluations publishes W,
 /// and the other lane stops as soon as its own count passes W (lane 0 also wins a tie). The winner is the lane
 /// that ends with the smaller count, so the result depends only on the two searches' deterministic trajectories,
 /// never on the thread scheduling: the same input gives the same plan on one core or two. The loser only
@@ -70,6 +71,17 @@ inline void count_lane_evaluation() noexcept {
 [[nodiscard]] inline bool lane_beaten() noexcept {
   const RaceLane* l = current_lane();
   return l && l->race->beaten(l->lane, l->evaluated);
+}
+
+/// Thrown by `charge_lane_work` when the lane has lost; caught by the portfolio's lane (never escapes it).
+struct LaneBeaten {};
+
+/// Count one unit of work that is not a heuristic evaluation but costs about as much (a relaxed exploration of
+/// the landmark generation) and stop the lane's set-up if it has lost: LAMA's set-up comes before its first
+/// evaluation, so without this a LAMA lane beaten by a quick FF plan would still generate all its landmarks.
+inline void charge_lane_work() {
+  count_lane_evaluation();
+  if (lane_beaten()) throw LaneBeaten{};
 }
 
 /// Makes `lane` the calling thread's lane for the scope's lifetime.

@@ -414,21 +414,26 @@ inline SearchResult race_lane(const Task& task, const SearchOptions& opt, const 
   BudgetClock clock = budget.start();
   const Stopwatch total;
   SearchResult r;
-  if (lane == 0) {
-    SearchOptions f = opt;
-    f.search = SearchKind::ff;
-    f.heuristic = HeuristicKind::ff;
-    f.preferred_operators = true;
-    r = relaxed_search(task, f, clock, total);
-  } else {
-    r = lama(task, lama_options(opt), clock);
+  try {
+    if (lane == 0) {
+      SearchOptions f = opt;
+      f.search = SearchKind::ff;
+      f.heuristic = HeuristicKind::ff;
+      f.preferred_operators = true;
+      r = relaxed_search(task, f, clock, total);
+    } else {
+      r = lama(task, lama_options(opt), clock);
+    }
+  } catch (const LaneBeaten&) {  // beaten during LAMA's landmark generation
+    r = SearchResult{};
+    r.status = Status::budget_exhausted;
   }
   if (r.status == Status::solved || r.status == Status::unsolvable) race.finish(lane, me.evaluated);
   return r;
 }
 
 /// The default portfolio: FF's strategy and LAMA on two threads, each until it ends or the other has ended with
-/// fewer heuristic evaluations; the lane ending with fewer wins (FF's on ties), so the plan does not depend on
+/// less work (heuristic evaluations, plus LAMA's landmark explorations); the lane ending with fewer wins (FF's on ties), so the plan does not depend on
 /// the scheduling (`race.hpp`). If no second thread can be started, the lanes run one after the other (the
 /// same winner, the time of both). The statistics are the winner's.
 inline SearchResult raced_portfolio(const Task& task, const SearchOptions& opt) {

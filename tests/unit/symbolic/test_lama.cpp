@@ -94,7 +94,20 @@ TEST_CASE("EvaluationRace: the lane that ends with fewer evaluations wins, lane 
   CHECK(late.winner() == 1);
 }
 
-TEST_CASE("The raced portfolio returns the plan of the lane ending with fewer evaluations, FF's on ties",
+namespace {
+/// One lane's search alone, with its work counted as in the race (evaluations + landmark explorations).
+std::pair<SearchResult, std::uint64_t> lane_alone(const Task& t, SearchKind k) {
+  EvaluationRace race;
+  symbolic::detail::RaceLane lane{&race, k == SearchKind::ff ? 0 : 1, 0};
+  const symbolic::detail::RaceLaneScope scope(lane);
+  SearchOptions o;
+  o.search = k;
+  SearchResult r = plan(t, o);
+  return {std::move(r), lane.evaluated};
+}
+}  // namespace
+
+TEST_CASE("The raced portfolio returns the plan of the lane ending with less work, FF's on ties",
           "[symbolic][portfolio]") {
   Rng rng(11);
   std::vector<Task> tasks;
@@ -107,11 +120,12 @@ TEST_CASE("The raced portfolio returns the plan of the lane ending with fewer ev
   int ff_won = 0, lama_won = 0;
   for (const Task& t : tasks) {
     INFO(t.problem_name);
-    SearchOptions f, l, p;
-    f.search = SearchKind::ff;
-    l.search = SearchKind::lama;
-    const auto rf = plan(t, f), rl = plan(t, l), rp = plan(t, p), again = plan(t, p);
-    const bool ff_wins = rf.stats.evaluated <= rl.stats.evaluated;
+    const auto [rf, wf] = lane_alone(t, SearchKind::ff);
+    const auto [rl, wl] = lane_alone(t, SearchKind::lama);
+    const auto rp = plan(t), again = plan(t);
+    CHECK(wf == rf.stats.evaluated);
+    CHECK(wl >= rl.stats.evaluated);  // + the landmark explorations
+    const bool ff_wins = wf <= wl;
     const SearchResult& expected = ff_wins ? rf : rl;
     (ff_wins ? ff_won : lama_won) += 1;
     CHECK(rp.status == expected.status);
