@@ -59,10 +59,10 @@ cli::Run setup_plan(CLI::App& app) {
                               {{"portfolio", SearchKind::portfolio}, {"lama", SearchKind::lama}, {"ff", SearchKind::ff},
                                {"ehc", SearchKind::ehc}, {"gbfs", SearchKind::gbfs}, {"wastar", SearchKind::wastar},
                                {"astar", SearchKind::astar}},
-                              "portfolio (default: ff and lama on two threads, the one needing fewer heuristic\n"
-                              "evaluations wins: the same plan on any machine), lama (landmarks + h_FF, lazy greedy search), ff (enforced\n"
-                              "hill-climbing, then greedy best-first search), ehc, gbfs (dual queue with preferred\n"
-                              "operators), wastar, astar")
+                              "portfolio (default: ff and lama raced on two threads; the one needing less work\n"
+                              "wins, the same plan on any machine), lama (landmarks + h_FF, lazy greedy search),\n"
+                              "ff (enforced hill-climbing, then greedy best-first search), ehc, gbfs (dual queue\n"
+                              "with preferred operators), wastar, astar")
       ->each([o](const std::string& s) {
         o->search_name = s;
         o->search_given = true;
