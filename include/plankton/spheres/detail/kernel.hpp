@@ -4,6 +4,7 @@
 /// placement, sphere-vs-obstacle tests and the collision scan (sphere-tree descents from the coarse spheres down).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -28,7 +29,7 @@ struct Hit {
   int obstacle = -1;  ///< obstacle index, or -1
 };
 
-/// Per-lane-type scratch: link frames and sphere centres (tree nodes and fine spheres), placed lazily per
+/// Per-lane-type scratch: body frames and sphere centres (tree nodes and fine spheres), placed lazily per
 /// evaluation (a stamp per node says whether its centre and, for a leaf, its fine spheres are placed).
 template <class V>
 struct Workspace {
@@ -37,6 +38,9 @@ struct Workspace {
   std::vector<V> nx, ny, nz;             ///< tree-node centres
   std::vector<std::uint32_t> placed;     ///< per node: stamp of the last placement of its centre
   std::vector<std::uint32_t> leaf_placed;///< per node: stamp of the last placement of its fine spheres (leaves)
+  std::vector<std::uint32_t> body_stamp; ///< per (body, obstacle): stamp of the last body-sphere test
+  std::vector<typename V::Mask> body_hit;///< per (body, obstacle): its lanes (valid when the stamp is current)
+  std::size_t obstacles = 0;             ///< obstacle count `body_stamp` is laid out for
   std::uint32_t stamp = 0;               ///< current evaluation
 
   /// Sized for `m`; frames of the links that do not move are set once.
@@ -52,7 +56,8 @@ struct Workspace {
   }
 };
 
-/// FK of every moving link for the configurations in `q` (one lane vector per joint).
+/// FK of the first link of every rigid body (`SphereRobot::fk_ops`) for the configurations in `q` (one lane vector
+/// per joint); other links have no frame here (their spheres are given in their body's frame).
 template <class V>
 inline void forward_kinematics(const SphereRobot& m, const V* q, Workspace<V>& ws) noexcept {
   for (const FkOp& op : m.fk_ops()) {
@@ -159,7 +164,7 @@ inline typename V::Mask touches(V x0, V y0, V z0, V r0, V x1, V y1, V z1, V r1) 
 /// Place the centre of tree node `k` of a link with frame `f` (once per evaluation).
 template <class V>
 inline void place_node(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f, std::size_t k) noexcept {
-  if (ws.placed[k] == ws.stamp) return;
+  if (ws.placed[k] >= ws.stamp) return;  // placed in this evaluation, or for good (`placed_for_good`)
   ws.placed[k] = ws.stamp;
   place(f, m.nodes()[k].s.data(), ws.nx[k], ws.ny[k], ws.nz[k]);
 }
@@ -167,7 +172,7 @@ inline void place_node(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f
 /// Place the fine spheres of leaf node `k` of a link with frame `f` (once per evaluation).
 template <class V>
 inline void place_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f, std::size_t k) noexcept {
-  if (ws.leaf_placed[k] == ws.stamp) return;
+  if (ws.leaf_placed[k] >= ws.stamp) return;
   ws.leaf_placed[k] = ws.stamp;
   const SphereNode& n = m.nodes()[k];
   for (int s = n.first; s < n.first + n.count; ++s) {
@@ -176,15 +181,76 @@ inline void place_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& f
   }
 }
 
+/// Stamp of the spheres of links that never move: placed once, valid in every evaluation.
+inline constexpr std::uint32_t placed_for_good = 0xffffffffu;
+
+/// Start an evaluation: a new stamp. On the first evaluation and when the stamps wrap around, every stamp is reset
+/// and the spheres of the links that never move are placed for good.
+template <class V>
+inline void next_evaluation(const SphereRobot& m, Workspace<V>& ws) noexcept {
+  if (ws.stamp != 0 && ws.stamp + 1 != placed_for_good) {
+    ++ws.stamp;
+    return;
+  }
+  std::fill(ws.placed.begin(), ws.placed.end(), 0u);
+  std::fill(ws.leaf_placed.begin(), ws.leaf_placed.end(), 0u);
+  std::fill(ws.body_stamp.begin(), ws.body_stamp.end(), 0u);
+  ws.stamp = 1;
+  for (const LinkSpheres& g : m.groups()) {
+    if (g.moving) continue;
+    const Frame<V>& f = ws.frames[static_cast<std::size_t>(g.frame)];
+    for (int n = g.node_first; n < g.node_first + g.node_count; ++n) {
+      const auto k = static_cast<std::size_t>(n);
+      place_node(m, ws, f, k);
+      if (m.nodes()[k].leaf) place_leaf(m, ws, f, k);
+      ws.placed[k] = placed_for_good;
+      if (m.nodes()[k].leaf) ws.leaf_placed[k] = placed_for_good;
+    }
+  }
+}
+
 /// Depth of the explicit stacks of the tree descents (a node has at most 8 children; trees are a few levels deep).
 inline constexpr int descent_stack = 512;
 
-/// Lanes where group `g` touches obstacle `o`: descent of the link's sphere tree from the root (the coarse sphere)
-/// through the nodes that touch `o` to the fine spheres of the leaves.
+/// Lanes whose sphere (x, y, z, r) touches the bounding sphere of obstacle `o` (a cheap test before the exact one).
 template <class V>
-inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws, std::size_t g, const Obstacle& o) noexcept {
+inline typename V::Mask near_bound(const Obstacle& o, V x, V y, V z, V r) noexcept {
+  return touches(x, y, z, r, V::all(o.c[0]), V::all(o.c[1]), V::all(o.c[2]), V::all(o.bound));
+}
+
+/// Lanes where the sphere of body `b` touches obstacle `oi` (bounding sphere first, then the exact test), once per
+/// evaluation and (body, obstacle).
+template <class V>
+inline typename V::Mask body_touches(const SphereRobot& m, Workspace<V>& ws, std::size_t b, const Obstacle& o,
+                                     std::size_t oi) {
+  const std::size_t k = b * ws.obstacles + oi;
+  if (ws.body_stamp[k] == ws.stamp) return ws.body_hit[k];
+  ws.body_stamp[k] = ws.stamp;
+  const BodySpheres& body = m.bodies()[b];
+  V x, y, z;
+  place(ws.frames[static_cast<std::size_t>(body.frame)], body.s.data(), x, y, z);
+  const V r = V::all(body.s[3]);
+  auto hit = near_bound(o, x, y, z, r);
+  if (any(hit)) hit = hit & touches(o, x, y, z, r);
+  ws.body_hit[k] = hit;
+  return hit;
+}
+
+/// Whether a descent that found `col` among the lanes `want` can stop: `stop_any` and some lane collides, or every
+/// wanted lane collides.
+template <class M>
+inline bool settled(M col, M want, bool stop_any) noexcept {
+  return stop_any ? any(col) : !any(andnot(want, col));
+}
+
+/// Lanes of `want` where group `g` touches obstacle `o`: descent of the link's sphere tree from the root (the coarse
+/// sphere) through the nodes that touch `o` in a wanted lane not yet known to collide, to the fine spheres of the
+/// leaves; it stops once `settled` (a lane already found colliding is never tested again).
+template <class V>
+inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws, std::size_t g, const Obstacle& o,
+                                          typename V::Mask want, bool stop_any) noexcept {
   const LinkSpheres& gr = m.groups()[g];
-  const Frame<V>& f = ws.frames[static_cast<std::size_t>(gr.link)];
+  const Frame<V>& f = ws.frames[static_cast<std::size_t>(gr.frame)];
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   int stack[descent_stack];
   int top = 0;
@@ -193,7 +259,10 @@ inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws
     const auto k = static_cast<std::size_t>(stack[--top]);
     const SphereNode& n = m.nodes()[k];
     place_node(m, ws, f, k);
-    if (!any(touches(o, ws.nx[k], ws.ny[k], ws.nz[k], V::all(n.s[3])))) continue;
+    const auto live = andnot(want, col);
+    const V r = V::all(n.s[3]);
+    if (k == static_cast<std::size_t>(gr.root) && !any(near_bound(o, ws.nx[k], ws.ny[k], ws.nz[k], r) & live)) continue;
+    if (!any(touches(o, ws.nx[k], ws.ny[k], ws.nz[k], r) & live)) continue;
     if (!n.leaf) {
       for (int c = n.first + n.count; c-- > n.first;) stack[top++] = c;
       continue;
@@ -201,17 +270,18 @@ inline typename V::Mask group_vs_obstacle(const SphereRobot& m, Workspace<V>& ws
     place_leaf(m, ws, f, k);
     for (int s = n.first; s < n.first + n.count; ++s) {
       const auto i = static_cast<std::size_t>(s);
-      col = col | touches(o, ws.x[i], ws.y[i], ws.z[i], V::all(m.fine()[i][3]));
+      col = col | (touches(o, ws.x[i], ws.y[i], ws.z[i], V::all(m.fine()[i][3])) & live);
     }
+    if (settled(col, want, stop_any)) return col;
   }
   return col;
 }
 
-/// Lanes where the fine spheres of leaves `ka` (frame `fa`) and `kb` (frame `fb`) touch (each fine sphere of `ka`
-/// is tested against `kb`'s sphere first).
+/// Lanes of `live` where the fine spheres of leaves `ka` (frame `fa`) and `kb` (frame `fb`) touch (each fine sphere
+/// of `ka` is tested against `kb`'s sphere first).
 template <class V>
 inline typename V::Mask leaf_vs_leaf(const SphereRobot& m, Workspace<V>& ws, const Frame<V>& fa, std::size_t ka,
-                                     const Frame<V>& fb, std::size_t kb) noexcept {
+                                     const Frame<V>& fb, std::size_t kb, typename V::Mask live) noexcept {
   place_leaf(m, ws, fa, ka);
   place_leaf(m, ws, fb, kb);
   const SphereNode &na = m.nodes()[ka], &nb = m.nodes()[kb];
@@ -220,57 +290,80 @@ inline typename V::Mask leaf_vs_leaf(const SphereRobot& m, Workspace<V>& ws, con
   for (int s = na.first; s < na.first + na.count; ++s) {
     const auto p = static_cast<std::size_t>(s);
     const V rp = V::all(m.fine()[p][3]);
-    if (!any(touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.nx[kb], ws.ny[kb], ws.nz[kb], rk))) continue;
+    if (!any(touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.nx[kb], ws.ny[kb], ws.nz[kb], rk) & live)) continue;
     for (int t = nb.first; t < nb.first + nb.count; ++t) {
       const auto q = static_cast<std::size_t>(t);
       col = col | touches(ws.x[p], ws.y[p], ws.z[p], rp, ws.x[q], ws.y[q], ws.z[q], V::all(m.fine()[q][3]));
     }
+    col = col & live;
   }
   return col;
 }
 
-/// Lanes where groups `a` and `b` touch: simultaneous descent of both sphere trees (the larger node of a touching
-/// pair is split; pairs of leaves compare fine spheres).
+/// Lanes of `want` where groups `a` and `b` touch: simultaneous descent of both sphere trees (the larger node of a
+/// pair touching in a wanted lane not yet known to collide is split; pairs of leaves compare fine spheres); it stops
+/// once `settled`.
 template <class V>
-inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, std::size_t a, std::size_t b) noexcept {
+inline typename V::Mask group_vs_group(const SphereRobot& m, Workspace<V>& ws, std::size_t a, std::size_t b,
+                                       typename V::Mask want, bool stop_any) noexcept {
   const LinkSpheres &ga = m.groups()[a], &gb = m.groups()[b];
-  const Frame<V>& fa = ws.frames[static_cast<std::size_t>(ga.link)];
-  const Frame<V>& fb = ws.frames[static_cast<std::size_t>(gb.link)];
+  const Frame<V>& fa = ws.frames[static_cast<std::size_t>(ga.frame)];
+  const Frame<V>& fb = ws.frames[static_cast<std::size_t>(gb.frame)];
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
   std::pair<int, int> stack[descent_stack];
   int top = 0;
+  place_node(m, ws, fa, static_cast<std::size_t>(ga.root));
+  place_node(m, ws, fb, static_cast<std::size_t>(gb.root));
+  auto touching = [&](std::size_t ka, std::size_t kb, typename V::Mask live) {
+    return any(touches(ws.nx[ka], ws.ny[ka], ws.nz[ka], V::all(m.nodes()[ka].s[3]), ws.nx[kb], ws.ny[kb], ws.nz[kb],
+                       V::all(m.nodes()[kb].s[3])) & live);
+  };
+  if (!touching(static_cast<std::size_t>(ga.root), static_cast<std::size_t>(gb.root), want)) return col;
   stack[top++] = {ga.root, gb.root};
-  while (top > 0) {
+  while (top > 0) {  // every pair on the stack touched when it was pushed
     const auto [ia, ib] = stack[--top];
     const auto ka = static_cast<std::size_t>(ia), kb = static_cast<std::size_t>(ib);
     const SphereNode &na = m.nodes()[ka], &nb = m.nodes()[kb];
-    place_node(m, ws, fa, ka);
-    place_node(m, ws, fb, kb);
-    if (!any(touches(ws.nx[ka], ws.ny[ka], ws.nz[ka], V::all(na.s[3]), ws.nx[kb], ws.ny[kb], ws.nz[kb], V::all(nb.s[3]))))
-      continue;
+    const auto live = andnot(want, col);
     if (na.leaf && nb.leaf) {
-      col = col | leaf_vs_leaf(m, ws, fa, ka, fb, kb);
+      col = col | leaf_vs_leaf(m, ws, fa, ka, fb, kb, live);
+      if (settled(col, want, stop_any)) return col;
       continue;
     }
-    if (nb.leaf || (!na.leaf && na.s[3] >= nb.s[3]))
-      for (int c = na.first + na.count; c-- > na.first;) stack[top++] = {c, ib};
-    else
-      for (int c = nb.first + nb.count; c-- > nb.first;) stack[top++] = {ia, c};
+    if (nb.leaf || (!na.leaf && na.s[3] >= nb.s[3])) {
+      for (int c = na.first + na.count; c-- > na.first;) {
+        place_node(m, ws, fa, static_cast<std::size_t>(c));
+        if (touching(static_cast<std::size_t>(c), kb, live)) stack[top++] = {c, ib};
+      }
+    } else {
+      for (int c = nb.first + nb.count; c-- > nb.first;) {
+        place_node(m, ws, fb, static_cast<std::size_t>(c));
+        if (touching(ka, static_cast<std::size_t>(c), live)) stack[top++] = {ia, c};
+      }
+    }
   }
   return col;
 }
 
-/// Collision mask of the configurations in `q`: robot vs the obstacles `near[g]` of each moving group, then the
-/// self pairs; sphere-tree descents down to the fine spheres. `stop_any`: return at the first colliding lane
-/// (motion checks); otherwise stop when every lane collides. `hit` (optional) gets the first colliding pair.
+/// Collision mask of the configurations in `q`: robot vs the obstacles `near[g]` of each moving group (after the
+/// test of the group's body sphere when the body has several groups), then the self pairs; sphere-tree descents
+/// down to the fine spheres. `stop_any`: return at the first colliding lane (motion checks); otherwise stop when
+/// every lane collides. `hit` (optional) gets the first colliding pair.
 template <class V>
 inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle>& obs,
                                 const std::vector<std::vector<int>>& near, const V* q, Workspace<V>& ws,
-                                bool stop_any, Hit* hit) noexcept {
+                                bool stop_any, Hit* hit) {
   forward_kinematics(m, q, ws);
-  ++ws.stamp;
+  const std::size_t cache = m.bodies().size() * obs.size();
+  if (ws.obstacles != obs.size() || ws.body_stamp.size() != cache) {
+    ws.obstacles = obs.size();
+    ws.body_stamp.assign(cache, 0);
+    ws.body_hit.resize(cache);
+  }
+  next_evaluation(m, ws);
   const auto& groups = m.groups();
   typename V::Mask col = V::all(0.0f) < V::all(0.0f);
+  const typename V::Mask all_lanes = V::all(0.0f) <= V::all(0.0f);
   const std::uint32_t full = (1u << V::width) - 1u;
   auto done = [&](int g, int other, int o) {
     if (hit && hit->group < 0 && any(col)) *hit = Hit{g, other, o};
@@ -278,13 +371,19 @@ inline typename V::Mask collide(const SphereRobot& m, const std::vector<Obstacle
   };
   for (std::size_t gi = groups.size(); gi-- > 0;) {  // distal links first: they meet obstacles most often
     if (!groups[gi].moving) continue;
+    const auto b = static_cast<std::size_t>(groups[gi].body);
+    const bool several = m.bodies()[b].groups.size() > 1;
     for (int oi : near[gi]) {
-      col = col | group_vs_obstacle(m, ws, gi, obs[static_cast<std::size_t>(oi)]);
+      const auto o = static_cast<std::size_t>(oi);
+      const auto live = andnot(all_lanes, col);
+      if (several && !any(body_touches(m, ws, b, obs[o], o) & live)) continue;
+      col = col | group_vs_obstacle(m, ws, gi, obs[o], live, stop_any);
       if (done(static_cast<int>(gi), -1, oi)) return col;
     }
   }
   for (const auto& [a, b] : m.self_pairs()) {
-    col = col | group_vs_group(m, ws, static_cast<std::size_t>(a), static_cast<std::size_t>(b));
+    const auto ga = static_cast<std::size_t>(a), gb = static_cast<std::size_t>(b);
+    col = col | group_vs_group(m, ws, ga, gb, andnot(all_lanes, col), stop_any);
     if (done(a, b, -1)) return col;
   }
   return col;
