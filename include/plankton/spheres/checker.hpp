@@ -196,7 +196,7 @@ class SphereChecker {
     }
     return true;
   }
-  bool sphere_hit(const State& q) noexcept {
+  bool sphere_hit(const State& q) {
     if (static_collision()) return true;
     F1 qv[64];
     for (int j = 0; j < q.size(); ++j) qv[j] = F1::all(static_cast<float>(q(j)));
@@ -256,7 +256,7 @@ void SphereChecker<N, Exact>::bind() {
         continue;
       }
       // a link that never moves: test it once here
-      const auto& f = ws1_.frames[static_cast<std::size_t>(groups[g].link)];
+      const auto& f = ws1_.frames[static_cast<std::size_t>(groups[g].frame)];
       for (int s = groups[g].first; s < groups[g].first + groups[g].count && static_hit_.empty(); ++s) {
         const auto& sp = robot_.fine()[static_cast<std::size_t>(s)];
         F1 x, y, z;
