@@ -8,7 +8,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh"
-PLANKTON_TARGETS="plankton_cli plankton_tamp" "$root/scripts/build.sh"
+# header-only here: the compiled TAMP library (PLANKTON_COMPILED_LIBRARY) pays off only when the tests link it too;
+# for these two programs it costs 726 instead of 471 CPU-seconds (docs/developing.md)
+PLANKTON_TARGETS="plankton_cli plankton_tamp" "$root/scripts/build.sh" -DPLANKTON_COMPILED_LIBRARY=OFF
 cd "$root"
 structure="${1:-pi}"
 shift || true
